@@ -1,0 +1,71 @@
+cmake_minimum_required(VERSION 3.25)
+project(heavesim VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(HEAVESIM_NATIVE "Optimise for the build machine's CPU (-march=native)" ON)
+option(HEAVESIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HEAVESIM_BENCH "Build the Google Benchmark programs in bench/" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  add_compile_options(-O3)
+  if(HEAVESIM_NATIVE)
+    add_compile_options(-march=native)
+  endif()
+endif()
+if(HEAVESIM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(GTest REQUIRED)
+include(GoogleTest)
+enable_testing()
+
+# SUNDIALS 6.4 from Debian. Its CMake package drags in every optional back end
+# (MPI, PETSc, Trilinos), so the few libraries we use are found directly.
+find_path(SUNDIALS_INCLUDE_DIR cvode/cvode.h REQUIRED)
+foreach(lib cvode ida nvecserial sunmatrixdense sunmatrixsparse sunlinsoldense sunlinsolklu sunnonlinsolfixedpoint sunnonlinsolnewton generic)
+  find_library(SUNDIALS_${lib}_LIB sundials_${lib} REQUIRED)
+  list(APPEND SUNDIALS_LIBS ${SUNDIALS_${lib}_LIB})
+endforeach()
+find_library(KLU_LIB klu REQUIRED)
+find_path(KLU_INCLUDE_DIR klu.h PATH_SUFFIXES suitesparse REQUIRED)
+add_library(heavesim_sundials INTERFACE)
+target_include_directories(heavesim_sundials SYSTEM INTERFACE ${SUNDIALS_INCLUDE_DIR} ${KLU_INCLUDE_DIR})
+target_link_libraries(heavesim_sundials INTERFACE ${SUNDIALS_LIBS} ${KLU_LIB})
+
+# heavesim_add_tests(<name> SOURCES ... LIBS ...): one GoogleTest executable,
+# every TEST registered with CTest.
+function(heavesim_add_tests name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                       PROPERTIES ENVIRONMENT "HEAVESIM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endfunction()
+
+add_subdirectory(solver)
+add_subdirectory(hydro)
+add_subdirectory(pneumatics)
+add_subdirectory(models)
+add_subdirectory(app)
+add_subdirectory(validation)
+if(HEAVESIM_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()
+
+# The layering rule (solver <- hydro, pneumatics <- models <- app) is a test.
+add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/scripts/check_layering.cmake)

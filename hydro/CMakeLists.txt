@@ -1,0 +1,1 @@
+# hydro/: see README.md

@@ -1,0 +1,1 @@
+# pneumatics/: see README.md

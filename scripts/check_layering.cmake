@@ -1,0 +1,35 @@
+# Fails when a lower layer includes a higher one.
+#   solver/            : Eigen and SUNDIALS only, no file I/O
+#   hydro/, pneumatics/: solver/ (hydro/io and pneumatics/io may read files)
+#   models/            : solver/, hydro/, pneumatics/
+#   app/               : everything
+set(rules
+  "solver|hydro/|pneumatics/|models/|app/|yaml-cpp|nlohmann|fstream|iostream|cstdio"
+  "hydro|pneumatics/|models/|app/"
+  "pneumatics|hydro/|models/|app/"
+  "models|app/")
+set(bad "")
+foreach(rule IN LISTS rules)
+  string(REPLACE "|" ";" parts "${rule}")
+  list(POP_FRONT parts dir)
+  list(JOIN parts "|" forbidden)
+  file(GLOB_RECURSE files "${SRC}/${dir}/*.hpp" "${SRC}/${dir}/*.cpp")
+  foreach(f IN LISTS files)
+    # unit tests of a layer may use test helpers, but not higher layers
+    file(STRINGS "${f}" lines REGEX "^[ \t]*#[ \t]*include")
+    foreach(l IN LISTS lines)
+      if(dir STREQUAL "solver" AND f MATCHES "/tests/")
+        if(l MATCHES "(hydro/|pneumatics/|models/|app/)")
+          list(APPEND bad "${f}: ${l}")
+        endif()
+      elseif(l MATCHES "[<\"](${forbidden})")
+        list(APPEND bad "${f}: ${l}")
+      endif()
+    endforeach()
+  endforeach()
+endforeach()
+if(bad)
+  list(JOIN bad "\n" msg)
+  message(FATAL_ERROR "layering violations:\n${msg}")
+endif()
+message(STATUS "layering: ok")

@@ -1,0 +1,73 @@
+// Recursive multibody algorithms as free functions on a constant Model and a Data workspace.
+// None of them allocates: every buffer lives in Data (sized by its constructor).
+//
+// External forces `f_ext` (may be null): one spatial force per body index (size nbodies(),
+// entry 0 ignored), expressed in the BODY frame about the body origin. Use
+// worldForceToBody() to convert a force given in world coordinates.
+//
+// Generalised forces tau are the total applied joint forces; passive joint springs and
+// dampers are NOT included implicitly: add passiveJointForces() where wanted.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "solver/model.hpp"
+
+namespace heavesim {
+
+using ConstVecRef = Eigen::Ref<const Eigen::VectorXd>;
+using VecRef = Eigen::Ref<Eigen::VectorXd>;
+
+/// Joint transforms, body poses (X_world_body) and, if v is given, body velocities.
+void forwardKinematics(const Model& model, Data& data, const ConstVecRef& q);
+void forwardKinematics(const Model& model, Data& data, const ConstVecRef& q, const ConstVecRef& v);
+/// ...and body accelerations data.a (body frame, excluding gravity) for joint accelerations qdd.
+void forwardKinematics(const Model& model, Data& data, const ConstVecRef& q, const ConstVecRef& v,
+                       const ConstVecRef& qdd);
+
+/// Inverse dynamics: data.tau = M(q) qdd + C(q, v) - J^T f_ext. Returns data.tau.
+const Eigen::VectorXd& rnea(const Model& model, Data& data, const ConstVecRef& q, const ConstVecRef& v,
+                            const ConstVecRef& qdd, const Force* f_ext = nullptr);
+
+/// Forward dynamics (articulated-body algorithm): data.qdd. Returns data.qdd.
+const Eigen::VectorXd& aba(const Model& model, Data& data, const ConstVecRef& q, const ConstVecRef& v,
+                           const ConstVecRef& tau, const Force* f_ext = nullptr);
+
+/// Joint-space mass matrix (composite-rigid-body algorithm), both triangles: data.M.
+const Eigen::MatrixXd& crba(const Model& model, Data& data, const ConstVecRef& q);
+
+/// Bias forces C(q, v) q-dot + g(q) - J^T f_ext (= rnea with qdd = 0): data.nle.
+const Eigen::VectorXd& nonLinearEffects(const Model& model, Data& data, const ConstVecRef& q,
+                                        const ConstVecRef& v, const Force* f_ext = nullptr);
+
+/// tau_out += -stiffness (q - q_rest) - damping v for 1-DOF joints.
+void passiveJointForces(const Model& model, const ConstVecRef& q, const ConstVecRef& v, VecRef tau_out);
+
+/// q-dot from (q, v): q-dot = v for 1-DOF joints; quaternion rates and the free joint's
+/// position rate R v_origin otherwise. qdot has size nq.
+void configurationRate(const Model& model, const ConstVecRef& q, const ConstVecRef& v, VecRef qdot);
+
+/// q_out = q (+) v dt on the configuration manifold (exact exponential for quaternions).
+void integrateConfiguration(const Model& model, const ConstVecRef& q, const ConstVecRef& v, double dt,
+                            VecRef q_out);
+
+/// Normalises every quaternion in q in place.
+void normalizeConfiguration(const Model& model, VecRef q);
+
+/// A spatial force given in world coordinates (moment about the world origin) expressed in body
+/// `i`'s frame. Needs forwardKinematics first.
+Force worldForceToBody(const Data& data, int i, const Force& f_world);
+/// A pure force (N) through a point (body frame), both in world coordinates -> body-frame wrench.
+Force pointForceToBody(const Data& data, int i, const Vec3& point_body, const Vec3& force_world);
+
+/// World position, velocity and acceleration of a point fixed on body i (point in body frame).
+/// Velocities need forwardKinematics with v; accelerations with qdd.
+Vec3 pointPosition(const Data& data, int i, const Vec3& point_body);
+Vec3 pointVelocity(const Data& data, int i, const Vec3& point_body);
+Vec3 pointAcceleration(const Data& data, int i, const Vec3& point_body);
+
+/// Kinetic energy sum 1/2 v^T I v (needs velocities) and potential energy of gravity.
+double kineticEnergy(const Model& model, const Data& data);
+double potentialEnergy(const Model& model, const Data& data);
+
+}  // namespace heavesim

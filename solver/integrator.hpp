@@ -1,0 +1,81 @@
+// Time integration of x' = f(t, x) over one interface: fixed-step RK4 (the reference) and
+// SUNDIALS CVODE (Adams for non-stiff, BDF for stiff problems).
+//
+// The state vector x holds everything dynamic: (q, v) of the multibody system and all extra
+// states of force elements (radiation, gas, controller). Right-hand sides must be pure
+// functions of (t, x): CVODE evaluates trial points and retries steps.
+#pragma once
+
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace heavesim {
+
+/// A first-order ODE system x' = f(t, x).
+class OdeSystem {
+ public:
+  virtual ~OdeSystem() = default;
+  virtual int size() const = 0;
+  /// xdot = f(t, x). Must not allocate. May throw; integrators catch exceptions inside
+  /// SUNDIALS callbacks, stop cleanly and rethrow them as IntegrationError.
+  virtual void rhs(double t, const double* x, double* xdot) = 0;
+  /// Name of state component k, for failure reports (e.g. "q[3] body 'crown' revolute").
+  virtual std::string componentName(int k) const { return "x[" + std::to_string(k) + "]"; }
+};
+
+enum class Method { RK4, CvodeAdams, CvodeBdf };
+
+const char* methodName(Method m);
+/// Parses "rk4", "cvode-adams", "cvode-bdf"; throws std::invalid_argument otherwise.
+Method parseMethod(const std::string& s);
+
+enum class LinearSolver { Dense, Klu };
+
+struct IntegratorOptions {
+  Method method = Method::CvodeBdf;
+  double rtol = 1e-8;           ///< relative tolerance (CVODE)
+  double atol = 1e-10;          ///< absolute tolerance (CVODE), same unit as each component
+  double dt = 1e-3;             ///< RK4 step, s
+  double max_step = 0.0;        ///< CVODE maximum step, s (0 = unlimited)
+  long max_steps = 1000000;     ///< CVODE maximum internal steps per output interval
+  bool adams_newton = false;    ///< Adams with Newton + dense solver instead of fixed-point
+  LinearSolver linear_solver = LinearSolver::Dense;
+};
+
+struct IntegratorStats {
+  long steps = 0;
+  long rhs_evaluations = 0;      ///< including those spent on finite-difference Jacobians
+  long jacobian_evaluations = 0;
+  long linear_solver_setups = 0;
+  long error_test_failures = 0;
+  long nonlinear_failures = 0;
+  double last_step = 0.0;        ///< s
+};
+
+/// Raised when integration cannot continue: carries the time reached, the state component
+/// the solver blames (if any) and the solver's reason. Outputs before `t` were delivered.
+class IntegrationError : public std::runtime_error {
+ public:
+  IntegrationError(double t, std::string component, std::string reason);
+  double t;
+  std::string component;
+  std::string reason;
+};
+
+/// Called at each requested output time with the state there.
+using Observer = std::function<void(double t, const Eigen::VectorXd& x)>;
+
+/// Integrates from x0 at times[0] and calls `observe` at every entry of `times` (strictly
+/// increasing, times[0] included). Throws IntegrationError on failure (after delivering the
+/// outputs reached) and std::invalid_argument on bad options.
+IntegratorStats integrate(OdeSystem& system, const Eigen::VectorXd& x0, const std::vector<double>& times,
+                          const IntegratorOptions& options, const Observer& observe);
+
+/// Equally spaced output times t0, t0 + dt_out, ..., t1 (t1 included).
+std::vector<double> outputTimes(double t0, double t1, double dt_out);
+
+}  // namespace heavesim

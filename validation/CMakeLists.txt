@@ -1,0 +1,1 @@
+# validation/: see README.md
