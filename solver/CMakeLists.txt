@@ -3,6 +3,7 @@ add_library(heavesim_solver STATIC
   model.cpp
   algorithms.cpp
   integrator.cpp
+  multibody_system.cpp
 )
 target_include_directories(heavesim_solver PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(heavesim_solver PUBLIC Eigen3::Eigen heavesim_sundials)
@@ -10,3 +11,11 @@ target_link_libraries(heavesim_solver PUBLIC Eigen3::Eigen heavesim_sundials)
 heavesim_add_tests(solver_tests
   SOURCES tests/test_spatial.cpp tests/test_dynamics.cpp tests/test_integrator.cpp tests/random_models.cpp
   LIBS heavesim_solver)
+
+# Closed kinematic loops and DAE integration (issue 3): loop-closure constraints, the IDA driver,
+# constrained multibody systems as ODE (multipliers + Baumgarte) and as stabilised index-2 DAE.
+add_library(heavesim_constraints STATIC dae.cpp)
+target_link_libraries(heavesim_constraints PUBLIC heavesim_solver)
+heavesim_add_tests(constraint_tests
+  SOURCES tests/test_constraints_dae.cpp
+  LIBS heavesim_constraints)

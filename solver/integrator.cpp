@@ -1,1 +1,241 @@
-// placeholder
+#include "solver/integrator.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <exception>
+#include <memory>
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
+
+#include "solver/sundials_util.hpp"
+
+namespace heavesim {
+
+const char* methodName(Method m) {
+  switch (m) {
+    case Method::RK4: return "rk4";
+    case Method::CvodeAdams: return "cvode-adams";
+    case Method::CvodeBdf: return "cvode-bdf";
+  }
+  return "?";
+}
+
+Method parseMethod(const std::string& s) {
+  if (s == "rk4") return Method::RK4;
+  if (s == "cvode-adams") return Method::CvodeAdams;
+  if (s == "cvode-bdf") return Method::CvodeBdf;
+  throw std::invalid_argument("unknown integrator '" + s + "' (expected rk4, cvode-adams or cvode-bdf)");
+}
+
+IntegrationError::IntegrationError(double t_, std::string component_, std::string reason_)
+    : std::runtime_error("integration failed at t = " + std::to_string(t_) + " s" +
+                         (component_.empty() ? "" : " (component " + component_ + ")") + ": " + reason_),
+      t(t_),
+      component(std::move(component_)),
+      reason(std::move(reason_)) {}
+
+std::vector<double> outputTimes(double t0, double t1, double dt_out) {
+  if (!(dt_out > 0.0) || !(t1 >= t0)) throw std::invalid_argument("outputTimes: need dt_out > 0 and t1 >= t0");
+  const long n = std::lround(std::ceil((t1 - t0) / dt_out - 1e-9));
+  std::vector<double> t(static_cast<size_t>(n) + 1);
+  for (long k = 0; k <= n; ++k) t[static_cast<size_t>(k)] = std::min(t0 + static_cast<double>(k) * dt_out, t1);
+  t.back() = t1;
+  return t;
+}
+
+namespace {
+
+void checkTimes(const std::vector<double>& times, int n, const Eigen::VectorXd& x0) {
+  if (times.empty()) throw std::invalid_argument("integrate: no output times");
+  for (size_t k = 1; k < times.size(); ++k)
+    if (!(times[k] > times[k - 1])) throw std::invalid_argument("integrate: output times must increase strictly");
+  if (x0.size() != n) throw std::invalid_argument("integrate: initial state has the wrong size");
+}
+
+int firstNonFinite(const double* x, int n) {
+  for (int k = 0; k < n; ++k)
+    if (!std::isfinite(x[k])) return k;
+  return -1;
+}
+
+IntegratorStats integrateRk4(OdeSystem& sys, const Eigen::VectorXd& x0, const std::vector<double>& times,
+                             const IntegratorOptions& opt, const Observer& observe) {
+  if (!(opt.dt > 0.0)) throw std::invalid_argument("RK4 step dt must be > 0 s");
+  const int n = sys.size();
+  Eigen::VectorXd x = x0, k1(n), k2(n), k3(n), k4(n), tmp(n);
+  IntegratorStats st;
+  observe(times[0], x);
+  for (size_t m = 1; m < times.size(); ++m) {
+    const double ta = times[m - 1], tb = times[m];
+    const long steps = std::max(1L, std::lround(std::ceil((tb - ta) / opt.dt - 1e-9)));
+    const double h = (tb - ta) / static_cast<double>(steps);
+    for (long s = 0; s < steps; ++s) {
+      const double t = ta + static_cast<double>(s) * h;
+      double t_eval = t;  // time of the evaluation under way, for failure reports
+      try {
+        sys.rhs(t, x.data(), k1.data());
+        tmp = x + 0.5 * h * k1;
+        sys.rhs(t_eval = t + 0.5 * h, tmp.data(), k2.data());
+        tmp = x + 0.5 * h * k2;
+        sys.rhs(t_eval, tmp.data(), k3.data());
+        tmp = x + h * k3;
+        sys.rhs(t_eval = t + h, tmp.data(), k4.data());
+      } catch (const std::exception& e) {
+        IntegrationError err(t_eval, "", std::string("right-hand side failed: ") + e.what());
+        err.stats = st;
+        throw err;
+      }
+      x += (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+      st.steps += 1;
+      st.rhs_evaluations += 4;
+      st.last_step = h;
+      const int bad = firstNonFinite(x.data(), n);
+      if (bad >= 0) {
+        IntegrationError err(t + h, sys.componentName(bad),
+                             "state became non-finite (RK4 step " + std::to_string(h) +
+                                 " s beyond its stability limit?)");
+        err.stats = st;
+        throw err;
+      }
+    }
+    observe(tb, x);
+  }
+  return st;
+}
+
+struct CvodeUser {
+  OdeSystem* sys;
+  int n;
+  std::exception_ptr error;
+  double error_t = 0.0;  ///< time of the evaluation that threw
+  std::string last_message;
+};
+
+int cvodeRhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
+  auto* u = static_cast<CvodeUser*>(user);
+  if (u->error) return -1;  // already failed: never call the system again
+  try {
+    u->sys->rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+  } catch (...) {
+    u->error = std::current_exception();
+    u->error_t = t;
+    return -1;  // unrecoverable: CVODE stops, we rethrow
+  }
+  // a non-finite derivative is recoverable: CVODE retries with a smaller step
+  return firstNonFinite(N_VGetArrayPointer(ydot), u->n) >= 0 ? 1 : 0;
+}
+
+void cvodeErrHandler(int, const char* module, const char* function, char* msg, void* user) {
+  auto* u = static_cast<CvodeUser*>(user);
+  u->last_message = std::string(module ? module : "") + "/" + (function ? function : "") + ": " + (msg ? msg : "");
+}
+
+IntegratorStats integrateCvode(OdeSystem& sys, const Eigen::VectorXd& x0, const std::vector<double>& times,
+                               const IntegratorOptions& opt, const Observer& observe) {
+  if (!(opt.rtol > 0.0) || !(opt.atol > 0.0)) throw std::invalid_argument("CVODE needs rtol > 0 and atol > 0");
+  if (opt.linear_solver == LinearSolver::Klu)
+    throw std::invalid_argument("CVODE with KLU needs a system that provides a sparse Jacobian");
+  const int n = sys.size();
+  sundials::Context ctx;
+  sundials::Vector y(n, ctx.get());
+  Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(y.get()), n) = x0;
+  const bool bdf = opt.method == Method::CvodeBdf;
+  sundials::CvodeMem mem(CVodeCreate(bdf ? CV_BDF : CV_ADAMS, ctx.get()));
+  if (!mem.get()) throw std::runtime_error("CVodeCreate failed");
+  CvodeUser user{&sys, n, nullptr, {}};
+  auto check = [&](int flag, const char* what) {
+    if (flag < 0) throw std::runtime_error(std::string(what) + " failed: " + sundials::cvodeFlagName(flag));
+  };
+  check(CVodeSetErrHandlerFn(mem.get(), cvodeErrHandler, &user), "CVodeSetErrHandlerFn");
+  check(CVodeInit(mem.get(), cvodeRhs, times[0], y.get()), "CVodeInit");
+  check(CVodeSetUserData(mem.get(), &user), "CVodeSetUserData");
+  check(CVodeSStolerances(mem.get(), opt.rtol, opt.atol), "CVodeSStolerances");
+  check(CVodeSetMaxNumSteps(mem.get(), opt.max_steps), "CVodeSetMaxNumSteps");
+  if (opt.max_step > 0.0) check(CVodeSetMaxStep(mem.get(), opt.max_step), "CVodeSetMaxStep");
+  sundials::Matrix A;
+  sundials::LinearSolver LS;
+  sundials::NonlinearSolver NLS;
+  if (bdf || opt.adams_newton) {
+    A.reset(SUNDenseMatrix(n, n, ctx.get()));
+    LS.reset(SUNLinSol_Dense(y.get(), A.get(), ctx.get()));
+    if (!A.get() || !LS.get()) throw std::runtime_error("dense linear solver allocation failed");
+    check(CVodeSetLinearSolver(mem.get(), LS.get(), A.get()), "CVodeSetLinearSolver");
+  } else {
+    NLS.reset(SUNNonlinSol_FixedPoint(y.get(), 0, ctx.get()));
+    if (!NLS.get()) throw std::runtime_error("fixed-point solver allocation failed");
+    check(CVodeSetNonlinearSolver(mem.get(), NLS.get()), "CVodeSetNonlinearSolver");
+  }
+
+  Eigen::VectorXd x = x0;
+  observe(times[0], x);
+  auto stats = [&]() {
+    IntegratorStats st;
+    long v = 0;
+    CVodeGetNumSteps(mem.get(), &st.steps);
+    CVodeGetNumRhsEvals(mem.get(), &st.rhs_evaluations);
+    if (LS.get()) {
+      CVodeGetNumJacEvals(mem.get(), &st.jacobian_evaluations);
+      CVodeGetNumLinRhsEvals(mem.get(), &v);
+      st.rhs_evaluations += v;
+      CVodeGetNumLinSolvSetups(mem.get(), &st.linear_solver_setups);
+    }
+    CVodeGetNumErrTestFails(mem.get(), &st.error_test_failures);
+    CVodeGetNumNonlinSolvConvFails(mem.get(), &st.nonlinear_failures);
+    CVodeGetLastStep(mem.get(), &st.last_step);
+    return st;
+  };
+  for (size_t m = 1; m < times.size(); ++m) {
+    sunrealtype t = times[m - 1];
+    const int flag = CVode(mem.get(), times[m], y.get(), &t, CV_NORMAL);
+    if (flag < 0) {
+      sunrealtype tcur = t;
+      CVodeGetCurrentTime(mem.get(), &tcur);
+      if (user.error) {
+        try {
+          std::rethrow_exception(user.error);
+        } catch (const std::exception& e) {
+          IntegrationError err(user.error_t, "", std::string("right-hand side failed: ") + e.what());
+          err.stats = stats();
+          throw err;
+        }
+      }
+      // blame the component with the largest weighted local error estimate
+      std::string component;
+      sundials::Vector ele(n, ctx.get()), ewt(n, ctx.get());
+      if (CVodeGetEstLocalErrors(mem.get(), ele.get()) == CV_SUCCESS &&
+          CVodeGetErrWeights(mem.get(), ewt.get()) == CV_SUCCESS) {
+        const double* e = N_VGetArrayPointer(ele.get());
+        const double* w = N_VGetArrayPointer(ewt.get());
+        int worst = -1;
+        double big = 0.0;
+        for (int k = 0; k < n; ++k)
+          if (std::abs(e[k] * w[k]) > big) big = std::abs(e[k] * w[k]), worst = k;
+        if (worst >= 0) component = sys.componentName(worst);
+      }
+      IntegrationError err(tcur, component,
+                           sundials::cvodeFlagName(flag) +
+                               (user.last_message.empty() ? "" : " (" + user.last_message + ")"));
+      err.stats = stats();
+      throw err;
+    }
+    x = Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(y.get()), n);
+    observe(times[m], x);
+  }
+  return stats();
+}
+
+}  // namespace
+
+IntegratorStats integrate(OdeSystem& system, const Eigen::VectorXd& x0, const std::vector<double>& times,
+                          const IntegratorOptions& options, const Observer& observe) {
+  checkTimes(times, system.size(), x0);
+  if (options.method == Method::RK4) return integrateRk4(system, x0, times, options, observe);
+  return integrateCvode(system, x0, times, options, observe);
+}
+
+}  // namespace heavesim

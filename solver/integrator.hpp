@@ -64,6 +64,7 @@ class IntegrationError : public std::runtime_error {
   double t;
   std::string component;
   std::string reason;
+  IntegratorStats stats;  ///< counters up to the failure
 };
 
 /// Called at each requested output time with the state there.

@@ -1,1 +1,150 @@
-// placeholder
+#include "solver/model.hpp"
+
+#include <stdexcept>
+
+namespace heavesim {
+
+const char* jointTypeName(JointType t) {
+  switch (t) {
+    case JointType::Fixed: return "fixed";
+    case JointType::Revolute: return "revolute";
+    case JointType::Prismatic: return "prismatic";
+    case JointType::Spherical: return "spherical";
+    case JointType::Free: return "free";
+  }
+  return "?";
+}
+
+namespace {
+Joint make(JointType type, const Vec3& axis, const SE3& placement) {
+  Joint j;
+  j.type = type;
+  j.axis = axis;
+  j.X_parent_joint = placement;
+  return j;
+}
+Vec3 unitAxis(const Vec3& axis) {
+  const double n = axis.norm();
+  if (!(n > 1e-12)) throw std::invalid_argument("joint axis must be a non-zero vector");
+  return axis / n;
+}
+}  // namespace
+
+Joint Joint::fixed(const SE3& placement) { return make(JointType::Fixed, Vec3::UnitZ(), placement); }
+Joint Joint::revolute(const Vec3& axis, const SE3& placement) {
+  return make(JointType::Revolute, unitAxis(axis), placement);
+}
+Joint Joint::prismatic(const Vec3& axis, const SE3& placement) {
+  return make(JointType::Prismatic, unitAxis(axis), placement);
+}
+Joint Joint::spherical(const SE3& placement) { return make(JointType::Spherical, Vec3::UnitZ(), placement); }
+Joint Joint::free(const SE3& placement) { return make(JointType::Free, Vec3::UnitZ(), placement); }
+
+int Joint::nq() const {
+  switch (type) {
+    case JointType::Fixed: return 0;
+    case JointType::Revolute:
+    case JointType::Prismatic: return 1;
+    case JointType::Spherical: return 4;
+    case JointType::Free: return 7;
+  }
+  return 0;
+}
+int Joint::nv() const {
+  switch (type) {
+    case JointType::Fixed: return 0;
+    case JointType::Revolute:
+    case JointType::Prismatic: return 1;
+    case JointType::Spherical: return 3;
+    case JointType::Free: return 6;
+  }
+  return 0;
+}
+
+Model::Model() {
+  parent.push_back(-1);
+  joint.push_back(Joint{});
+  inertia.push_back(Mat6::Zero());
+  added_inertia.push_back(Mat6::Zero());
+  name.push_back("world");
+  idx_q.push_back(0);
+  idx_v.push_back(0);
+  S.push_back(Motion::Zero());
+}
+
+int Model::addBody(int parent_index, const Joint& j, const Mat6& I, std::string body_name) {
+  const int i = nbodies();
+  if (parent_index < 0 || parent_index >= i)
+    throw std::invalid_argument("body '" + body_name + "': parent index " + std::to_string(parent_index) +
+                                " does not name the world (0) or an existing body");
+  if (!I.isApprox(I.transpose(), 1e-12 * (1.0 + I.norm())))
+    throw std::invalid_argument("body '" + body_name + "': spatial inertia is not symmetric");
+  if (j.type == JointType::Revolute || j.type == JointType::Prismatic) {
+    if (std::abs(j.axis.norm() - 1.0) > 1e-9)
+      throw std::invalid_argument("body '" + body_name + "': joint axis is not a unit vector");
+  }
+  if (!body_name.empty() && bodyIndex(body_name) >= 0)
+    throw std::invalid_argument("body '" + body_name + "' is defined twice");
+  parent.push_back(parent_index);
+  joint.push_back(j);
+  inertia.push_back(I);
+  added_inertia.push_back(Mat6::Zero());
+  name.push_back(body_name.empty() ? "body" + std::to_string(i) : std::move(body_name));
+  idx_q.push_back(nq);
+  idx_v.push_back(nv);
+  Motion s = Motion::Zero();
+  if (j.type == JointType::Revolute) s.head<3>() = j.axis;
+  if (j.type == JointType::Prismatic) s.tail<3>() = j.axis;
+  S.push_back(s);
+  nq += j.nq();
+  nv += j.nv();
+  return i;
+}
+
+void Model::addAddedInertia(int i, const Mat6& added) {
+  if (i < 1 || i >= nbodies()) throw std::invalid_argument("addAddedInertia: no body " + std::to_string(i));
+  if (!added.isApprox(added.transpose(), 1e-12 * (1.0 + added.norm())))
+    throw std::invalid_argument("body '" + name[i] + "': added inertia is not symmetric");
+  inertia[i] += added;
+  added_inertia[i] += added;
+  has_added_inertia = true;
+}
+
+int Model::bodyIndex(const std::string& n) const {
+  for (int i = 0; i < nbodies(); ++i)
+    if (name[i] == n) return i;
+  return -1;
+}
+
+Eigen::VectorXd Model::neutralConfiguration() const {
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(nq);
+  for (int i = 1; i < nbodies(); ++i) {
+    if (joint[i].type == JointType::Spherical) q[idx_q[i]] = 1.0;
+    if (joint[i].type == JointType::Free) q[idx_q[i] + 3] = 1.0;
+  }
+  return q;
+}
+
+Data::Data(const Model& model) {
+  const int n = model.nbodies();
+  X_parent_body.assign(n, SE3::Identity());
+  X_world_body.assign(n, SE3::Identity());
+  v.assign(n, Motion::Zero());
+  a.assign(n, Motion::Zero());
+  c.assign(n, Motion::Zero());
+  f.assign(n, Force::Zero());
+  IA.assign(n, Mat6::Zero());
+  pA.assign(n, Force::Zero());
+  U.assign(n, Vec6::Zero());
+  Dinv.assign(n, 0.0);
+  u.assign(n, 0.0);
+  Umulti.assign(n, Mat6::Zero());
+  Dmulti.assign(n, Mat6::Zero());
+  umulti.assign(n, Vec6::Zero());
+  tau = Eigen::VectorXd::Zero(model.nv);
+  qdd = Eigen::VectorXd::Zero(model.nv);
+  M = Eigen::MatrixXd::Zero(model.nv, model.nv);
+  nle = Eigen::VectorXd::Zero(model.nv);
+}
+
+}  // namespace heavesim

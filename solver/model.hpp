@@ -55,6 +55,10 @@ class Model {
   /// (use rigidInertia(); any symmetric positive semi-definite 6x6 is accepted).
   int addBody(int parent, const Joint& joint, const Mat6& inertia, std::string name = {});
 
+  /// Adds a hydrodynamic added-mass (or any non-gravitating) 6x6 inertia to body i (body frame,
+  /// about the body origin). It takes part in the dynamics but not in gravity.
+  void addAddedInertia(int i, const Mat6& added);
+
   /// Looks a body up by name; returns -1 if absent (set-up only, not for hot paths).
   int bodyIndex(const std::string& name) const;
 
@@ -66,7 +70,9 @@ class Model {
   // per body (index 0 = world, unused entries)
   std::vector<int> parent;
   std::vector<Joint> joint;
-  std::vector<Mat6> inertia;
+  std::vector<Mat6> inertia;        ///< total spatial inertia used by the dynamics
+  std::vector<Mat6> added_inertia;  ///< part of `inertia` that does not gravitate (added mass)
+  bool has_added_inertia = false;
   std::vector<std::string> name;
   std::vector<int> idx_q;  ///< first configuration coordinate of the body's joint
   std::vector<int> idx_v;  ///< first velocity coordinate of the body's joint

@@ -1,1 +1,219 @@
-// placeholder
+#include <gtest/gtest.h>
+
+#include <Eigen/Cholesky>
+#include <random>
+
+#include "solver/algorithms.hpp"
+#include "solver/tests/random_models.hpp"
+
+using namespace heavesim;
+using namespace heavesim::testmodels;
+
+namespace {
+
+struct Case {
+  Model model;
+  Eigen::VectorXd q, v, tau;
+  std::vector<Force> f_ext;
+};
+
+Case randomCase(unsigned seed, bool depth_first) {
+  std::mt19937 rng(seed);
+  RandomTreeOptions opt;
+  opt.nbodies = 4 + static_cast<int>(seed % 12);
+  opt.depth_first = depth_first;
+  Case c{randomTree(rng, opt), {}, {}, {}, {}};
+  c.q = randomConfiguration(rng, c.model);
+  c.v = randomVector(rng, c.model.nv, 2.0);
+  c.tau = randomVector(rng, c.model.nv, 5.0);
+  c.f_ext.assign(c.model.nbodies(), Force::Zero());
+  for (int i = 1; i < c.model.nbodies(); ++i) c.f_ext[i] = randomVector(rng, 6, 3.0);
+  return c;
+}
+
+bool hasNonDepthFirstOrder(const Model& m) {
+  for (int i = 2; i < m.nbodies(); ++i)
+    if (m.parent[i] != i - 1 && m.parent[i] != 0) return true;
+  return false;
+}
+
+}  // namespace
+
+TEST(Dynamics, RandomTreesCoverAllJointTypesAndOrders) {
+  int counts[5] = {0, 0, 0, 0, 0};
+  int non_dfs = 0;
+  for (unsigned s = 0; s < 24; ++s) {
+    const Case c = randomCase(s, s % 3 == 0);
+    for (int i = 1; i < c.model.nbodies(); ++i) counts[static_cast<int>(c.model.joint[i].type)]++;
+    non_dfs += hasNonDepthFirstOrder(c.model);
+  }
+  for (int k = 0; k < 5; ++k) EXPECT_GT(counts[k], 0) << jointTypeName(static_cast<JointType>(k));
+  EXPECT_GE(non_dfs, 10);
+}
+
+TEST(Dynamics, AbaEqualsCrbaSolveOnRandomTrees) {
+  for (unsigned s = 0; s < 24; ++s) {
+    Case c = randomCase(s, s % 3 == 0);
+    Data d(c.model);
+    const Eigen::VectorXd qdd = aba(c.model, d, c.q, c.v, c.tau, c.f_ext.data());
+    const Eigen::MatrixXd M = crba(c.model, d, c.q);
+    const Eigen::VectorXd C = nonLinearEffects(c.model, d, c.q, c.v, c.f_ext.data());
+    const Eigen::VectorXd qdd_crba = M.ldlt().solve(c.tau - C);
+    EXPECT_LT((qdd - qdd_crba).norm(), 1e-10 * (1.0 + qdd_crba.norm())) << "seed " << s;
+    // CRBA is symmetric and positive definite
+    EXPECT_LT((M - M.transpose()).norm(), 1e-12 * M.norm());
+    EXPECT_EQ(M.llt().info(), Eigen::Success);
+  }
+}
+
+TEST(Dynamics, RneaInvertsAba) {
+  for (unsigned s = 100; s < 124; ++s) {
+    Case c = randomCase(s, false);
+    Data d(c.model);
+    const Eigen::VectorXd qdd = aba(c.model, d, c.q, c.v, c.tau, c.f_ext.data());
+    const Eigen::VectorXd tau = rnea(c.model, d, c.q, c.v, qdd, c.f_ext.data());
+    EXPECT_LT((tau - c.tau).norm(), 1e-10 * (1.0 + c.tau.norm())) << "seed " << s;
+  }
+}
+
+TEST(Dynamics, CrbaColumnsEqualRneaDifferences) {
+  // M e_k = rnea(q, 0, e_k) - rnea(q, 0, 0): an independent check of CRBA against RNEA
+  Case c = randomCase(7, false);
+  Data d(c.model);
+  const Eigen::MatrixXd M = crba(c.model, d, c.q);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(c.model.nv);
+  const Eigen::VectorXd g = rnea(c.model, d, c.q, zero, zero);
+  for (int k = 0; k < c.model.nv; ++k) {
+    const Eigen::VectorXd e = Eigen::VectorXd::Unit(c.model.nv, k);
+    const Eigen::VectorXd col = rnea(c.model, d, c.q, zero, e) - g;
+    EXPECT_LT((col - M.col(k)).norm(), 1e-11 * (1.0 + M.norm()));
+  }
+}
+
+TEST(Dynamics, PointVelocitiesAndAccelerationsMatchFiniteDifferences) {
+  for (unsigned s = 200; s < 210; ++s) {
+    Case c = randomCase(s, false);
+    Data d(c.model), dm(c.model), dp(c.model);
+    const Eigen::VectorXd qdd = aba(c.model, d, c.q, c.v, c.tau, c.f_ext.data());
+    forwardKinematics(c.model, d, c.q, c.v, qdd);
+    const double h = 1e-5;
+    Eigen::VectorXd qp(c.model.nq), qm(c.model.nq);
+    // position -> velocity
+    integrateConfiguration(c.model, c.q, c.v, h, qp);
+    integrateConfiguration(c.model, c.q, c.v, -h, qm);
+    forwardKinematics(c.model, dp, qp);
+    forwardKinematics(c.model, dm, qm);
+    const Vec3 r(0.2, -0.1, 0.3);
+    for (int i = 1; i < c.model.nbodies(); ++i) {
+      const Vec3 fd = (pointPosition(dp, i, r) - pointPosition(dm, i, r)) / (2 * h);
+      const Vec3 an = pointVelocity(d, i, r);
+      EXPECT_LT((fd - an).norm(), 1e-6 * (1.0 + an.norm())) << "seed " << s << " body " << i;
+    }
+    // velocity -> acceleration along q(t) with v(t) = v + qdd t (second order accurate)
+    integrateConfiguration(c.model, c.q, c.v + 0.5 * h * qdd, h, qp);
+    integrateConfiguration(c.model, c.q, c.v - 0.5 * h * qdd, -h, qm);
+    forwardKinematics(c.model, dp, qp, c.v + h * qdd);
+    forwardKinematics(c.model, dm, qm, c.v - h * qdd);
+    for (int i = 1; i < c.model.nbodies(); ++i) {
+      const Vec3 fd = (pointVelocity(dp, i, r) - pointVelocity(dm, i, r)) / (2 * h);
+      const Vec3 an = pointAcceleration(d, i, r);
+      EXPECT_LT((fd - an).norm(), 1e-5 * (1.0 + an.norm())) << "seed " << s << " body " << i;
+    }
+  }
+}
+
+TEST(Dynamics, ConfigurationRateMatchesIntegrateConfiguration) {
+  Case c = randomCase(11, false);
+  Eigen::VectorXd qdot(c.model.nq), qp(c.model.nq), qm(c.model.nq);
+  configurationRate(c.model, c.q, c.v, qdot);
+  const double h = 1e-6;
+  integrateConfiguration(c.model, c.q, c.v, h, qp);
+  integrateConfiguration(c.model, c.q, c.v, -h, qm);
+  EXPECT_LT(((qp - qm) / (2 * h) - qdot).norm(), 1e-7 * (1.0 + qdot.norm()));
+}
+
+TEST(Dynamics, FreeFallAndAddedMass) {
+  // a free body falls with g; with a non-gravitating added mass A33 it falls with m g / (m + A33)
+  Model m;
+  const double mass = 4.0, added = 1.5;
+  const int b = m.addBody(0, Joint::free(), rigidInertia(mass, Vec3(0.1, 0.0, -0.2), Mat3::Identity()), "float");
+  Data d(m);
+  Eigen::VectorXd q = m.neutralConfiguration(), v = Eigen::VectorXd::Zero(6), tau = Eigen::VectorXd::Zero(6);
+  const Quat qr(Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()));
+  q.segment<4>(3) << qr.w(), qr.x(), qr.y(), qr.z();
+  aba(m, d, q, v, tau);
+  forwardKinematics(m, d, q, v, d.qdd);
+  EXPECT_LT((pointAcceleration(d, b, Vec3(0.1, 0.0, -0.2)) - m.gravity).norm(), 1e-12);
+
+  Model ma;
+  const int ba = ma.addBody(0, Joint::free(), rigidInertia(mass, Vec3::Zero(), Mat3::Identity()), "float");
+  Mat6 A = Mat6::Zero();
+  A(5, 5) = added;  // body z
+  ma.addAddedInertia(ba, A);
+  Data da(ma);
+  const Eigen::VectorXd q0 = ma.neutralConfiguration();  // body z = world z
+  aba(ma, da, q0, v, tau);
+  EXPECT_NEAR(da.qdd[5], mass * ma.gravity.z() / (mass + added), 1e-12);
+  EXPECT_NEAR(da.qdd[3], 0.0, 1e-14);
+  // RNEA agrees: the force to hold it still is the weight only
+  const Eigen::VectorXd hold = rnea(ma, da, q0, v, Eigen::VectorXd::Zero(6));
+  EXPECT_NEAR(hold[5], -mass * ma.gravity.z(), 1e-10);
+  // potential energy counts the rigid mass only
+  forwardKinematics(ma, da, q0, v);
+  EXPECT_NEAR(potentialEnergy(ma, da), 0.0, 1e-14);
+}
+
+TEST(Dynamics, ExternalWorldForceEqualsJacobianTranspose) {
+  // a world-frame point force on a random tree acts like J_p^T F (virtual work), J_p by FD
+  Case c = randomCase(21, false);
+  Data d(c.model);
+  forwardKinematics(c.model, d, c.q);
+  const int body = c.model.nbodies() - 1;
+  const Vec3 r(0.3, 0.1, -0.2), F(1.0, -2.0, 0.5);
+  std::vector<Force> fe(c.model.nbodies(), Force::Zero());
+  fe[body] = pointForceToBody(d, body, r, F);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(c.model.nv);
+  const Eigen::VectorXd g = rnea(c.model, d, c.q, zero, zero);
+  const Eigen::VectorXd gf = rnea(c.model, d, c.q, zero, zero, fe.data());
+  const Eigen::VectorXd JtF = g - gf;
+  Data dp(c.model), dm(c.model);
+  Eigen::VectorXd qp(c.model.nq), qm(c.model.nq);
+  for (int k = 0; k < c.model.nv; ++k) {
+    const Eigen::VectorXd e = Eigen::VectorXd::Unit(c.model.nv, k);
+    const double h = 1e-6;
+    integrateConfiguration(c.model, c.q, e, h, qp);
+    integrateConfiguration(c.model, c.q, e, -h, qm);
+    forwardKinematics(c.model, dp, qp);
+    forwardKinematics(c.model, dm, qm);
+    const Vec3 J = (pointPosition(dp, body, r) - pointPosition(dm, body, r)) / (2 * h);
+    EXPECT_NEAR(JtF[k], J.dot(F), 1e-7);
+  }
+}
+
+TEST(Dynamics, PowerBalanceOfAba) {
+  // d/dt (T + V) = v^T tau for the kernel's own accelerations (no external forces)
+  Case c = randomCase(31, false);
+  Data d(c.model);
+  const Eigen::VectorXd qdd = aba(c.model, d, c.q, c.v, c.tau);
+  const double h = 1e-6;
+  auto energy = [&](double s) {
+    Data e(c.model);
+    Eigen::VectorXd qs(c.model.nq);
+    integrateConfiguration(c.model, c.q, c.v + 0.5 * s * qdd, s, qs);
+    forwardKinematics(c.model, e, qs, c.v + s * qdd);
+    return kineticEnergy(c.model, e) + potentialEnergy(c.model, e);
+  };
+  const double dE = (energy(h) - energy(-h)) / (2 * h);
+  EXPECT_NEAR(dE, c.v.dot(c.tau), 1e-5 * (1.0 + std::abs(dE)));
+}
+
+TEST(Dynamics, ModelRejectsBadInput) {
+  Model m;
+  EXPECT_THROW(m.addBody(3, Joint::fixed(), Mat6::Identity(), "x"), std::invalid_argument);
+  EXPECT_THROW(Joint::revolute(Vec3::Zero()), std::invalid_argument);
+  Mat6 asym = Mat6::Identity();
+  asym(0, 1) = 1.0;
+  EXPECT_THROW(m.addBody(0, Joint::fixed(), asym, "y"), std::invalid_argument);
+  m.addBody(0, Joint::fixed(), Mat6::Identity(), "z");
+  EXPECT_THROW(m.addBody(0, Joint::fixed(), Mat6::Identity(), "z"), std::invalid_argument);
+}

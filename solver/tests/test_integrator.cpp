@@ -1,1 +1,258 @@
-// placeholder
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "solver/multibody_system.hpp"
+#include "solver/tests/random_models.hpp"
+
+using namespace heavesim;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+/// Complete elliptic integral of the first kind K(k) by the arithmetic-geometric mean.
+double ellipticK(double k) {
+  double a = 1.0, b = std::sqrt(1.0 - k * k);
+  for (int i = 0; i < 40; ++i) {
+    const double an = 0.5 * (a + b);
+    b = std::sqrt(a * b);
+    a = an;
+  }
+  return kPi / (2.0 * a);
+}
+
+Model pendulum(double L, double mass) {
+  Model m;
+  m.addBody(0, Joint::revolute(Vec3::UnitY()), rigidInertia(mass, Vec3(0, 0, -L), Mat3::Zero()), "bob");
+  return m;
+}
+
+/// Mean period from the upward zero crossings of coordinate k (linear interpolation).
+double measuredPeriod(const std::vector<double>& t, const std::vector<double>& y) {
+  std::vector<double> crossings;
+  for (size_t i = 1; i < y.size(); ++i)
+    if (y[i - 1] < 0.0 && y[i] >= 0.0) crossings.push_back(t[i - 1] + (t[i] - t[i - 1]) * (-y[i - 1]) / (y[i] - y[i - 1]));
+  if (crossings.size() < 2) return NAN;
+  return (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
+}
+
+double pendulumPeriod(double theta0, const IntegratorOptions& opt, double t_end, double dt_out) {
+  MultibodySystem sys(pendulum(2.0, 1.0));
+  Eigen::VectorXd q(1), v(1);
+  q << theta0;
+  v << 0.0;
+  std::vector<double> t, y;
+  integrate(sys, sys.state(q, v), outputTimes(0.0, t_end, dt_out), opt, [&](double tt, const Eigen::VectorXd& x) {
+    t.push_back(tt);
+    y.push_back(x[0]);
+  });
+  return measuredPeriod(t, y);
+}
+
+IntegratorOptions tight(Method m = Method::CvodeBdf) {
+  IntegratorOptions o;
+  o.method = m;
+  o.rtol = 1e-12;
+  o.atol = 1e-12;
+  return o;
+}
+
+}  // namespace
+
+TEST(Pendulum, SmallAnglePeriod) {
+  const double L = 2.0, g = 9.80665, theta0 = 0.01;
+  const double T0 = 2 * kPi * std::sqrt(L / g);
+  const double T = pendulumPeriod(theta0, tight(), 6 * T0, 1e-4);
+  EXPECT_NEAR(T / T0, 1.0, 2e-5);  // small-angle formula (correction theta0^2/16 = 6e-6)
+  EXPECT_NEAR(T, 4 * std::sqrt(L / g) * ellipticK(std::sin(theta0 / 2)), 1e-7 * T0);
+}
+
+TEST(Pendulum, LargeAmplitudePeriodMatchesEllipticIntegral) {
+  const double L = 2.0, g = 9.80665, theta0 = 2.5;  // 143 degrees
+  const double T_exact = 4 * std::sqrt(L / g) * ellipticK(std::sin(theta0 / 2));
+  const double T = pendulumPeriod(theta0, tight(), 4.2 * T_exact, 1e-4);
+  EXPECT_NEAR(T, T_exact, 1e-7 * T_exact);
+  EXPECT_GT(T_exact / (2 * kPi * std::sqrt(L / g)), 1.5);  // far from the small-angle value
+}
+
+TEST(Energy, ConservativeChainConservesEnergyWithCvode) {
+  std::mt19937 rng(5);
+  Model chain = testmodels::randomRevoluteChain(rng, 5);
+  MultibodySystem sys(chain);
+  const Eigen::VectorXd q0 = testmodels::randomVector(rng, chain.nq, 1.0), v0 = testmodels::randomVector(rng, chain.nv, 1.0);
+  Data& d = sys.data();
+  auto energy = [&](const Eigen::VectorXd& x) {
+    forwardKinematics(chain, d, x.head(chain.nq), x.tail(chain.nv));
+    return std::pair{kineticEnergy(chain, d), potentialEnergy(chain, d)};
+  };
+  const auto [T0, V0] = energy(sys.state(q0, v0));
+  const double E0 = T0 + V0, scale = T0 + std::abs(V0);
+  double worst = 0.0;
+  IntegratorOptions opt = tight();
+  opt.rtol = 1e-13;
+  opt.atol = 1e-13;
+  integrate(sys, sys.state(q0, v0), outputTimes(0.0, 10.0, 0.01), opt, [&](double, const Eigen::VectorXd& x) {
+    const auto [T, V] = energy(x);
+    worst = std::max(worst, std::abs(T + V - E0) / scale);
+  });
+  EXPECT_LT(worst, 1e-8);
+  EXPECT_GT(scale, 1.0);
+}
+
+TEST(Energy, TorqueFreeBodyIntermediateAxis) {
+  Model m;
+  m.gravity.setZero();
+  const Mat3 I = Vec3(1.0, 2.0, 3.0).asDiagonal();
+  m.addBody(0, Joint::free(), rigidInertia(5.0, Vec3::Zero(), I), "box");
+  MultibodySystem sys(m);
+  Eigen::VectorXd q = m.neutralConfiguration(), v(6);
+  v << 0.01, 2.0, 0.005, 0.3, -0.2, 0.1;  // spin about the intermediate axis
+  auto invariants = [&](const Eigen::VectorXd& x) {
+    Eigen::VectorXd qq = x.head(7);
+    normalizeConfiguration(m, qq);
+    const Mat3 R = Quat(qq[3], qq[4], qq[5], qq[6]).toRotationMatrix();
+    const Vec3 w = x.segment<3>(7);
+    return std::pair{0.5 * w.dot(I * w), Vec3(R * I * w)};
+  };
+  const auto [E0, h0] = invariants(sys.state(q, v));
+  double dE = 0.0, dh = 0.0, min_wy = 1e9, max_qnorm_error = 0.0;
+  integrate(sys, sys.state(q, v), outputTimes(0.0, 20.0, 0.01), tight(), [&](double, const Eigen::VectorXd& x) {
+    const auto [E, h] = invariants(x);
+    dE = std::max(dE, std::abs(E - E0) / E0);
+    dh = std::max(dh, (h - h0).norm() / h0.norm());
+    min_wy = std::min(min_wy, x[8]);
+    max_qnorm_error = std::max(max_qnorm_error, std::abs(x.segment<4>(3).norm() - 1.0));
+  });
+  EXPECT_LT(dE, 1e-9);
+  EXPECT_LT(dh, 1e-9);
+  EXPECT_LT(min_wy, -1.5);  // the spin flips (Dzhanibekov effect)
+  EXPECT_LT(max_qnorm_error, 1e-9);
+}
+
+TEST(Rk4, FourthOrderConvergence) {
+  // mass on a prismatic joint spring (no gravity): x = x0 cos(w t) + v0 / w sin(w t)
+  Model m;
+  m.gravity.setZero();
+  Joint j = Joint::prismatic(Vec3(1.0, 1.0, 0.0));
+  const double k = 40.0, mass = 2.0, w = std::sqrt(k / mass);
+  j.stiffness = k;
+  m.addBody(0, j, rigidInertia(mass, Vec3(0.1, 0.0, 0.0), Mat3::Identity()), "slider");
+  MultibodySystem sys(m);
+  Eigen::VectorXd q(1), v(1);
+  q << 0.3;
+  v << -0.5;
+  const double T = 2.0;
+  const double x_exact = 0.3 * std::cos(w * T) - 0.5 / w * std::sin(w * T);
+  const double v_exact = -0.3 * w * std::sin(w * T) - 0.5 * std::cos(w * T);
+  std::vector<double> err;
+  for (double dt : {0.04, 0.02, 0.01, 0.005}) {
+    IntegratorOptions o;
+    o.method = Method::RK4;
+    o.dt = dt;
+    Eigen::VectorXd xe;
+    const IntegratorStats st = integrate(sys, sys.state(q, v), {0.0, T}, o, [&](double, const Eigen::VectorXd& x) { xe = x; });
+    EXPECT_EQ(st.rhs_evaluations, 4 * st.steps);
+    EXPECT_EQ(st.steps, std::lround(T / dt));
+    err.push_back(std::hypot(xe[0] - x_exact, (xe[1] - v_exact) / w));
+  }
+  for (size_t i = 1; i < err.size(); ++i) {
+    const double order = std::log2(err[i - 1] / err[i]);
+    std::printf("RK4 dt halving %zu: error %.3e -> %.3e, observed order %.3f\n", i, err[i - 1], err[i], order);
+    EXPECT_NEAR(order, 4.0, 0.1) << "dt halving " << i;
+  }
+}
+
+TEST(Cvode, AdamsAndBdfAgreeWithFineRk4) {
+  std::mt19937 rng(9);
+  Model chain = testmodels::randomRevoluteChain(rng, 4);
+  MultibodySystem sys(chain);
+  const Eigen::VectorXd x0 = sys.state(testmodels::randomVector(rng, 4, 1.0), testmodels::randomVector(rng, 4, 1.0));
+  const std::vector<double> times{0.0, 0.5, 1.0};
+  auto run = [&](IntegratorOptions o) {
+    Eigen::VectorXd xe;
+    integrate(sys, x0, times, o, [&](double, const Eigen::VectorXd& x) { xe = x; });
+    return xe;
+  };
+  IntegratorOptions rk;
+  rk.method = Method::RK4;
+  rk.dt = 2e-4;
+  const Eigen::VectorXd x_rk = run(rk);
+  for (Method m : {Method::CvodeAdams, Method::CvodeBdf}) {
+    IntegratorOptions o = tight(m);
+    o.rtol = o.atol = 1e-11;
+    EXPECT_LT((run(o) - x_rk).norm(), 1e-8 * (1.0 + x_rk.norm())) << methodName(m);
+  }
+}
+
+namespace {
+struct Blowup : OdeSystem {  // x' = x^2, x(0) = 1: x = 1 / (1 - t), singular at t = 1
+  int size() const override { return 1; }
+  void rhs(double, const double* x, double* xd) override { xd[0] = x[0] * x[0]; }
+  std::string componentName(int) const override { return "blowup"; }
+};
+struct Throws : OdeSystem {
+  int size() const override { return 1; }
+  void rhs(double t, const double*, double* xd) override {
+    if (t > 0.5) throw std::runtime_error("gas volume became negative");
+    xd[0] = 1.0;
+  }
+};
+}  // namespace
+
+TEST(Cvode, FailureReportsTimeComponentAndKeepsOutputs) {
+  Blowup sys;
+  Eigen::VectorXd x0(1);
+  x0 << 1.0;
+  IntegratorOptions o;
+  o.method = Method::CvodeBdf;
+  o.rtol = 1e-8;
+  o.atol = 1e-8;
+  o.max_steps = 2000;
+  double last_t = -1.0;
+  try {
+    integrate(sys, x0, outputTimes(0.0, 2.0, 0.1), o, [&](double t, const Eigen::VectorXd&) { last_t = t; });
+    FAIL() << "expected an IntegrationError";
+  } catch (const IntegrationError& e) {
+    EXPECT_GT(e.t, 0.9);
+    EXPECT_LE(e.t, 1.0 + 1e-6);
+    EXPECT_EQ(e.component, "blowup");
+    EXPECT_FALSE(e.reason.empty());
+    EXPECT_GT(e.stats.steps, 0);
+  }
+  EXPECT_NEAR(last_t, 0.9, 1e-12);  // outputs up to the failure were delivered
+}
+
+TEST(Cvode, ExceptionInRightHandSideIsRethrownAfterTheCall) {
+  Throws sys;
+  Eigen::VectorXd x0(1);
+  x0 << 0.0;
+  for (Method m : {Method::CvodeBdf, Method::CvodeAdams, Method::RK4}) {
+    IntegratorOptions o;
+    o.method = m;
+    o.dt = 0.01;
+    try {
+      integrate(sys, x0, outputTimes(0.0, 1.0, 0.1), o, [](double, const Eigen::VectorXd&) {});
+      FAIL() << "expected an IntegrationError";
+    } catch (const IntegrationError& e) {
+      EXPECT_NE(std::string(e.what()).find("gas volume became negative"), std::string::npos) << methodName(m);
+      EXPECT_GT(e.t, 0.5) << methodName(m);  // the time of the evaluation that threw
+    }
+  }
+}
+
+TEST(Integrator, RejectsBadOptions) {
+  Blowup sys;
+  Eigen::VectorXd x0(1);
+  x0 << 1.0;
+  IntegratorOptions o;
+  o.rtol = -1.0;
+  EXPECT_THROW(integrate(sys, x0, {0.0, 0.1}, o, [](double, const Eigen::VectorXd&) {}), std::invalid_argument);
+  o = IntegratorOptions{};
+  EXPECT_THROW(integrate(sys, x0, {0.0, 0.0}, o, [](double, const Eigen::VectorXd&) {}), std::invalid_argument);
+  o.method = Method::RK4;
+  o.dt = 0.0;
+  EXPECT_THROW(integrate(sys, x0, {0.0, 0.1}, o, [](double, const Eigen::VectorXd&) {}), std::invalid_argument);
+  EXPECT_THROW(parseMethod("euler"), std::invalid_argument);
+}
