@@ -1,1 +1,14 @@
-# hydro/: see README.md
+# hydro/: hydrodynamics of the floating platform (see README.md). Readers only in hydro/io/.
+add_library(heavesim_hydro STATIC
+  database.cpp
+  mesh.cpp
+  hydrostatics.cpp
+  waves.cpp
+  io/wamit.cpp
+)
+target_include_directories(heavesim_hydro PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(heavesim_hydro PUBLIC heavesim_solver Eigen3::Eigen)
+
+heavesim_add_tests(hydro_tests
+  SOURCES tests/test_wamit_io.cpp tests/test_mesh_hydrostatics.cpp tests/test_waves.cpp
+  LIBS heavesim_hydro)

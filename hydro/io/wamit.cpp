@@ -1,0 +1,299 @@
+#include "hydro/io/wamit.hpp"
+
+#include <array>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <numbers>
+#include <set>
+#include <sstream>
+
+#include "hydro/errors.hpp"
+
+namespace heavesim {
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+// Reads a file line by line, splitting whitespace-separated tokens; strips CR.
+class LineReader {
+ public:
+  explicit LineReader(std::string path) : path_(std::move(path)), in_(path_) {
+    if (!in_) throw HydroInputError(path_, 0, "file", "cannot open for reading");
+  }
+  // Next non-blank line; false at end of file.
+  bool next() {
+    std::string s;
+    while (std::getline(in_, s)) {
+      ++line_;
+      if (!s.empty() && s.back() == '\r') s.pop_back();
+      tokens_.clear();
+      std::istringstream ss(s);
+      std::string t;
+      while (ss >> t) tokens_.push_back(t);
+      if (!tokens_.empty()) return true;
+    }
+    return false;
+  }
+  // Raw next line (may be blank); false at EOF.
+  bool nextRaw(std::string& s) {
+    if (!std::getline(in_, s)) return false;
+    ++line_;
+    if (!s.empty() && s.back() == '\r') s.pop_back();
+    return true;
+  }
+  const std::vector<std::string>& tokens() const { return tokens_; }
+  int line() const { return line_; }
+  const std::string& path() const { return path_; }
+
+  [[noreturn]] void fail(const std::string& field, const std::string& msg) const {
+    throw HydroInputError(path_, line_, field, msg);
+  }
+  void expectCount(std::size_t lo, std::size_t hi, const std::string& what) const {
+    if (tokens_.size() < lo || tokens_.size() > hi) {
+      std::string n = lo == hi ? std::to_string(lo) : std::to_string(lo) + ".." + std::to_string(hi);
+      fail("columns", "expected " + n + " columns (" + what + "), found " + std::to_string(tokens_.size()));
+    }
+  }
+  double number(std::size_t k, const std::string& field) const {
+    std::string t = tokens_.at(k);
+    for (char& c : t)
+      if (c == 'D' || c == 'd') c = 'E';  // Fortran double exponent
+    char* end = nullptr;
+    const double v = std::strtod(t.c_str(), &end);
+    if (end == t.c_str() || *end != '\0') fail(field, "'" + tokens_[k] + "' is not a number");
+    if (!std::isfinite(v)) fail(field, "'" + tokens_[k] + "' is not finite");
+    return v;
+  }
+  int integer(std::size_t k, const std::string& field, int lo, int hi) const {
+    const double v = number(k, field);
+    if (v != std::floor(v) || v < lo || v > hi)
+      fail(field, "'" + tokens_[k] + "' is not an integer in " + std::to_string(lo) + ".." + std::to_string(hi));
+    return static_cast<int>(v);
+  }
+
+ private:
+  std::string path_;
+  std::ifstream in_;
+  int line_ = 0;
+  std::vector<std::string> tokens_;
+};
+
+int rotCount(int i, int j) { return (i > 3 ? 1 : 0) + (j > 3 ? 1 : 0); }
+
+// Period (s) -> omega (rad/s); PER = 0 maps to +inf and PER = -1 to 0 (callers treat those).
+double periodToOmega(double per) { return 2.0 * kPi / per; }
+
+void checkPeriod(const LineReader& r, double per) {
+  if (!(per > 0.0 || per == 0.0 || per == -1.0))
+    r.fail("PER", "period must be > 0, or 0 (infinite frequency) or -1 (zero frequency)");
+}
+
+}  // namespace
+
+WamitRadiation readWamit1(const std::string& path, const WamitUnits& u) {
+  LineReader r(path);
+  // keyed by period, in seconds; duplicates are errors
+  std::map<double, std::pair<Mat6, Mat6>> rows;
+  std::set<std::array<double, 3>> seen;
+  while (r.next()) {
+    const double per = r.number(0, "PER");
+    checkPeriod(r, per);
+    r.expectCount(per > 0.0 ? 5 : 4, 5, "PER I J Abar [Bbar]");
+    const int i = r.integer(1, "I", 1, 6);
+    const int j = r.integer(2, "J", 1, 6);
+    const double abar = r.number(3, "Abar");
+    const double bbar = r.tokens().size() > 4 ? r.number(4, "Bbar") : 0.0;
+    if (!seen.insert({per, double(i), double(j)}).second)
+      r.fail("I J", "duplicate row for PER " + r.tokens()[0] + " (" + std::to_string(i) + "," + std::to_string(j) + ")");
+    const double scale = u.rho * std::pow(u.ulen, 3 + rotCount(i, j));
+    auto [it, inserted] = rows.try_emplace(per, Mat6::Zero(), Mat6::Zero());
+    it->second.first(i - 1, j - 1) = scale * abar;
+    if (per > 0.0) it->second.second(i - 1, j - 1) = scale * periodToOmega(per) * bbar;
+  }
+  WamitRadiation out;
+  for (auto it = rows.rbegin(); it != rows.rend(); ++it) {  // decreasing period = increasing omega
+    const double per = it->first;
+    if (per == -1.0) {
+      out.A0 = it->second.first;
+      out.has_A0 = true;
+    } else if (per == 0.0) {
+      out.A_inf = it->second.first;
+      out.has_A_inf = true;
+    } else {
+      out.omega.push_back(periodToOmega(per));
+      out.A.push_back(it->second.first);
+      out.B.push_back(it->second.second);
+    }
+  }
+  if (out.omega.empty()) throw HydroInputError(path, r.line(), "PER", "no rows with a positive period");
+  return out;
+}
+
+WamitExcitation readWamit3(const std::string& path, const WamitUnits& u) {
+  LineReader r(path);
+  std::map<double, std::map<double, Vec6c>> grid;  // period -> heading (deg) -> X
+  std::set<std::array<double, 3>> seen;
+  while (r.next()) {
+    r.expectCount(7, 7, "PER BETA I Mod Pha Re Im");
+    const double per = r.number(0, "PER");
+    if (!(per > 0.0)) r.fail("PER", "excitation needs a positive period");
+    const double beta = r.number(1, "BETA");
+    if (beta < -360.0 || beta > 360.0) r.fail("BETA", "heading must be in -360..360 deg");
+    const int i = r.integer(2, "I", 1, 6);
+    const double mod = r.number(3, "Mod");
+    r.number(4, "Pha");
+    const double re = r.number(5, "Re");
+    const double im = r.number(6, "Im");
+    if (mod < 0.0) r.fail("Mod", "modulus is negative");
+    if (std::abs(std::hypot(re, im) - mod) > 1e-3 * mod + 1e-9)
+      r.fail("Mod", "modulus differs from |Re + i Im|");
+    if (!seen.insert({per, beta, double(i)}).second) r.fail("I", "duplicate row for this PER, BETA and I");
+    const double scale = u.rho * u.g * std::pow(u.ulen, 2 + (i > 3 ? 1 : 0));
+    auto& x = grid[per].try_emplace(beta, Vec6c::Zero()).first->second;
+    x(i - 1) = scale * Complex(re, im);
+  }
+  if (grid.empty()) throw HydroInputError(path, r.line(), "PER", "no excitation rows");
+  WamitExcitation out;
+  for (const auto& [beta, x] : grid.begin()->second) out.heading.push_back(beta * kPi / 180.0);
+  for (auto it = grid.rbegin(); it != grid.rend(); ++it) {
+    if (it->second.size() != out.heading.size())
+      throw HydroInputError(path, r.line(), "BETA",
+                            "period " + std::to_string(it->first) + " s has " + std::to_string(it->second.size()) +
+                                " headings, period " + std::to_string(grid.begin()->first) + " s has " +
+                                std::to_string(out.heading.size()));
+    std::size_t b = 0;
+    for (const auto& [beta, x] : it->second) {
+      if (std::abs(beta * kPi / 180.0 - out.heading[b]) > 1e-12)
+        throw HydroInputError(path, r.line(), "BETA",
+                              "period " + std::to_string(it->first) + " s has heading " + std::to_string(beta) +
+                                  " deg that other periods lack");
+      out.X.push_back(x);
+      ++b;
+    }
+    out.omega.push_back(periodToOmega(it->first));
+  }
+  return out;
+}
+
+Mat6 readWamitHst(const std::string& path, const WamitUnits& u) {
+  LineReader r(path);
+  Mat6 C = Mat6::Zero();
+  std::set<std::pair<int, int>> seen;
+  while (r.next()) {
+    r.expectCount(3, 3, "I J Cbar");
+    const int i = r.integer(0, "I", 1, 6);
+    const int j = r.integer(1, "J", 1, 6);
+    const double c = r.number(2, "Cbar");
+    if (!seen.insert({i, j}).second) r.fail("I J", "duplicate row");
+    C(i - 1, j - 1) = u.rho * u.g * std::pow(u.ulen, 2 + rotCount(i, j)) * c;
+  }
+  if (seen.empty()) throw HydroInputError(path, r.line(), "I J Cbar", "no restoring rows");
+  return C;
+}
+
+HydroDatabase loadWamitDatabase(const std::string& path_1, const WamitUnits& u) {
+  namespace fs = std::filesystem;
+  const fs::path p1(path_1);
+  if (p1.extension() != ".1") throw HydroInputError(path_1, 0, "DATABASE", "expected the path of a WAMIT .1 file");
+  fs::path p3 = p1, ph = p1;
+  p3.replace_extension(".3");
+  ph.replace_extension(".hst");
+  const WamitRadiation rad = readWamit1(path_1, u);
+  const WamitExcitation exc = readWamit3(p3.string(), u);
+  HydroDatabase db;
+  db.rho = u.rho;
+  db.g = u.g;
+  db.omega = rad.omega;
+  db.A = rad.A;
+  db.B = rad.B;
+  db.A0 = rad.A0;
+  db.A_inf = rad.A_inf;
+  db.has_A0 = rad.has_A0;
+  db.has_A_inf = rad.has_A_inf;
+  if (!db.has_A_inf)
+    throw HydroInputError(path_1, 0, "PER", "no infinite-frequency rows (PER = 0): needed for A_inf");
+  if (exc.omega.size() != rad.omega.size())
+    throw HydroInputError(p3.string(), 0, "PER",
+                          std::to_string(exc.omega.size()) + " periods, the .1 file has " +
+                              std::to_string(rad.omega.size()));
+  for (std::size_t k = 0; k < exc.omega.size(); ++k)
+    if (std::abs(exc.omega[k] - rad.omega[k]) > 1e-9 * rad.omega[k])
+      throw HydroInputError(p3.string(), 0, "PER", "period " + std::to_string(2 * kPi / exc.omega[k]) +
+                                                       " s is not among the .1 periods");
+  db.heading = exc.heading;
+  db.X = exc.X;
+  db.C_buoyancy = readWamitHst(ph.string(), u);
+  db.check();
+  return db;
+}
+
+TriMesh readGdf(const std::string& path, bool keep_lid) {
+  LineReader r(path);
+  std::string header;
+  if (!r.nextRaw(header)) throw HydroInputError(path, 1, "header", "file is empty");
+  if (!r.next()) r.fail("ULEN GRAV", "missing line");
+  if (r.tokens().size() < 2) r.fail("ULEN GRAV", "expected ULEN and GRAV");
+  const double ulen = r.number(0, "ULEN");
+  if (!(ulen > 0.0)) r.fail("ULEN", "must be positive");
+  r.number(1, "GRAV");
+  if (!r.next()) r.fail("ISX ISY", "missing line");
+  if (r.tokens().size() < 2) r.fail("ISX ISY", "expected ISX and ISY");
+  const int isx = r.integer(0, "ISX", 0, 1);
+  const int isy = r.integer(1, "ISY", 0, 1);
+  if (!r.next()) r.fail("NPAN", "missing line");
+  const int npan = r.integer(0, "NPAN", 1, 100000000);
+  std::vector<std::array<Vec3, 4>> panels;
+  panels.reserve(npan);
+  for (int p = 0; p < npan; ++p) {
+    std::array<Vec3, 4> q;
+    for (int v = 0; v < 4; ++v) {
+      if (!r.next())
+        throw HydroInputError(path, r.line(), "vertex",
+                              "file ends in panel " + std::to_string(p + 1) + " of NPAN = " + std::to_string(npan));
+      if (r.tokens().size() < 3)
+        r.fail("vertex", "panel " + std::to_string(p + 1) + " vertex " + std::to_string(v + 1) +
+                             ": expected x y z");
+      q[v] = ulen * Vec3(r.number(0, "x"), r.number(1, "y"), r.number(2, "z"));
+    }
+    panels.push_back(q);
+  }
+  // an optional NPAND line (number of dipole panels) may follow
+  if (r.next()) {
+    const auto& t = r.tokens();
+    if (t.size() == 1 || (t.size() >= 2 && t[1] == "NPAND")) {
+      if (r.integer(0, "NPAND", 0, 100000000) != 0) r.fail("NPAND", "dipole panels are not supported");
+      if (r.next()) r.fail("NPAND", "unexpected line after NPAND");
+    } else {
+      r.fail("NPAN", "more vertex lines than NPAN = " + std::to_string(npan) + " panels");
+    }
+  }
+
+  TriMesh mesh;
+  auto addQuad = [&](const std::array<Vec3, 4>& q, bool flip) {
+    const double lid_tol = 1e-9 * ulen;
+    bool lid = true;
+    for (const Vec3& v : q) lid = lid && std::abs(v.z()) <= lid_tol;
+    if (lid && !keep_lid) return;
+    const Triangle t1 = flip ? Triangle{q[0], q[2], q[1]} : Triangle{q[0], q[1], q[2]};
+    const Triangle t2 = flip ? Triangle{q[0], q[3], q[2]} : Triangle{q[0], q[2], q[3]};
+    for (const Triangle& t : {t1, t2})
+      if (t.areaNormal().norm() > 1e-12 * ulen * ulen) mesh.tri.push_back(t);
+  };
+  for (const auto& q : panels) {
+    addQuad(q, false);
+    auto mirror = [](std::array<Vec3, 4> m, int axis) {
+      for (Vec3& v : m) v(axis) = -v(axis);
+      return m;
+    };
+    if (isx) addQuad(mirror(q, 0), true);
+    if (isy) addQuad(mirror(q, 1), true);
+    if (isx && isy) addQuad(mirror(mirror(q, 0), 1), false);
+  }
+  return mesh;
+}
+
+}  // namespace heavesim

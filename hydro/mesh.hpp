@@ -1,0 +1,63 @@
+// Triangle panel meshes of hulls (body frame, outward normals by the right-hand rule a->b->c).
+#pragma once
+
+#include <vector>
+
+#include "solver/spatial.hpp"
+
+namespace heavesim {
+
+struct Triangle {
+  Vec3 a, b, c;
+  Vec3 areaNormal() const { return 0.5 * (b - a).cross(c - a); }  ///< n * area, outward
+};
+
+struct TriMesh {
+  std::vector<Triangle> tri;
+  int size() const { return static_cast<int>(tri.size()); }
+};
+
+struct MeshProperties {
+  double area = 0.0;                 ///< total panel area, m^2
+  double volume = 0.0;               ///< enclosed volume (divergence theorem, z n_z), m^3
+  Vec3 centroid = Vec3::Zero();      ///< centroid of the enclosed volume, m
+};
+
+/// Area, volume and volume centroid by the divergence theorem. For a hull open only in the
+/// plane z = 0 (a wetted surface) these are the displaced volume and centre of buoyancy.
+MeshProperties meshProperties(const TriMesh& mesh);
+
+/// Splits every triangle into four (edge midpoints), n times.
+TriMesh refine(const TriMesh& mesh, int times);
+
+/// Closes a wetted-surface mesh that is open along waterline loops in the plane z = 0: the
+/// boundary edges lying in z = 0 are extruded vertically up to z = freeboard (m) and each
+/// resulting loop is capped by a triangle fan around its vertex mean (the columns of a
+/// semi-submersible are convex, so the fan is valid). Throws std::invalid_argument if
+/// freeboard <= 0 or no waterline edge is found.
+TriMesh closeAboveWaterline(const TriMesh& wetted, double freeboard, double tol = 1e-6);
+
+/// Closed hull primitives (body frame, z up). Dimensions in m.
+struct ColumnShape {
+  double x = 0.0, y = 0.0;      ///< axis position
+  double radius = 0.0;
+  double z_bottom = 0.0, z_top = 0.0;
+};
+struct PontoonShape {  ///< rectangular box, long axis horizontal
+  Vec3 centre = Vec3::Zero();
+  double length = 0.0, width = 0.0, height = 0.0;
+  double yaw = 0.0;  ///< rotation of the long axis from x about z, rad
+};
+struct HullShape {
+  std::vector<ColumnShape> columns;
+  std::vector<PontoonShape> pontoons;
+  int segments = 48;  ///< facets around a column
+  int layers = 8;     ///< vertical panel layers per column side
+};
+
+/// Builds the closed mesh of every primitive (each closed; primitives must not overlap, their
+/// volumes add). Throws HydroInputError(source "hull", field e.g. "columns[1].radius") for
+/// non-positive sizes or z_top <= z_bottom.
+TriMesh buildHull(const HullShape& hull);
+
+}  // namespace heavesim

@@ -1,0 +1,143 @@
+// Panel meshes and hydrostatics: primitive volumes, box-barge closed forms, and the
+// VolturnUS-S hull (closed above the waterline) against WAMIT's .hst with gravity terms.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "hydro/errors.hpp"
+#include "hydro/hydrostatics.hpp"
+#include "hydro/io/wamit.hpp"
+#include "hydro/tests/test_support.hpp"
+
+using namespace heavesim;
+
+namespace {
+
+constexpr double kRho = 1025.0, kG = 9.80665, kPi = std::numbers::pi;
+
+SE3 pose(const Vec6& eta) {  // WAMIT displacement (x y z roll pitch yaw) -> pose, ZYX angles
+  const Mat3 R = axisAngle(Vec3::UnitZ(), eta(5)) * axisAngle(Vec3::UnitY(), eta(4)) * axisAngle(Vec3::UnitX(), eta(3));
+  return SE3(R, eta.head<3>());
+}
+
+// Total hydrostatic + gravity wrench (WAMIT order, about the displaced reference point).
+Vec6 restoring(const TriMesh& mesh, const Vec6& eta, double mass, const Vec3& r_G) {
+  const SE3 X = pose(eta);
+  const HydrostaticLoad h = nonlinearHydrostatics(mesh, X, kRho, kG);
+  Vec6 f;
+  f.head<3>() = h.force + Vec3(0, 0, -mass * kG);
+  f.tail<3>() = h.moment + (X.R * r_G).cross(Vec3(0, 0, -mass * kG));
+  return f;
+}
+
+// Central-difference stiffness -dF/deta.
+Mat6 stiffness(const TriMesh& mesh, double mass, const Vec3& r_G, double h) {
+  Mat6 C;
+  for (int j = 0; j < 6; ++j) {
+    Vec6 e = Vec6::Zero();
+    e(j) = h;
+    C.col(j) = -(restoring(mesh, e, mass, r_G) - restoring(mesh, -e, mass, r_G)) / (2 * h);
+  }
+  return C;
+}
+
+}  // namespace
+
+TEST(Mesh, PrimitiveVolumesAndCentroids) {
+  HullShape hull;
+  hull.pontoons.push_back({Vec3(1.0, 2.0, -3.0), 10.0, 4.0, 2.0, 0.3});
+  MeshProperties p = meshProperties(buildHull(hull));
+  EXPECT_NEAR(p.volume, 80.0, 1e-9);
+  EXPECT_NEAR((p.centroid - Vec3(1.0, 2.0, -3.0)).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(p.area, 2 * (40.0 + 20.0 + 8.0), 1e-9);
+  hull = HullShape{};
+  hull.columns.push_back({3.0, -1.0, 2.0, -5.0, 1.0});
+  p = meshProperties(buildHull(hull));
+  EXPECT_NEAR(p.volume, kPi * 4.0 * 6.0, 1e-9);  // area-preserving polygon
+  EXPECT_NEAR((p.centroid - Vec3(3.0, -1.0, -2.0)).norm(), 0.0, 1e-9);
+  // refinement keeps the volume and quadruples the panel count
+  const TriMesh m = buildHull(hull);
+  const TriMesh r = refine(m, 2);
+  EXPECT_EQ(r.size(), 16 * m.size());
+  EXPECT_NEAR(meshProperties(r).volume, p.volume, 1e-9);
+}
+
+TEST(Mesh, BadPrimitivesNameTheField) {
+  HullShape hull;
+  hull.columns.push_back({0, 0, 1.0, -5.0, 1.0});
+  hull.columns.push_back({0, 0, -1.0, -5.0, 1.0});
+  try {
+    buildHull(hull);
+    FAIL();
+  } catch (const HydroInputError& e) {
+    EXPECT_NE(std::string(e.what()).find("hull: columns[1].radius: must be positive"), std::string::npos) << e.what();
+  }
+  hull.columns.pop_back();
+  hull.pontoons.push_back({Vec3::Zero(), 1.0, 1.0, 0.0, 0.0});
+  EXPECT_THROW(buildHull(hull), HydroInputError);
+}
+
+TEST(Hydrostatics, BoxBargeBuoyancyAndClosedFormStiffness) {
+  const double L = 40.0, B = 12.0, H = 10.0, T = 6.0;  // draft T, freeboard H - T
+  HullShape hull;
+  hull.pontoons.push_back({Vec3(0, 0, H / 2 - T), L, B, H, 0.0});
+  const TriMesh mesh = buildHull(hull);
+  const HydrostaticLoad h0 = nonlinearHydrostatics(mesh, SE3::Identity(), kRho, kG);
+  const double V = L * B * T;
+  EXPECT_NEAR(h0.force.z(), kRho * kG * V, 1e-6 * kRho * kG * V);
+  EXPECT_NEAR(h0.force.head<2>().norm(), 0.0, 1e-6);
+  EXPECT_NEAR(h0.moment.norm(), 0.0, 1e-3);
+  EXPECT_NEAR(h0.wetted_area, L * B + 2 * (L + B) * T, 1e-6);
+  // buoyancy only (mass 0): C33 = rho g L B, C44 = rho g (L B^3 / 12 + V z_b), z_b = -T/2
+  const Mat6 C = stiffness(mesh, 0.0, Vec3::Zero(), 1e-5);
+  EXPECT_NEAR(C(2, 2) / (kRho * kG * L * B), 1.0, 1e-6);
+  EXPECT_NEAR(C(3, 3) / (kRho * kG * (L * B * B * B / 12 - V * T / 2)), 1.0, 1e-5);
+  EXPECT_NEAR(C(4, 4) / (kRho * kG * (B * L * L * L / 12 - V * T / 2)), 1.0, 1e-5);
+  // a large heel is not linear: at 30 deg the wall-sided formula GZ = sin(phi)(GM + BM tan^2(phi)/2)
+  const double phi = kPi / 6;
+  const Vec6 f = restoring(mesh, (Vec6() << 0, 0, 0, phi, 0, 0).finished(), 0.0, Vec3::Zero());
+  const double BM = B * B / (12 * T);
+  const double KB = T / 2;
+  // moment about the waterline origin from buoyancy only: rho g V [sin(phi)(BM - T/2 + BM tan^2/2)]
+  const double expected = -kRho * kG * V * std::sin(phi) * (BM - KB + 0.5 * BM * std::tan(phi) * std::tan(phi));
+  EXPECT_NEAR(f(3) / expected, 1.0, 1e-6);
+}
+
+TEST(Hydrostatics, WaveElevationRaisesBuoyancyByWaterplaneTimesElevation) {
+  HullShape hull;
+  hull.columns.push_back({0, 0, 5.0, -10.0, 10.0});
+  const TriMesh mesh = buildHull(hull);
+  const double Awp = kPi * 25.0;
+  const WaveField w = regularWave(1.0, 400.0, 0.0);  // 400 s: k r ~ 1e-4, elevation ~ uniform
+  const HydrostaticLoad h = nonlinearHydrostatics(mesh, SE3::Identity(), kRho, kG, &w, 0.0);
+  EXPECT_NEAR(h.force.z() / (kRho * kG * Awp * 11.0), 1.0, 1e-4);
+}
+
+TEST(Hydrostatics, VolturnusHullMatchesHstWithGravityTermsWithin2Percent) {
+  const HydroDatabase db = loadWamitDatabase(test::volturnus1());
+  const TriMesh wetted = readGdf(test::volturnus("IEA-15-240-RWT.gdf"));
+  const TriMesh hull = closeAboveWaterline(wetted, 15.0);
+  const MeshProperties pw = meshProperties(wetted), pc = meshProperties(hull);
+  EXPECT_NEAR(pc.volume, pw.volume + 443.05 * 15.0, 2.0);  // closed: walls + caps above z = 0
+  // equilibrium: buoyancy = rho g V
+  const HydrostaticLoad h0 = nonlinearHydrostatics(hull, SE3::Identity(), kRho, kG);
+  EXPECT_NEAR(h0.force.z() / (kRho * kG * 20132.0), 1.0, 1e-3);
+  // a platform whose weight balances the buoyancy, centre of mass 9.74 m below the waterline
+  const double m = kRho * pw.volume;
+  const Vec3 r_G(0, 0, -9.74);
+  const Mat6 C = stiffness(hull, m, r_G, 1e-4);
+  const Mat6 C_ref = db.C_buoyancy + gravityRestoring(m, r_G, kG);
+  for (int i : {2, 3, 4}) EXPECT_NEAR(C(i, i) / C_ref(i, i), 1.0, 0.02) << "C" << i + 1 << i + 1;
+  // and the buoyancy-only parts separately (the .hst values), same 2 %
+  const Mat6 Cb = stiffness(hull, 0.0, Vec3::Zero(), 1e-4);
+  for (int i : {2, 3, 4}) EXPECT_NEAR(Cb(i, i) / db.C_buoyancy(i, i), 1.0, 0.02) << "Cbar" << i + 1 << i + 1;
+}
+
+TEST(Hydrostatics, LinearModelIsBuoyancyMinusC) {
+  Mat6 C = Mat6::Identity() * 3.0;
+  Vec6 eta = Vec6::Constant(0.5);
+  const Vec6 f = linearHydrostatics(C, 100.0, kRho, kG, eta);
+  EXPECT_DOUBLE_EQ(f(2), kRho * kG * 100.0 - 1.5);
+  EXPECT_DOUBLE_EQ(f(3), -1.5);
+}

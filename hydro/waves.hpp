@@ -1,0 +1,80 @@
+// Linear (Airy) waves: regular and irregular (JONSWAP / Pierson-Moskowitz) seas, smooth ramp,
+// and the first-order wave excitation force from the database's X(omega, beta).
+//
+// Convention: a component is eta(x, y, t) = a cos(omega t - k (x cos beta + y sin beta) + phase)
+// (beta = direction of propagation from the x axis, rad), i.e. at the origin
+// eta = Re(a e^{i(omega t + phase)}), the phase reference of WAMIT's X.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "hydro/database.hpp"
+
+namespace heavesim {
+
+/// Wave number k (rad/m) solving omega^2 = g k tanh(k h) (Newton, to machine precision);
+/// depth <= 0 means infinite depth (k = omega^2 / g). Throws std::invalid_argument for omega <= 0.
+double waveNumber(double omega, double depth, double g);
+
+struct WaveComponent {
+  double amplitude = 0.0;  ///< m
+  double omega = 0.0;      ///< rad/s
+  double k = 0.0;          ///< rad/m
+  double heading = 0.0;    ///< rad
+  double phase = 0.0;      ///< rad
+};
+
+struct WaveField {
+  std::vector<WaveComponent> components;
+  double ramp_time = 0.0;  ///< s; 0 = no ramp
+  double depth = 0.0;      ///< m, 0 = infinite
+  double g = 9.80665;
+
+  /// Smooth ramp factor: 0 at t <= 0, 1 at t >= ramp_time, (1 - cos(pi t / T)) / 2 between.
+  double ramp(double t) const;
+  /// Surface elevation (m) at world (x, y), ramp included.
+  double elevation(double t, double x, double y) const;
+};
+
+/// One regular wave. amplitude m, period s, heading rad, phase rad. Throws HydroInputError
+/// (source "waves") for a non-positive period or a negative amplitude.
+WaveField regularWave(double amplitude, double period, double heading, double phase = 0.0, double depth = 0.0,
+                      double ramp_time = 0.0, double g = 9.80665);
+
+/// Pierson-Moskowitz (gamma = 1) or JONSWAP spectral density S(omega), m^2 s/rad:
+///   S_PM = (5/16) Hs^2 wp^4 omega^-5 exp(-5/4 (wp/omega)^4),  wp = 2 pi / Tp,
+///   S_J  = alpha(gamma) S_PM gamma^r, r = exp(-(omega - wp)^2 / (2 sigma^2 wp^2)),
+///   sigma = 0.07 (omega <= wp) or 0.09, alpha normalising m0 = Hs^2 / 16 exactly (computed by
+///   quadrature when gamma != 1; PM integrates to Hs^2/16 in closed form).
+struct Spectrum {
+  double Hs = 0.0;     ///< significant wave height, m
+  double Tp = 0.0;     ///< peak period, s
+  double gamma = 1.0;  ///< peak enhancement (1 = Pierson-Moskowitz, 3.3 = mean JONSWAP)
+  double alpha = 1.0;  ///< normalisation (set by makeSpectrum)
+  double density(double omega) const;
+};
+/// Validates (Hs > 0, Tp > 0, 1 <= gamma <= 20; HydroInputError source "waves") and normalises.
+Spectrum makeSpectrum(double Hs, double Tp, double gamma);
+
+/// Irregular long-crested sea: n components at omega_min + (k + 1/2) d_omega (plus a seeded
+/// random shift of +-d_omega/2 to avoid a repetition period 2 pi / d_omega unless jitter is
+/// false), amplitude sqrt(2 S d_omega), phases uniform in [0, 2 pi) from a 64-bit Mersenne
+/// twister with the given seed (bit-for-bit reproducible).
+WaveField irregularWave(const Spectrum& s, int n, double omega_min, double omega_max, std::uint64_t seed,
+                        double heading = 0.0, double depth = 0.0, double ramp_time = 0.0, double g = 9.80665,
+                        bool jitter = true);
+
+/// First-order wave excitation for a fixed wave field: X interpolated once per component at
+/// construction, so force() does no look-ups and allocates nothing.
+struct WaveExcitation {
+  std::vector<Vec6c> aX;       ///< a_k X(omega_k, beta_k) e^{i phase_k}, N (WAMIT order)
+  std::vector<double> omega;   ///< rad/s
+  double ramp_time = 0.0;
+
+  /// Excitation force/moment (WAMIT order, world axes, about the reference point) at t.
+  Vec6 force(double t) const;
+};
+WaveExcitation makeExcitation(const HydroDatabase& db, const WaveField& waves);
+
+}  // namespace heavesim
