@@ -149,10 +149,20 @@ IntegratorStats integrateDae(DaeSystem& system, const Eigen::VectorXd& y0, const
   if (!(opt.rtol > 0.0) || !(opt.atol > 0.0))
     throw std::invalid_argument("integrateDae: rtol and atol must be > 0 (got rtol = " + std::to_string(opt.rtol) +
                                 ", atol = " + std::to_string(opt.atol) + ")");
+  if (!opt.atol_per_component.empty()) {
+    if (opt.atol_per_component.size() != static_cast<size_t>(n))
+      throw std::invalid_argument("integrateDae: atol_per_component has " +
+                                  std::to_string(opt.atol_per_component.size()) + " entries, the system has " +
+                                  std::to_string(n));
+    for (size_t k = 0; k < opt.atol_per_component.size(); ++k)
+      if (!(opt.atol_per_component[k] > 0.0))
+        throw std::invalid_argument("integrateDae: atol_per_component[" + std::to_string(k) + "] must be > 0");
+  }
   if (!y0.allFinite() || !yp0.allFinite()) throw std::invalid_argument("integrateDae: initial values are not finite");
 
   sundials::Context ctx;
-  sundials::Vector y(n, ctx.get()), yp(n, ctx.get()), id(n, ctx.get()), ewt(n, ctx.get()), ele(n, ctx.get());
+  sundials::Vector y(n, ctx.get()), yp(n, ctx.get()), id(n, ctx.get()), ewt(n, ctx.get()), ele(n, ctx.get()),
+      atolv(n, ctx.get());
   std::copy(y0.data(), y0.data() + n, y.data());
   std::copy(yp0.data(), yp0.data() + n, yp.data());
 
@@ -165,7 +175,12 @@ IntegratorStats integrateDae(DaeSystem& system, const Eigen::VectorXd& y0, const
   c.mem = mem.get();
   check(IDASetErrHandlerFn(mem.get(), errorHandler, &c), "IDASetErrHandlerFn", c);
   check(IDAInit(mem.get(), residualCallback, times.front(), y.get(), yp.get()), "IDAInit", c);
-  check(IDASStolerances(mem.get(), opt.rtol, opt.atol), "IDASStolerances", c);
+  if (opt.atol_per_component.empty()) {
+    check(IDASStolerances(mem.get(), opt.rtol, opt.atol), "IDASStolerances", c);
+  } else {
+    for (int k = 0; k < n; ++k) atolv.data()[k] = opt.atol_per_component[static_cast<size_t>(k)];
+    check(IDASVtolerances(mem.get(), opt.rtol, atolv.get()), "IDASVtolerances", c);
+  }
   check(IDASetUserData(mem.get(), &c), "IDASetUserData", c);
   check(IDASetMaxNumSteps(mem.get(), opt.max_steps), "IDASetMaxNumSteps", c);
   if (opt.max_step > 0.0) check(IDASetMaxStep(mem.get(), opt.max_step), "IDASetMaxStep", c);

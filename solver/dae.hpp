@@ -37,6 +37,11 @@ class DaeSystem {
 struct DaeOptions {
   double rtol = 1e-8;
   double atol = 1e-10;
+  /// Per-component absolute tolerances (same units as y); empty = `atol` for all. Index-2
+  /// algebraic variables (multipliers) usually need looser ones: they are excluded from the
+  /// error test, but IDA's Newton convergence test still weighs them, and their Newton
+  /// increments carry round-off amplified by 1/h^2.
+  std::vector<double> atol_per_component;
   double max_step = 0.0;        ///< s, 0 = unlimited
   long max_steps = 500000;      ///< per output interval
   LinearSolver linear_solver = LinearSolver::Dense;

@@ -94,6 +94,7 @@ TEST(Dae, GglPendulumUniformRotationClosedForm) {
     DaeOptions opt;
     opt.rtol = 1e-10;
     opt.atol = 1e-10;
+    opt.atol_per_component = {1e-10, 1e-10, 1e-10, 1e-10, 1e-2, 1e-2};
     opt.linear_solver = ls;
     double err_pos = 0.0, err_lam = 0.0, max_g = 0.0;
     integrateDae(p, y0, yp0, outputTimes(0.0, 3.0, 0.05), opt,
@@ -105,7 +106,8 @@ TEST(Dae, GglPendulumUniformRotationClosedForm) {
                  });
     EXPECT_LT(err_pos, 1e-7);
     EXPECT_LT(err_lam, 1e-6 * p.m * V * V / (p.L * p.L));
-    EXPECT_LT(max_g, 1e-12);  // the position constraint is solved, not integrated
+    // the position constraint is an equation of the DAE: it holds to the Newton tolerance
+    EXPECT_LT(max_g, 1e-10);
   }
 }
 
@@ -119,6 +121,7 @@ TEST(Dae, GglPendulumConservesEnergy) {
   DaeOptions opt;
   opt.rtol = 1e-10;
   opt.atol = 1e-10;
+  opt.atol_per_component = {1e-10, 1e-10, 1e-10, 1e-10, 1e-2, 1e-2};
   double max_de = 0.0, min_y = 0.0;
   integrateDae(p, y0, yp0, outputTimes(0.0, 5.0, 0.01), opt,
                [&](double, const Eigen::VectorXd& y, const Eigen::VectorXd&) {
@@ -127,7 +130,7 @@ TEST(Dae, GglPendulumConservesEnergy) {
                  min_y = std::min(min_y, y[1]);
                });
   EXPECT_LT(max_de, 1e-6 * p.m * p.grav * p.L);
-  EXPECT_NEAR(min_y, -p.L, 1e-6);  // passes through the bottom
+  EXPECT_LT(min_y, -0.999 * p.L);  // swings through the bottom (outputs every 0.01 s)
 }
 
 TEST(Dae, ResidualExceptionStopsWithTimeAndKeepsOutputs) {
@@ -179,6 +182,26 @@ TEST(Dae, SolverFailureNamesTimeAndComponent) {
   EXPECT_NEAR(last_t, 0.75, 1e-12);
 }
 
+TEST(Dae, TightAlgebraicTolerancesOnIndex2MultipliersFailAtStartWithReport) {
+  // documents why multipliers get their own (looser) absolute tolerance: with atol = 1e-10 on
+  // lambda and mu the Newton iteration cannot converge at any step size
+  Pendulum p;
+  Eigen::VectorXd y0(6), yp0(6);
+  y0 << p.L, 0.0, 0.0, 2.0, p.m * 4.0 / (p.L * p.L), 0.0;
+  yp0 << 0.0, 2.0, -4.0 / p.L, 0.0, 0.0, 0.0;
+  DaeOptions opt;
+  opt.rtol = 1e-10;
+  opt.atol = 1e-10;
+  try {
+    integrateDae(p, y0, yp0, {0.0, 1.0}, opt, [](double, const Eigen::VectorXd&, const Eigen::VectorXd&) {});
+    FAIL() << "expected a convergence failure";
+  } catch (const IntegrationError& e) {
+    EXPECT_EQ(e.t, 0.0);
+    EXPECT_TRUE(e.component == "lambda" || e.component == "mu") << e.component;
+    EXPECT_NE(e.reason.find("IDA_CONV_FAIL"), std::string::npos) << e.reason;
+  }
+}
+
 TEST(Dae, BadInputIsRejectedWithClearMessages) {
   Index1 sys;
   Eigen::VectorXd y0 = Eigen::VectorXd::Ones(2), yp0 = Eigen::VectorXd::Ones(3);
@@ -203,6 +226,15 @@ TEST(Dae, BadInputIsRejectedWithClearMessages) {
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("rtol and atol must be > 0"), std::string::npos) << e.what();
+  }
+  DaeOptions bad_atol;
+  bad_atol.atol_per_component = {1e-8};
+  try {
+    integrateDae(sys, y0, yp0, {0.0, 1.0}, bad_atol, noop);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("atol_per_component has 1 entries, the system has 2"), std::string::npos)
+        << e.what();
   }
   struct BadPattern : Index1 {
     std::vector<std::pair<int, int>> jacobianPattern() const override { return {{0, 5}}; }
