@@ -1,1 +1,78 @@
-int main() { return 0; }
+// heavesim: command-line entry point. Dispatches to one function per subcommand.
+#include <cstring>
+#include <exception>
+#include <iostream>
+#include <string>
+
+#include <boost/program_options/errors.hpp>
+
+#include "app/commands.hpp"
+#include "app/common.hpp"
+#include "models/yaml_input.hpp"
+#include "solver/integrator.hpp"
+
+namespace {
+
+struct Command {
+  const char* name;
+  int (*fn)(int, char**);
+  const char* summary;
+};
+
+const Command kCommands[] = {
+    {"run", heavesim::app::cmdRun, "simulate (default: the built-in demo) and write time series + summary"},
+    {"dynamics", heavesim::app::cmdDynamics, "evaluate ABA / CRBA / RNEA of a model file at one state (JSON)"},
+};
+
+void usage(std::ostream& os) {
+  os << "heavesim " << heavesim::app::versionString()
+     << " - heave compensation simulator for semi-submersible drilling rigs\n\n"
+        "Usage: heavesim <command> [options]   (heavesim <command> --help for details)\n\nCommands:\n";
+  for (const Command& c : kCommands) os << "  " << c.name << std::string(12 - std::strlen(c.name), ' ') << c.summary << "\n";
+  os << "\nOptions: --help, --version\n"
+        "Exit codes: 0 success, 1 internal error, 2 bad input (command line, scenario, data file),\n"
+        "            3 solver failure (results up to the failure are written)\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace heavesim::app;
+  if (argc < 2) {
+    usage(std::cerr);
+    return kBadInput;
+  }
+  const std::string cmd = argv[1];
+  if (cmd == "--help" || cmd == "-h" || cmd == "help") {
+    usage(std::cout);
+    return kOk;
+  }
+  if (cmd == "--version") {
+    std::cout << "heavesim " << versionString() << "\n";
+    return kOk;
+  }
+  for (const Command& c : kCommands) {
+    if (cmd != c.name) continue;
+    try {
+      return c.fn(argc - 1, argv + 1);
+    } catch (const UsageError& e) {
+      std::cerr << "heavesim " << cmd << ": " << e.what() << "\n(see heavesim " << cmd << " --help)\n";
+      return kBadInput;
+    } catch (const boost::program_options::error& e) {
+      std::cerr << "heavesim " << cmd << ": " << e.what() << "\n(see heavesim " << cmd << " --help)\n";
+      return kBadInput;
+    } catch (const heavesim::InputError& e) {
+      std::cerr << e.what() << "\n";
+      return kBadInput;
+    } catch (const heavesim::IntegrationError& e) {
+      std::cerr << "heavesim " << cmd << ": " << e.what() << "\n";
+      return kSolverFailure;
+    } catch (const std::exception& e) {
+      std::cerr << "heavesim " << cmd << ": internal error: " << e.what() << "\n";
+      return kInternalError;
+    }
+  }
+  std::cerr << "heavesim: unknown command '" << cmd << "'\n\n";
+  usage(std::cerr);
+  return kBadInput;
+}

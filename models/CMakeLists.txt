@@ -4,3 +4,9 @@
 add_library(heavesim_drillstring STATIC drill_string.cpp)
 target_include_directories(heavesim_drillstring PUBLIC ${PROJECT_SOURCE_DIR})
 heavesim_add_tests(drill_string_tests SOURCES tests/test_drill_string.cpp LIBS heavesim_drillstring)
+
+# Input files (YAML) and the multibody model-file loader.
+add_library(heavesim_models STATIC yaml_input.cpp model_file.cpp)
+target_include_directories(heavesim_models PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(heavesim_models PUBLIC heavesim_solver yaml-cpp)
+heavesim_add_tests(models_tests SOURCES tests/test_model_file.cpp LIBS heavesim_models)

@@ -1,0 +1,9 @@
+// The heavesim subcommands; each takes argv with argv[0] = the subcommand's name.
+#pragma once
+
+namespace heavesim::app {
+
+int cmdDynamics(int argc, char** argv);
+int cmdRun(int argc, char** argv);
+
+}  // namespace heavesim::app

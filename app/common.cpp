@@ -1,0 +1,64 @@
+#include "app/common.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <system_error>
+
+namespace heavesim::app {
+
+Eigen::VectorXd parseNumberList(const std::string& text, const std::string& option) {
+  std::vector<double> values;
+  size_t i = 0;
+  while (i < text.size()) {
+    while (i < text.size() && (text[i] == ',' || text[i] == ' ' || text[i] == '\t')) ++i;
+    if (i >= text.size()) break;
+    size_t j = i;
+    while (j < text.size() && text[j] != ',' && text[j] != ' ' && text[j] != '\t') ++j;
+    const std::string token = text.substr(i, j - i);
+    char* end = nullptr;
+    errno = 0;
+    const double x = std::strtod(token.c_str(), &end);
+    if (end != token.c_str() + token.size() || errno == ERANGE || !std::isfinite(x))
+      throw UsageError(option + ": expected a list of numbers, got '" + token + "'");
+    values.push_back(x);
+    i = j;
+  }
+  return Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
+}
+
+AtomicFile::AtomicFile(std::filesystem::path path) : path_(std::move(path)) {
+  tmp_ = path_;
+  tmp_ += ".tmp";
+  out_.open(tmp_, std::ios::out | std::ios::trunc);
+  if (!out_) throw std::runtime_error("cannot write " + tmp_.string() + ": " + std::strerror(errno));
+  out_.precision(17);
+}
+
+AtomicFile::~AtomicFile() {
+  if (!committed_) {
+    out_.close();
+    std::error_code ec;
+    std::filesystem::remove(tmp_, ec);
+  }
+}
+
+void AtomicFile::commit() {
+  out_.flush();
+  if (!out_) throw std::runtime_error("write error on " + tmp_.string());
+  out_.close();
+  std::filesystem::rename(tmp_, path_);
+  committed_ = true;
+}
+
+void makeOutputDirectory(const std::filesystem::path& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir))
+    throw UsageError("--out: cannot create directory '" + dir.string() + "': " + ec.message());
+}
+
+std::string versionString() { return HEAVESIM_VERSION; }
+
+}  // namespace heavesim::app

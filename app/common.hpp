@@ -1,0 +1,53 @@
+// Shared helpers of the heavesim subcommands: exit codes, option parsing, atomic output.
+#pragma once
+
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace heavesim::app {
+
+/// Exit codes (documented in the README).
+enum ExitCode : int {
+  kOk = 0,
+  kInternalError = 1,  ///< a bug or an unexpected system error
+  kBadInput = 2,       ///< bad command line, scenario or data file: nothing was run
+  kSolverFailure = 3,  ///< the integrator failed; results up to the failure were written
+};
+
+/// Usage error: printed with the command's help hint, exit code 2.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Parses "0.1,0.2 0.3" (commas and/or spaces) into numbers; `option` names it in errors.
+Eigen::VectorXd parseNumberList(const std::string& text, const std::string& option);
+
+/// A file written to `path.tmp` and renamed onto `path` by commit(): readers never see a
+/// truncated file. Without commit() the temporary is removed.
+class AtomicFile {
+ public:
+  explicit AtomicFile(std::filesystem::path path);
+  ~AtomicFile();
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+  std::ofstream& stream() { return out_; }
+  void commit();
+
+ private:
+  std::filesystem::path path_, tmp_;
+  std::ofstream out_;
+  bool committed_ = false;
+};
+
+/// Creates the output directory (and parents); UsageError if impossible.
+void makeOutputDirectory(const std::filesystem::path& dir);
+
+std::string versionString();
+
+}  // namespace heavesim::app
