@@ -15,3 +15,8 @@ heavesim_add_tests(pneumatics_tests
   SOURCES tests/test_gas_spring.cpp tests/test_gas_thermal.cpp tests/test_seal_friction.cpp tests/test_end_stop.cpp
           tests/test_active_compensator.cpp tests/test_inclined_cylinder.cpp
   LIBS heavesim_pneumatics)
+
+# the force models in time integrations (needs the kernel's integrators)
+heavesim_add_tests(pneumatics_dynamics_tests
+  SOURCES tests/test_dynamics.cpp
+  LIBS heavesim_pneumatics heavesim_solver)
