@@ -18,13 +18,13 @@ void expectInvalid(const Params& p, const std::string& field) {
   }
 }
 
-/// Runs f(), which must throw std::invalid_argument naming `field`.
-template <class F>
+/// Runs f(), which must throw Error (std::invalid_argument by default) whose message names `field`.
+template <class Error = std::invalid_argument, class F>
 void expectInvalidCall(F f, const std::string& field) {
   try {
     f();
     ADD_FAILURE() << "no error for " << field;
-  } catch (const std::invalid_argument& e) {
+  } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
   }
 }

@@ -107,6 +107,8 @@ TEST(ActiveCompensator, PdTuningForBandwidth) {
   EXPECT_NEAR(p.proportional_gain, 2e5 * w * w, 1e-6);
   EXPECT_NEAR(p.derivative_gain, 2 * 0.7 * 2e5 * w, 1e-6);
   expectInvalidCall([] { withPdTuning(AhcParams{}, -1.0, 0.5, 0.7); }, "mass");
+  expectInvalidCall([] { withPdTuning(AhcParams{}, 1e5, 0.0, 0.7); }, "natural frequency");
+  expectInvalidCall([] { withPdTuning(AhcParams{}, 1e5, 0.5, -0.1); }, "damping ratio");
 }
 
 TEST(ActiveCompensator, ImpossibleParametersNameTheField) {
@@ -128,8 +130,14 @@ TEST(ActiveCompensator, ImpossibleParametersNameTheField) {
   p.derivative_gain = -1.0;
   expectInvalid(p, "derivative_gain");
   p = ok;
+  p.feedforward_position_gain = INFINITY;
+  expectInvalid(p, "feedforward_position_gain");
+  p = ok;
   p.feedforward_velocity_gain = NAN;
   expectInvalid(p, "feedforward_velocity_gain");
+  p = ok;
+  p.feedforward_acceleration_gain = NAN;
+  expectInvalid(p, "feedforward_acceleration_gain");
   p = ok;
   p.anti_windup_time = -1.0;
   expectInvalid(p, "anti_windup_time");

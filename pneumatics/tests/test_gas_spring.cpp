@@ -11,6 +11,7 @@
 
 using namespace heavesim;
 using heavesim::test::expectInvalid;
+using heavesim::test::expectInvalidCall;
 
 namespace {
 
@@ -120,15 +121,17 @@ TEST(GasSpring, StaticBalancePressureCarriesTheLoad) {
   const double c = std::cos(0.3);
   p.reference_pressure = staticBalancePressure(load, p, c);
   EXPECT_NEAR(p.cylinders * gasSpring(p, 0.0).force * c, load, 1e-6);
-  EXPECT_THROW(staticBalancePressure(-1.0, p), std::invalid_argument);
-  EXPECT_THROW(staticBalancePressure(load, p, 0.0), std::invalid_argument);
+  expectInvalidCall([&] { staticBalancePressure(-1.0, p); }, "static load");
+  expectInvalidCall([&] { staticBalancePressure(load, p, 0.0); }, "cos_angle");
+  expectInvalidCall([&] { staticBalancePressure(load, p, 1.2); }, "cos_angle");
 }
 
 TEST(GasSpring, NonPositiveVolumeAtRunTimeIsADomainError) {
   GasSpringParams p;
   p.piston_area = 1.0;
   p.vessel_volume[0] = 1.0;
-  EXPECT_THROW(gasSpring(p, -1.0), std::domain_error);
+  expectInvalidCall<std::domain_error>([&] { gasSpring(p, -1.0); }, "gas volume");
+  expectInvalidCall<std::domain_error>([&] { gasSpringEnergy(p, -1.5); }, "gas volume");
   EXPECT_NO_THROW(gasSpring(p, -0.999));
 }
 

@@ -12,6 +12,7 @@
 
 using namespace heavesim;
 using heavesim::test::expectInvalid;
+using heavesim::test::expectInvalidCall;
 
 namespace {
 
@@ -94,8 +95,10 @@ TEST(GasThermal, FirstLawCompressionHeatsTheGas) {
 }
 
 TEST(GasThermal, ImpossibleStatesAndParameters) {
-  EXPECT_THROW(thermalGasSpring(gas(), ThermalGasParams{}, 0.0, 0.0, 0.0), std::domain_error);
-  EXPECT_THROW(thermalGasSpring(gas(), ThermalGasParams{}, -16.55 / 0.16 - 0.01, 0.0, 290.0), std::domain_error);
+  expectInvalidCall<std::domain_error>([] { thermalGasSpring(gas(), ThermalGasParams{}, 0.0, 0.0, 0.0); },
+                                       "temperature");
+  expectInvalidCall<std::domain_error>(
+      [] { thermalGasSpring(gas(), ThermalGasParams{}, -16.55 / 0.16 - 0.01, 0.0, 290.0); }, "gas volume");
   ThermalGasParams ok;
   EXPECT_NO_THROW(validate(ok));
   ThermalGasParams t = ok;

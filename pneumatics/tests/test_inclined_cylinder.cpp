@@ -10,6 +10,7 @@
 
 using namespace heavesim;
 using heavesim::test::expectInvalid;
+using heavesim::test::expectInvalidCall;
 
 namespace {
 
@@ -101,5 +102,6 @@ TEST(InclinedCylinder, StaticBalanceCarriesTheVerticalLoad) {
 TEST(InclinedCylinder, ImpossibleGeometryNamesTheField) {
   expectInvalid(InclinedCylinderGeometry{-1.0, 5.0}, "horizontal_offset");
   expectInvalid(InclinedCylinderGeometry{1.0, 0.0}, "reference_height");
-  EXPECT_THROW(inclinedCylinder(gas(1, 1.4), InclinedCylinderGeometry{1.0, 5.0}, -5.0), std::domain_error);
+  expectInvalidCall<std::domain_error>([] { inclinedCylinder(gas(1, 1.4), InclinedCylinderGeometry{1.0, 5.0}, -5.0); },
+                                       "crown-block pin");
 }

@@ -117,4 +117,13 @@ TEST(SealFriction, ImpossibleParametersNameTheField) {
   p = defaults();
   p.coulomb_force = -1.0;
   expectInvalid(p, "coulomb_force");
+  p = defaults();
+  p.stribeck_velocity = -0.01;
+  expectInvalid(p, "stribeck_velocity");
+  p = defaults();
+  p.viscous_coefficient = -2.0;
+  expectInvalid(p, "viscous_coefficient");
+  p = defaults();
+  p.smoothing_velocity = 0.0;
+  expectInvalid(p, "smoothing_velocity");
 }
