@@ -14,8 +14,8 @@ heavesim_add_tests(solver_tests
 
 # Closed kinematic loops and DAE integration (issue 3): loop-closure constraints, the IDA driver,
 # constrained multibody systems as ODE (multipliers + Baumgarte) and as stabilised index-2 DAE.
-add_library(heavesim_constraints STATIC dae.cpp)
+add_library(heavesim_constraints STATIC dae.cpp constraints.cpp constrained_system.cpp)
 target_link_libraries(heavesim_constraints PUBLIC heavesim_solver)
 heavesim_add_tests(constraint_tests
-  SOURCES tests/test_constraints_dae.cpp
+  SOURCES tests/test_constraints_dae.cpp tests/test_constraints.cpp tests/random_models.cpp
   LIBS heavesim_constraints)

@@ -1,0 +1,259 @@
+#include "solver/constrained_system.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace heavesim {
+
+PointToPointSpring::PointToPointSpring(int body_a, const Vec3& point_a, int body_b, const Vec3& point_b,
+                                       double stiffness, double rest_length, double damping)
+    : a_(body_a), b_(body_b), pa_(point_a), pb_(point_b), k_(stiffness), l0_(rest_length), c_(damping) {
+  if (body_a == body_b) throw std::invalid_argument("PointToPointSpring: both ends on body " + std::to_string(body_a));
+  if (!(stiffness >= 0.0) || !(rest_length >= 0.0) || !(damping >= 0.0))
+    throw std::invalid_argument("PointToPointSpring: stiffness (N/m), rest length (m) and damping (N s/m) must be >= 0");
+}
+
+double PointToPointSpring::length(const Data& data) const {
+  return (pointPosition(data, b_, pb_) - pointPosition(data, a_, pa_)).norm();
+}
+
+void PointToPointSpring::apply(double, const Model&, const Data& data, const ConstVecRef&, const ConstVecRef&, VecRef,
+                               Force* f_ext) const {
+  const Vec3 d = pointPosition(data, b_, pb_) - pointPosition(data, a_, pa_);
+  const double L = d.norm();
+  if (!(L > 1e-12)) throw std::runtime_error("point-to-point spring: the end points coincide (length 0 m)");
+  const Vec3 u = d / L;
+  const double Ldot = u.dot(pointVelocity(data, b_, pb_) - pointVelocity(data, a_, pa_));
+  const double T = k_ * (L - l0_) + c_ * Ldot;
+  if (a_ > 0) f_ext[a_] += pointForceToBody(data, a_, pa_, T * u);
+  if (b_ > 0) f_ext[b_] += pointForceToBody(data, b_, pb_, -T * u);
+}
+
+ConstrainedMultibody::ConstrainedMultibody(Model model, std::vector<LoopClosure> closures,
+                                           std::vector<std::shared_ptr<const AppliedForces>> forces)
+    : model_(std::move(model)),
+      set_(model_, std::move(closures)),
+      forces_(std::move(forces)),
+      data_(model_),
+      cd_(model_, set_),
+      f_ext_(static_cast<size_t>(model_.nbodies()), Force::Zero()),
+      tau_(model_.nv),
+      f_(model_.nv),
+      zero_v_(Eigen::VectorXd::Zero(model_.nv)),
+      dv_(model_.nv),
+      qtmp_(model_.nq),
+      M_(model_.nv, model_.nv) {
+  for (const auto& f : forces_)
+    if (!f) throw std::invalid_argument("ConstrainedMultibody: null force element");
+  resize();
+}
+
+void ConstrainedMultibody::resize() {
+  const int nv = model_.nv, nc = set_.nc();
+  g_.setZero(nc);
+  bias_.setZero(nc);
+  nc_tmp_.setZero(nc);
+  nc_tmp2_.setZero(nc);
+  G_.setZero(nc, nv);
+  K_.setZero(nv + nc, nv + nc);
+  rhs_.setZero(nv + nc);
+  sol_.setZero(nv + nc);
+  GGt_.setZero(nc, nc);
+  lu_ = Eigen::PartialPivLU<Eigen::MatrixXd>(nv + nc);
+  lu_proj_ = Eigen::PartialPivLU<Eigen::MatrixXd>(nc);
+}
+
+AssemblyResult ConstrainedMultibody::assemble(const Eigen::VectorXd& q_guess, const Eigen::VectorXd& v_guess,
+                                              const AssemblyOptions& options) {
+  AssemblyResult r = heavesim::assemble(model_, data_, set_, cd_, q_guess, v_guess, options);
+  resize();
+  return r;
+}
+
+void ConstrainedMultibody::dynamicsTerms(double t, const ConstVecRef& q, const ConstVecRef& v) {
+  forwardKinematics(model_, data_, q, v);
+  tau_.setZero();
+  for (auto& f : f_ext_) f.setZero();
+  passiveJointForces(model_, q, v, tau_);
+  for (const auto& fe : forces_) fe->apply(t, model_, data_, q, v, tau_, f_ext_.data());
+  const Eigen::VectorXd& nle = nonLinearEffects(model_, data_, q, v, f_ext_.data());
+  f_ = tau_ - nle;
+  M_ = crba(model_, data_, q);
+}
+
+void ConstrainedMultibody::evaluate(bool jacobian, bool bias) {
+  evaluateConstraints(model_, data_, set_, cd_, jacobian, bias);
+  gatherActive(set_, cd_.g_all, g_);
+  if (jacobian) gatherActive(set_, cd_.G_all, G_);
+  if (bias) gatherActive(set_, cd_.bias_all, bias_);
+}
+
+void ConstrainedMultibody::accelerations(double t, const ConstVecRef& q, const ConstVecRef& v, double alpha,
+                                         double beta, VecRef qdd, VecRef lambda) {
+  const int nv = model_.nv, nc = set_.nc();
+  dynamicsTerms(t, q, v);
+  forwardKinematics(model_, data_, q, v, zero_v_);  // velocity-product accelerations for Gdot v
+  evaluate(true, true);
+  K_.topLeftCorner(nv, nv) = M_;
+  K_.topRightCorner(nv, nc) = G_.transpose();
+  K_.bottomLeftCorner(nc, nv) = G_;
+  rhs_.head(nv) = f_;
+  rhs_.tail(nc).noalias() = (-2.0 * alpha) * G_ * v;
+  rhs_.tail(nc) -= bias_ + (beta * beta) * g_;
+  lu_.compute(K_);
+  sol_ = lu_.solve(rhs_);
+  if (!sol_.allFinite())
+    throw std::runtime_error("constrained accelerations are not finite (singular constraint Jacobian or mass matrix?)");
+  qdd = sol_.head(nv);
+  lambda = sol_.tail(nc);
+}
+
+double ConstrainedMultibody::positionResidual(const ConstVecRef& q) {
+  forwardKinematics(model_, data_, q);
+  evaluate(false, false);
+  return g_.size() ? g_.cwiseAbs().maxCoeff() : 0.0;
+}
+
+double ConstrainedMultibody::velocityResidual(const ConstVecRef& q, const ConstVecRef& v) {
+  forwardKinematics(model_, data_, q);
+  evaluate(true, false);
+  if (!g_.size()) return 0.0;
+  nc_tmp_.noalias() = G_ * v;
+  return nc_tmp_.cwiseAbs().maxCoeff();
+}
+
+void ConstrainedMultibody::project(VecRef q, VecRef v, double tolerance, int max_iterations) {
+  if (set_.nc() == 0) return;
+  for (int it = 0; it < max_iterations; ++it) {
+    forwardKinematics(model_, data_, q);
+    evaluate(true, false);
+    if (g_.cwiseAbs().maxCoeff() <= tolerance) break;
+    GGt_.noalias() = G_ * G_.transpose();
+    lu_proj_.compute(GGt_);
+    nc_tmp_ = lu_proj_.solve(g_);
+    dv_.noalias() = -G_.transpose() * nc_tmp_;
+    integrateConfiguration(model_, q, dv_, 1.0, qtmp_);
+    q = qtmp_;
+  }
+  forwardKinematics(model_, data_, q);
+  evaluate(true, false);
+  GGt_.noalias() = G_ * G_.transpose();
+  lu_proj_.compute(GGt_);
+  nc_tmp2_.noalias() = G_ * v;
+  nc_tmp_ = lu_proj_.solve(nc_tmp2_);
+  v.noalias() -= G_.transpose() * nc_tmp_;
+}
+
+std::string ConstrainedMultibody::coordinateName(int k) const {
+  for (int i = 1; i < model_.nbodies(); ++i) {
+    const int nq = model_.joint[i].nq();
+    if (k >= model_.idx_q[i] && k < model_.idx_q[i] + nq)
+      return "q[" + std::to_string(k) + "] (body '" + model_.name[i] + "', " + jointTypeName(model_.joint[i].type) + ")";
+  }
+  return "q[" + std::to_string(k) + "]";
+}
+
+std::string ConstrainedMultibody::rowName(int k) const { return set_.describe(set_.active().at(static_cast<size_t>(k))); }
+
+ConstrainedOde::ConstrainedOde(ConstrainedMultibody& sys, double alpha, double beta)
+    : sys_(sys),
+      alpha_(alpha),
+      beta_(beta),
+      nq_(sys.model().nq),
+      nv_(sys.model().nv),
+      qdd_(sys.model().nv),
+      lambda_(sys.nc()),
+      qdot_(sys.model().nq) {
+  if (!(alpha >= 0.0) || !(beta >= 0.0))
+    throw std::invalid_argument("ConstrainedOde: Baumgarte rates alpha, beta (1/s) must be >= 0");
+}
+
+void ConstrainedOde::rhs(double t, const double* x, double* xdot) {
+  const Eigen::Map<const Eigen::VectorXd> q(x, nq_), v(x + nq_, nv_);
+  Eigen::Map<Eigen::VectorXd> qd(xdot, nq_), vd(xdot + nq_, nv_);
+  sys_.accelerations(t, q, v, alpha_, beta_, vd, lambda_);
+  configurationRate(sys_.model(), q, v, qd);
+}
+
+std::string ConstrainedOde::componentName(int k) const {
+  if (k < nq_) return sys_.coordinateName(k);
+  return "v[" + std::to_string(k - nq_) + "]";
+}
+
+Eigen::VectorXd ConstrainedOde::state(const Eigen::VectorXd& q, const Eigen::VectorXd& v) const {
+  Eigen::VectorXd x(nq_ + nv_);
+  x << q, v;
+  return x;
+}
+
+ConstrainedDae::ConstrainedDae(ConstrainedMultibody& sys)
+    : sys_(sys), nq_(sys.model().nq), nv_(sys.model().nv), nc_(sys.nc()), w_(sys.model().nv), qdot_(sys.model().nq) {}
+
+void ConstrainedDae::residual(double t, const double* y, const double* yp, double* res) {
+  const Eigen::Map<const Eigen::VectorXd> q(y, nq_), v(y + nq_, nv_), lambda(y + nq_ + nv_, nc_),
+      mu(y + nq_ + nv_ + nc_, nc_);
+  const Eigen::Map<const Eigen::VectorXd> qp(yp, nq_), vp(yp + nq_, nv_);
+  Eigen::Map<Eigen::VectorXd> rq(res, nq_), rv(res + nq_, nv_), rl(res + nq_ + nv_, nc_), rm(res + nq_ + nv_ + nc_, nc_);
+  sys_.dynamicsTerms(t, q, v);  // leaves the body poses of q in data()
+  sys_.evaluate(true, false);
+  const Eigen::MatrixXd& G = sys_.G();
+  w_ = v;
+  w_.noalias() += G.transpose() * mu;
+  configurationRate(sys_.model(), q, w_, qdot_);
+  rq = qp - qdot_;
+  rv.noalias() = sys_.massMatrix() * vp;
+  rv -= sys_.forces();
+  rv.noalias() += G.transpose() * lambda;
+  rl.noalias() = G * v;
+  rm = sys_.g();
+}
+
+void ConstrainedDae::differentialIds(double* id) const {
+  for (int k = 0; k < size(); ++k) id[k] = k < nq_ + nv_ ? 1.0 : 0.0;
+}
+
+std::vector<std::pair<int, int>> ConstrainedDae::jacobianPattern() const {
+  std::vector<std::pair<int, int>> p;
+  const int oq = 0, ov = nq_, ol = nq_ + nv_, om = nq_ + nv_ + nc_;
+  auto block = [&](int r0, int nr, int c0, int ncol) {
+    for (int j = c0; j < c0 + ncol; ++j)
+      for (int i = r0; i < r0 + nr; ++i) p.emplace_back(i, j);
+  };
+  block(oq, nq_, oq, nq_);  // q rows: q (G^T mu, quaternion rates), v, mu
+  block(oq, nq_, ov, nv_);
+  block(oq, nq_, om, nc_);
+  block(ov, nv_, oq, nq_);  // v rows: q, v (forces, M v'), lambda
+  block(ov, nv_, ov, nv_);
+  block(ov, nv_, ol, nc_);
+  block(ol, nc_, oq, nq_);  // G v rows: q, v
+  block(ol, nc_, ov, nv_);
+  block(om, nc_, oq, nq_);  // g rows: q
+  return p;
+}
+
+std::string ConstrainedDae::componentName(int k) const {
+  if (k < nq_) return sys_.coordinateName(k);
+  if (k < nq_ + nv_) return "v[" + std::to_string(k - nq_) + "]";
+  if (k < nq_ + nv_ + nc_) return "lambda[" + std::to_string(k - nq_ - nv_) + "] (" + sys_.rowName(k - nq_ - nv_) + ")";
+  return "mu[" + std::to_string(k - nq_ - nv_ - nc_) + "] (" + sys_.rowName(k - nq_ - nv_ - nc_) + ")";
+}
+
+void ConstrainedDae::initialValues(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v, Eigen::VectorXd& y,
+                                   Eigen::VectorXd& yp) {
+  if (q.size() != nq_ || v.size() != nv_) throw std::invalid_argument("ConstrainedDae::initialValues: wrong q or v size");
+  Eigen::VectorXd qdd(nv_), lambda(nc_), qdot(nq_);
+  sys_.accelerations(t, q, v, 0.0, 0.0, qdd, lambda);
+  configurationRate(sys_.model(), q, v, qdot);
+  y.setZero(size());
+  yp.setZero(size());
+  y << q, v, lambda, Eigen::VectorXd::Zero(nc_);
+  yp << qdot, qdd, Eigen::VectorXd::Zero(2 * nc_);
+}
+
+std::vector<double> ConstrainedDae::absoluteTolerances(double atol, double multiplier_atol) const {
+  std::vector<double> a(static_cast<size_t>(size()), atol);
+  for (int k = nq_ + nv_; k < size(); ++k) a[static_cast<size_t>(k)] = multiplier_atol;
+  return a;
+}
+
+}  // namespace heavesim

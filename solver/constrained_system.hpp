@@ -1,0 +1,165 @@
+// A multibody tree with loop closures, in two formulations:
+//   ConstrainedOde  x = (q, v) for CVODE / RK4: at each right-hand side the accelerations and
+//                   multipliers solve [M G^T; G 0] [v'; lambda] = [f; -Gdot v - 2 a G v - b^2 g]
+//                   (Baumgarte stabilisation with rates a, b in 1/s; a = b = 0: none).
+//   ConstrainedDae  y = (q, v, lambda, mu) for IDA, stabilised index 2 (Gear-Gupta-Leimkuhler):
+//                     q' = qdot(q, v + G^T mu),  M v' = f - G^T lambda,  G v = 0,  g(q) = 0.
+// Sign convention (both): M v' = f - G^T lambda, f = applied generalised forces minus the bias
+// forces C(q, v) (+ gravity). Nothing allocates on the right-hand-side / residual path.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/LU>
+
+#include "solver/algorithms.hpp"
+#include "solver/constraints.hpp"
+#include "solver/dae.hpp"
+#include "solver/integrator.hpp"
+
+namespace heavesim {
+
+/// A force element acting on the tree. Called with forwardKinematics(q, v) done in `data`:
+/// add generalised forces to `tau` (size nv) and body-frame wrenches (about the body origin)
+/// to `f_ext` (one per body). Must not allocate and must keep no history.
+class AppliedForces {
+ public:
+  virtual ~AppliedForces() = default;
+  virtual void apply(double t, const Model& model, const Data& data, const ConstVecRef& q, const ConstVecRef& v,
+                     VecRef tau, Force* f_ext) const = 0;
+};
+
+/// Linear spring-damper between point_a on body a and point_b on body b (body frames; 0 = world):
+/// tension T = k (L - l0) + c dL/dt along the line (N), pulling the points together when T > 0.
+class PointToPointSpring : public AppliedForces {
+ public:
+  PointToPointSpring(int body_a, const Vec3& point_a, int body_b, const Vec3& point_b, double stiffness,
+                     double rest_length, double damping = 0.0);
+  void apply(double t, const Model& model, const Data& data, const ConstVecRef& q, const ConstVecRef& v, VecRef tau,
+             Force* f_ext) const override;
+  /// Current length (m); needs forwardKinematics(q).
+  double length(const Data& data) const;
+
+ private:
+  int a_, b_;
+  Vec3 pa_, pb_;
+  double k_, l0_, c_;
+};
+
+/// Constant generalised force on one velocity coordinate (N m or N), e.g. a drive torque.
+class ConstantJointForce : public AppliedForces {
+ public:
+  ConstantJointForce(int v_index, double value) : i_(v_index), value_(value) {}
+  void apply(double, const Model&, const Data&, const ConstVecRef&, const ConstVecRef&, VecRef tau,
+             Force*) const override {
+    tau[i_] += value_;
+  }
+
+ private:
+  int i_;
+  double value_;
+};
+
+class ConstrainedMultibody {
+ public:
+  ConstrainedMultibody(Model model, std::vector<LoopClosure> closures,
+                       std::vector<std::shared_ptr<const AppliedForces>> forces);
+
+  const Model& model() const { return model_; }
+  const ConstraintSet& constraints() const { return set_; }
+  Data& data() { return data_; }
+  int nc() const { return set_.nc(); }
+
+  /// Assembles (see heavesim::assemble): sets the active constraint rows and resizes the
+  /// workspaces. Must be called before anything below.
+  AssemblyResult assemble(const Eigen::VectorXd& q_guess, const Eigen::VectorXd& v_guess,
+                          const AssemblyOptions& options = {});
+
+  /// Mass matrix M and f = tau + J^T f_ext - C(q, v) into M_ and f_ (no allocation).
+  void dynamicsTerms(double t, const ConstVecRef& q, const ConstVecRef& v);
+  /// Constrained accelerations and multipliers with Baumgarte rates alpha, beta (1/s).
+  void accelerations(double t, const ConstVecRef& q, const ConstVecRef& v, double alpha, double beta, VecRef qdd,
+                     VecRef lambda);
+  /// max |g(q)| over the active rows (m or rad).
+  double positionResidual(const ConstVecRef& q);
+  /// max |G(q) v| over the active rows (m/s or rad/s).
+  double velocityResidual(const ConstVecRef& q, const ConstVecRef& v);
+  /// Moves q onto g = 0 (minimum-norm Gauss-Newton steps) and v onto G v = 0. Preallocated.
+  void project(VecRef q, VecRef v, double tolerance = 1e-14, int max_iterations = 10);
+
+  const Eigen::MatrixXd& massMatrix() const { return M_; }
+  const Eigen::VectorXd& forces() const { return f_; }
+  /// Active-row constraint quantities of the last evaluation.
+  const Eigen::VectorXd& g() const { return g_; }
+  const Eigen::MatrixXd& G() const { return G_; }
+  const Eigen::VectorXd& gdotv() const { return bias_; }
+
+  /// Evaluates g and G (and Gdot v if `bias`, which needs forwardKinematics(q, v, 0) first)
+  /// on the active rows from the kinematics in data().
+  void evaluate(bool jacobian, bool bias);
+
+  std::string coordinateName(int k) const;  ///< "q[k] (body 'name', revolute)"
+  std::string rowName(int k) const;         ///< active row k
+
+ private:
+  void resize();
+
+  Model model_;
+  ConstraintSet set_;
+  std::vector<std::shared_ptr<const AppliedForces>> forces_;
+  Data data_;
+  ConstraintData cd_;
+  std::vector<Force> f_ext_;
+  Eigen::VectorXd tau_, f_, zero_v_, g_, bias_, rhs_, sol_, dv_, qtmp_, nc_tmp_, nc_tmp2_;
+  Eigen::MatrixXd M_, G_, K_, GGt_;
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu_proj_;
+};
+
+/// x = (q, v); see the file comment.
+class ConstrainedOde : public OdeSystem {
+ public:
+  /// `sys` must be assembled and outlive this object.
+  explicit ConstrainedOde(ConstrainedMultibody& sys, double baumgarte_alpha = 0.0, double baumgarte_beta = 0.0);
+  int size() const override { return nq_ + nv_; }
+  void rhs(double t, const double* x, double* xdot) override;
+  std::string componentName(int k) const override;
+  Eigen::VectorXd state(const Eigen::VectorXd& q, const Eigen::VectorXd& v) const;
+  ConstrainedMultibody& system() { return sys_; }
+
+ private:
+  ConstrainedMultibody& sys_;
+  double alpha_, beta_;
+  int nq_, nv_;
+  Eigen::VectorXd qdd_, lambda_, qdot_;
+};
+
+/// y = (q, v, lambda, mu); see the file comment.
+class ConstrainedDae : public DaeSystem {
+ public:
+  explicit ConstrainedDae(ConstrainedMultibody& sys);
+  int size() const override { return nq_ + nv_ + 2 * nc_; }
+  void residual(double t, const double* y, const double* yp, double* res) override;
+  void differentialIds(double* id) const override;
+  std::vector<std::pair<int, int>> jacobianPattern() const override;
+  std::string componentName(int k) const override;
+
+  /// Consistent (y, y') from consistent (q, v): lambda and v' from the constrained
+  /// acceleration system, mu = 0.
+  void initialValues(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v, Eigen::VectorXd& y,
+                     Eigen::VectorXd& yp);
+  /// Absolute tolerances: `atol` on q and v, `multiplier_atol` on lambda and mu (see
+  /// DaeOptions::atol_per_component).
+  std::vector<double> absoluteTolerances(double atol, double multiplier_atol) const;
+  ConstrainedMultibody& system() { return sys_; }
+
+ private:
+  ConstrainedMultibody& sys_;
+  int nq_, nv_, nc_;
+  Eigen::VectorXd w_, qdot_;
+};
+
+}  // namespace heavesim

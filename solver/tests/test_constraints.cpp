@@ -1,0 +1,378 @@
+// Loop-closure constraints: derivatives against finite differences on random 3D trees, redundancy
+// detection, assembly, and planar mechanisms (four-bar, slider-crank) against their analytic
+// kinematics; the ODE (multipliers + Baumgarte) and DAE (GGL + IDA) formulations against each
+// other and against conservation of energy.
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <new>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "solver/constrained_system.hpp"
+#include "solver/tests/random_models.hpp"
+
+// Counts heap allocations so the tests can check the right-hand side / residual paths.
+namespace {
+std::atomic<long> g_allocations{0};
+}
+void* operator new(std::size_t n) {
+  ++g_allocations;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+using namespace heavesim;
+
+namespace {
+
+Mat6 rodInertia(double m, double length, const Vec3& com) {
+  const double I = m * length * length / 12.0;
+  return rigidInertia(m, com, Vec3(1e-4 * I + I, I, I).asDiagonal());
+}
+
+SE3 at(double x, double y, double z = 0.0) { return SE3(Mat3::Identity(), Vec3(x, y, z)); }
+
+// Four-bar: ground pivots O = (0,0) and D = (d,0); crank a (body 1, absolute angle th2), coupler b
+// (body 2 on the crank tip, relative angle), rocker c (body 3 about D, absolute angle th4).
+// Closure: revolute between the coupler tip (b,0) and the rocker tip (c,0).
+struct FourBar {
+  double a = 0.3, b = 1.0, c = 0.8, d = 0.9;
+  Model model;
+  std::vector<LoopClosure> closures;
+  FourBar() {
+    model.gravity = Vec3(0, -9.81, 0);
+    model.addBody(0, Joint::revolute(Vec3::UnitZ()), rodInertia(1.0, a, Vec3(a / 2, 0, 0)), "crank");
+    model.addBody(1, Joint::revolute(Vec3::UnitZ(), at(a, 0)), rodInertia(2.0, b, Vec3(b / 2, 0, 0)), "coupler");
+    model.addBody(0, Joint::revolute(Vec3::UnitZ(), at(d, 0)), rodInertia(1.5, c, Vec3(c / 2, 0, 0)), "rocker");
+    closures.push_back({"coupler-rocker", ClosureType::Revolute, 2, at(b, 0), 3, at(c, 0)});
+  }
+  // open-branch analytic position: coupler and rocker absolute angles for crank angle th2
+  void angles(double th2, double& th3, double& th4) const {
+    const Eigen::Vector2d A(a * std::cos(th2), a * std::sin(th2)), D(d, 0.0);
+    const Eigen::Vector2d AD = D - A;
+    const double e = AD.norm();
+    // triangle A-B-D with |AB| = b, |BD| = c: angle at A between AD and AB
+    const double alpha = std::acos((b * b + e * e - c * c) / (2 * b * e));
+    const double phi = std::atan2(AD.y(), AD.x());
+    th3 = phi + alpha;  // B above the line A-D
+    const Eigen::Vector2d B = A + b * Eigen::Vector2d(std::cos(th3), std::sin(th3));
+    th4 = std::atan2(B.y() - D.y(), B.x() - D.x());
+  }
+};
+
+double wrap(double x) { return std::remainder(x, 2 * M_PI); }
+
+}  // namespace
+
+TEST(Constraints, JacobianAndBiasMatchFiniteDifferencesOnRandomTrees) {
+  std::mt19937 rng(7);
+  for (int trial = 0; trial < 4; ++trial) {
+    testmodels::RandomTreeOptions o;
+    o.nbodies = 7;
+    Model model = testmodels::randomTree(rng, o);
+    std::vector<LoopClosure> closures;
+    const ClosureType types[] = {ClosureType::Revolute, ClosureType::Prismatic, ClosureType::Spherical,
+                                 ClosureType::Fixed};
+    for (int k = 0; k < 4; ++k) {
+      std::uniform_int_distribution<int> pick(0, model.nbodies() - 1);
+      int a = pick(rng), b = pick(rng);
+      while (b == a) b = pick(rng);
+      closures.push_back({"c" + std::to_string(k), types[k], a, testmodels::randomTransform(rng), b,
+                          testmodels::randomTransform(rng)});
+    }
+    ConstraintSet set(model, closures);
+    EXPECT_EQ(set.nrows(), 5 + 5 + 3 + 6);
+    Data data(model);
+    ConstraintData cd(model, set);
+    const Eigen::VectorXd q = testmodels::randomConfiguration(rng, model);
+    const Eigen::VectorXd v = testmodels::randomVector(rng, model.nv);
+    forwardKinematics(model, data, q, v, Eigen::VectorXd::Zero(model.nv));
+    evaluateConstraints(model, data, set, cd, true, true);
+    const Eigen::MatrixXd G = cd.G_all;
+    const Eigen::VectorXd bias = cd.bias_all;
+    // along the constant-velocity path q(t) = q (+) v t: dg/dt = G v, d(G v)/dt = Gdot v
+    const double h = 1e-5;
+    Eigen::VectorXd qp(model.nq), qm(model.nq);
+    integrateConfiguration(model, q, v, h, qp);
+    integrateConfiguration(model, q, v, -h, qm);
+    forwardKinematics(model, data, qp);
+    evaluateConstraints(model, data, set, cd, true, false);
+    const Eigen::VectorXd gp = cd.g_all, Gvp = cd.G_all * v;
+    forwardKinematics(model, data, qm);
+    evaluateConstraints(model, data, set, cd, true, false);
+    const Eigen::VectorXd gm = cd.g_all, Gvm = cd.G_all * v;
+    const Eigen::VectorXd dg = (gp - gm) / (2 * h), dGv = (Gvp - Gvm) / (2 * h);
+    const Eigen::VectorXd Gv = G * v;
+    for (int r = 0; r < set.nrows(); ++r) {
+      EXPECT_NEAR(Gv[r], dg[r], 1e-7 * (1.0 + std::abs(Gv[r]))) << set.describe(r);
+      EXPECT_NEAR(bias[r], dGv[r], 1e-6 * (1.0 + std::abs(bias[r]))) << set.describe(r);
+    }
+  }
+}
+
+TEST(Constraints, FourBarRedundantRowsDroppedAndReported) {
+  FourBar fb;
+  ConstrainedMultibody sys(fb.model, fb.closures, {});
+  double th3, th4;
+  fb.angles(0.7, th3, th4);
+  Eigen::Vector3d q(0.7, th3 - 0.7 + 0.05, th4 - 0.04);  // approximate guess
+  AssemblyOptions opt;
+  opt.held = {0};
+  const AssemblyResult r = sys.assemble(q, Eigen::Vector3d(1.0, 0, 0), opt);
+  EXPECT_EQ(sys.constraints().nrows(), 5);
+  EXPECT_EQ(r.redundancy.rank, 2);
+  EXPECT_EQ(sys.nc(), 2);
+  ASSERT_EQ(r.redundancy.messages.size(), 3u);
+  EXPECT_EQ(r.redundancy.messages[0],
+            "redundant constraint row dropped: closure 'coupler-rocker' (revolute): translation along world z");
+  EXPECT_EQ(r.redundancy.messages[1],
+            "redundant constraint row dropped: closure 'coupler-rocker' (revolute): rotation about joint x");
+  EXPECT_EQ(r.redundancy.messages[2],
+            "redundant constraint row dropped: closure 'coupler-rocker' (revolute): rotation about joint y");
+  EXPECT_EQ(sys.rowName(0), "closure 'coupler-rocker' (revolute): translation along world x");
+}
+
+TEST(Constraints, FourBarAssemblyAndVelocityProjectionMatchAnalyticKinematics) {
+  FourBar fb;
+  for (double th2 : {0.0, 0.7, 2.0, -2.5}) {
+    ConstrainedMultibody sys(fb.model, fb.closures, {});
+    double th3, th4;
+    fb.angles(th2, th3, th4);
+    const double w2 = 1.7;
+    AssemblyOptions opt;
+    opt.held = {0};
+    const AssemblyResult r =
+        sys.assemble(Eigen::Vector3d(th2, th3 - th2 + 0.1, th4 + 0.08), Eigen::Vector3d(w2, 0.3, -0.2), opt);
+    EXPECT_EQ(r.q[0], th2);
+    EXPECT_NEAR(wrap(r.q[0] + r.q[1] - th3), 0.0, 1e-12);
+    EXPECT_NEAR(wrap(r.q[2] - th4), 0.0, 1e-12);
+    EXPECT_LT(r.residual, 1e-13);
+    // velocity closure: w3 = a w2 sin(th4 - th2) / (b sin(th3 - th4)), w4 = a w2 sin(th2 - th3) / (c sin(th4 - th3))
+    const double w3 = fb.a * w2 * std::sin(th4 - th2) / (fb.b * std::sin(th3 - th4));
+    const double w4 = fb.a * w2 * std::sin(th2 - th3) / (fb.c * std::sin(th4 - th3));
+    EXPECT_EQ(r.v[0], w2);
+    EXPECT_NEAR(r.v[0] + r.v[1], w3, 1e-12);
+    EXPECT_NEAR(r.v[2], w4, 1e-12);
+  }
+}
+
+TEST(Constraints, UnassemblableMechanismIsReported) {
+  FourBar fb;
+  // coupler 0.2 m, rocker 0.1 m: |A D| >= d - a = 0.6 m > b + c = 0.3 m, the loop cannot close
+  fb.closures[0].X_a_joint = at(0.2, 0);
+  fb.closures[0].X_b_joint = at(0.1, 0);
+  Model m = fb.model;
+  ConstrainedMultibody sys(m, fb.closures, {});
+  try {
+    sys.assemble(Eigen::Vector3d(0.0, 0.5, 1.0), Eigen::Vector3d::Zero());
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    const std::string s = e.what();
+    EXPECT_NE(s.find("cannot assemble the mechanism"), std::string::npos) << s;
+    EXPECT_NE(s.find("closure 'coupler-rocker'"), std::string::npos) << s;
+  }
+  // the crank held where the loop cannot close although other crank angles would
+  FourBar fb2;
+  fb2.a = 0.6;
+  fb2.closures.clear();
+  Model m2;
+  m2.addBody(0, Joint::revolute(Vec3::UnitZ()), rodInertia(1.0, 0.6, Vec3(0.3, 0, 0)), "crank");
+  m2.addBody(1, Joint::revolute(Vec3::UnitZ(), at(0.6, 0)), rodInertia(2.0, 0.2, Vec3(0.1, 0, 0)), "coupler");
+  m2.addBody(0, Joint::revolute(Vec3::UnitZ(), at(0.9, 0)), rodInertia(1.5, 0.2, Vec3(0.1, 0, 0)), "rocker");
+  ConstrainedMultibody sys2(m2, {{"tip", ClosureType::Revolute, 2, at(0.2, 0), 3, at(0.2, 0)}}, {});
+  AssemblyOptions held;
+  held.held = {0};
+  try {
+    sys2.assemble(Eigen::Vector3d(M_PI, 0.0, 0.0), Eigen::Vector3d::Zero(), held);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("held coordinates may over-determine it"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Constraints, BadInputIsRejectedWithClearMessages) {
+  FourBar fb;
+  auto expectMessage = [&](std::vector<LoopClosure> c, const std::string& text) {
+    try {
+      ConstraintSet s(fb.model, c);
+      FAIL() << "accepted: " << text;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
+    }
+  };
+  expectMessage({{"x", ClosureType::Revolute, 2, SE3(), 9, SE3()}}, "loop closure 0 'x': body index 9 outside 0..3");
+  expectMessage({{"x", ClosureType::Revolute, 2, SE3(), 2, SE3()}}, "connects body 2 to itself");
+  expectMessage({{"x", ClosureType::Fixed, 1, SE3(), 2, SE3()}, {"x", ClosureType::Fixed, 1, SE3(), 3, SE3()}},
+                "loop closure 1 'x': duplicate name");
+  expectMessage({{"", ClosureType::Fixed, 1, SE3(), 2, SE3()}}, "needs a name");
+  expectMessage({{"skew", ClosureType::Fixed, 1, SE3(2.0 * Mat3::Identity(), Vec3::Zero()), 2, SE3()}},
+                "joint frame orientation is not a rotation matrix");
+  ConstrainedMultibody sys(fb.model, fb.closures, {});
+  AssemblyOptions opt;
+  opt.held = {5};
+  try {
+    sys.assemble(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), opt);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("held coordinate 5 is not a velocity index 0..2"), std::string::npos) << e.what();
+  }
+  try {
+    sys.assemble(Eigen::Vector2d::Zero(), Eigen::Vector3d::Zero());
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("q has 2 entries (model nq = 3)"), std::string::npos) << e.what();
+  }
+}
+
+namespace {
+
+// Slider-crank: crank r (body 1 about O), rod l (body 2 on the crank tip), slider (body 3,
+// prismatic along world x). Closure: revolute between the rod tip and the slider.
+// Analytic: x = r cos th + sqrt(l^2 - r^2 sin^2 th), xdot = -r w sin th (1 + r cos th / sqrt(...)).
+struct SliderCrank {
+  double r = 0.2, l = 0.7;
+  Model model;
+  std::vector<LoopClosure> closures;
+  explicit SliderCrank(bool prismatic_closure) {
+    model.gravity = Vec3(0, -9.81, 0);
+    model.addBody(0, Joint::revolute(Vec3::UnitZ()), rodInertia(1.0, r, Vec3(r / 2, 0, 0)), "crank");
+    model.addBody(1, Joint::revolute(Vec3::UnitZ(), at(r, 0)), rodInertia(1.5, l, Vec3(l / 2, 0, 0)), "rod");
+    if (!prismatic_closure) {
+      model.addBody(0, Joint::prismatic(Vec3::UnitX()), rigidInertia(0.8, Vec3::Zero(), 1e-3 * Mat3::Identity()),
+                    "slider");
+      closures.push_back({"rod-slider", ClosureType::Revolute, 2, at(l, 0), 3, SE3()});
+    } else {
+      // slider hinged to the rod in the tree; the guide is a prismatic closure to the world
+      // (joint z axis of the ground frame along world x)
+      model.addBody(2, Joint::revolute(Vec3::UnitZ(), at(l, 0)),
+                    rigidInertia(0.8, Vec3::Zero(), 1e-3 * Mat3::Identity()), "slider");
+      const Mat3 z_along_x = axisAngle(Vec3::UnitY(), M_PI / 2);
+      closures.push_back({"guide", ClosureType::Prismatic, 0, SE3(z_along_x, Vec3::Zero()), 3,
+                          SE3(z_along_x, Vec3::Zero())});
+    }
+  }
+  double x(double th) const { return r * std::cos(th) + std::sqrt(l * l - r * r * std::sin(th) * std::sin(th)); }
+  double xdot(double th, double w) const {
+    const double s = std::sqrt(l * l - r * r * std::sin(th) * std::sin(th));
+    return -r * w * std::sin(th) * (1.0 + r * std::cos(th) / s);
+  }
+};
+
+}  // namespace
+
+TEST(Constraints, SliderCrankBothClosureTypesMatchAnalyticKinematics) {
+  for (bool prismatic : {false, true}) {
+    SliderCrank sc(prismatic);
+    ConstrainedMultibody sys(sc.model, sc.closures, {});
+    const double th = 0.9, w = -2.3;
+    const double phi = std::asin(-sc.r * std::sin(th) / sc.l);  // rod absolute angle
+    Eigen::Vector3d q0(th, phi - th + 0.05, prismatic ? -(phi - 0.03) : sc.x(th) + 0.02);
+    AssemblyOptions opt;
+    opt.held = {0};
+    const AssemblyResult r = sys.assemble(q0, Eigen::Vector3d(w, 0, 0), opt);
+    EXPECT_EQ(sys.nc(), 2) << (prismatic ? "prismatic" : "revolute");
+    forwardKinematics(sys.model(), sys.data(), r.q, r.v);
+    const Vec3 p = pointPosition(sys.data(), 3, Vec3::Zero());
+    const Vec3 pv = pointVelocity(sys.data(), 3, Vec3::Zero());
+    EXPECT_NEAR(p.x(), sc.x(th), 1e-12);
+    EXPECT_NEAR(p.y(), 0.0, 1e-12);
+    EXPECT_NEAR(pv.x(), sc.xdot(th, w), 1e-12);
+    EXPECT_NEAR(pv.y(), 0.0, 1e-12);
+  }
+}
+
+TEST(Constraints, FourBarIdaAndOdeAgreeConserveEnergyAndFollowAnalyticKinematics) {
+  FourBar fb;
+  ConstrainedMultibody sys(fb.model, fb.closures, {});
+  double th3, th4;
+  fb.angles(0.4, th3, th4);
+  AssemblyOptions opt;
+  opt.held = {0};
+  const AssemblyResult as = sys.assemble(Eigen::Vector3d(0.4, th3 - 0.4, th4), Eigen::Vector3d(3.0, 0, 0), opt);
+  auto energy = [&](const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
+    forwardKinematics(sys.model(), sys.data(), q, v);
+    return kineticEnergy(sys.model(), sys.data()) + potentialEnergy(sys.model(), sys.data());
+  };
+  const double E0 = energy(as.q, as.v);
+  const std::vector<double> times = outputTimes(0.0, 2.0, 0.1);
+
+  // reference: the ODE path with CVODE BDF at rtol = atol = 1e-13
+  std::vector<Eigen::VectorXd> ref;
+  {
+    ConstrainedOde ode(sys, 20.0, 20.0);
+    IntegratorOptions iopt;
+    iopt.rtol = 1e-13;
+    iopt.atol = 1e-13;
+    integrate(ode, ode.state(as.q, as.v), times, iopt, [&](double, const Eigen::VectorXd& x) { ref.push_back(x.head(3)); });
+  }
+  // DAE with IDA, dense and KLU linear solvers
+  ConstrainedDae dae(sys);
+  Eigen::VectorXd y0, yp0;
+  dae.initialValues(0.0, as.q, as.v, y0, yp0);
+  for (LinearSolver ls : {LinearSolver::Dense, LinearSolver::Klu}) {
+    DaeOptions dopt;
+    dopt.rtol = 1e-10;
+    dopt.atol = 1e-10;
+    dopt.atol_per_component = dae.absoluteTolerances(1e-10, 1.0);
+    dopt.linear_solver = ls;
+    double max_g = 0.0, max_dE = 0.0, max_kin = 0.0, max_dq = 0.0, swing = 0.0;
+    size_t k = 0;
+    integrateDae(dae, y0, yp0, times, dopt, [&](double, const Eigen::VectorXd& y, const Eigen::VectorXd&) {
+      const Eigen::VectorXd q = y.head(3), v = y.segment(3, 3);
+      max_dq = std::max(max_dq, (q - ref[k++]).cwiseAbs().maxCoeff());
+      swing = std::max(swing, std::abs(q[0] - as.q[0]));
+      max_g = std::max(max_g, sys.positionResidual(q));
+      max_dE = std::max(max_dE, std::abs(energy(q, v) - E0));
+      double a3, a4;
+      fb.angles(q[0], a3, a4);
+      max_kin = std::max({max_kin, std::abs(wrap(q[0] + q[1] - a3)), std::abs(wrap(q[2] - a4))});
+    });
+    const char* name = ls == LinearSolver::Dense ? "dense" : "klu";
+    EXPECT_GT(swing, 0.5) << name;  // the mechanism really moves
+    EXPECT_LT(max_g, 1e-10) << name;
+    EXPECT_LT(max_kin, 1e-9) << name;  // positions follow the analytic loop closure
+    EXPECT_LT(max_dE, 1e-7 * std::abs(E0)) << name;
+    // global error of a 2 s run at rtol 1e-10 (measured ~5e-8)
+    EXPECT_LT(max_dq, 1e-6) << name;
+  }
+  // ODE with CVODE BDF and Baumgarte stabilisation at the same tolerance
+  ConstrainedOde ode(sys, 20.0, 20.0);
+  IntegratorOptions iopt;
+  iopt.method = Method::CvodeBdf;
+  iopt.rtol = 1e-10;
+  iopt.atol = 1e-10;
+  size_t k = 0;
+  double dq = 0.0, max_g_ode = 0.0;
+  integrate(ode, ode.state(as.q, as.v), times, iopt, [&](double, const Eigen::VectorXd& x) {
+    dq = std::max(dq, (x.head(3) - ref[k++]).cwiseAbs().maxCoeff());
+    max_g_ode = std::max(max_g_ode, sys.positionResidual(x.head(3)));
+  });
+  EXPECT_LT(dq, 1e-6);
+  EXPECT_LT(max_g_ode, 1e-8);  // Baumgarte keeps the drift at the tolerance level
+}
+
+TEST(Constraints, RightHandSideAndResidualDoNotAllocate) {
+  SliderCrank sc(true);
+  auto spring = std::make_shared<PointToPointSpring>(2, Vec3(0.3, 0, 0), 0, Vec3(0.1, 0.5, 0), 50.0, 0.3, 0.5);
+  ConstrainedMultibody sys(sc.model, sc.closures, {spring, std::make_shared<ConstantJointForce>(0, 1.5)});
+  AssemblyOptions opt;
+  opt.held = {0};
+  const AssemblyResult r = sys.assemble(Eigen::Vector3d(0.9, -1.2, 0.3), Eigen::Vector3d(1.0, 0, 0), opt);
+  ConstrainedOde ode(sys, 5.0, 5.0);
+  ConstrainedDae dae(sys);
+  Eigen::VectorXd x = ode.state(r.q, r.v), xdot(x.size()), y, yp;
+  dae.initialValues(0.0, r.q, r.v, y, yp);
+  Eigen::VectorXd res(y.size());
+  Eigen::VectorXd q = r.q, v = r.v;
+  ode.rhs(0.0, x.data(), xdot.data());  // warm up
+  const long before = g_allocations.load();
+  ode.rhs(0.1, x.data(), xdot.data());
+  dae.residual(0.1, y.data(), yp.data(), res.data());
+  sys.project(q, v);
+  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_LT(res.cwiseAbs().maxCoeff(), 1e-9);  // consistent initial values satisfy the DAE
+}
