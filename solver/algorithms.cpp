@@ -9,21 +9,17 @@ namespace {
 inline Quat readQuat(const double* q) { return Quat(q[0], q[1], q[2], q[3]).normalized(); }
 
 /// X_parent_body = X_parent_joint * X_J(q).
-inline void jointTransform(const Joint& j, const double* q, SE3& X) {
+inline void jointTransform(const Model& m, int i, const double* q, SE3& X) {
+  const Joint& j = m.joint[i];
   const SE3& P = j.X_parent_joint;
   switch (j.type) {
     case JointType::Fixed:
       X = P;
       break;
     case JointType::Revolute: {
-      // Rodrigues with one sincos; the axis is a unit vector
-      const double s = std::sin(q[0]), c = std::cos(q[0]), t = 1.0 - c;
-      const Vec3& k = j.axis;
-      Mat3 RJ;
-      RJ << t * k.x() * k.x() + c, t * k.x() * k.y() - s * k.z(), t * k.x() * k.z() + s * k.y(),
-          t * k.x() * k.y() + s * k.z(), t * k.y() * k.y() + c, t * k.y() * k.z() - s * k.x(),
-          t * k.x() * k.z() - s * k.y(), t * k.y() * k.z() + s * k.x(), t * k.z() * k.z() + c;
-      X.R.noalias() = P.R * RJ;
+      // Rodrigues folded into the placement: P.R * R_J(q) = P.R + sin q (P.R K) + (1 - cos q) (P.R K^2)
+      const double s = std::sin(q[0]), c = 1.0 - std::cos(q[0]);
+      X.R = P.R + s * m.rev_B[i] + c * m.rev_C[i];
       X.p = P.p;
       break;
     }
@@ -80,7 +76,7 @@ inline Force addedInertiaGravityCorrection(const Model& m, const Data& d, int i)
 
 void forwardKinematics(const Model& model, Data& data, const ConstVecRef& q) {
   for (int i = 1; i < model.nbodies(); ++i) {
-    jointTransform(model.joint[i], q.data() + model.idx_q[i], data.X_parent_body[i]);
+    jointTransform(model, i, q.data() + model.idx_q[i], data.X_parent_body[i]);
     const int p = model.parent[i];
     data.X_world_body[i] = p == 0 ? data.X_parent_body[i] : data.X_world_body[p] * data.X_parent_body[i];
   }
@@ -88,7 +84,7 @@ void forwardKinematics(const Model& model, Data& data, const ConstVecRef& q) {
 
 void forwardKinematics(const Model& model, Data& data, const ConstVecRef& q, const ConstVecRef& v) {
   for (int i = 1; i < model.nbodies(); ++i) {
-    jointTransform(model.joint[i], q.data() + model.idx_q[i], data.X_parent_body[i]);
+    jointTransform(model, i, q.data() + model.idx_q[i], data.X_parent_body[i]);
     const int p = model.parent[i];
     data.X_world_body[i] = p == 0 ? data.X_parent_body[i] : data.X_world_body[p] * data.X_parent_body[i];
     const Motion vJ = jointVelocity(model, i, v.data() + model.idx_v[i]);
@@ -113,7 +109,7 @@ const Eigen::VectorXd& rnea(const Model& model, Data& data, const ConstVecRef& q
   const int nb = model.nbodies();
   for (int i = 1; i < nb; ++i) {
     SE3& X = data.X_parent_body[i];
-    jointTransform(model.joint[i], q.data() + model.idx_q[i], X);
+    jointTransform(model, i, q.data() + model.idx_q[i], X);
     const int p = model.parent[i];
     const Motion vJ = jointVelocity(model, i, v.data() + model.idx_v[i]);
     const Motion aJ = jointVelocity(model, i, qdd.data() + model.idx_v[i]);
@@ -141,124 +137,204 @@ const Eigen::VectorXd& rnea(const Model& model, Data& data, const ConstVecRef& q
   return data.tau;
 }
 
+namespace {
+/// Spatial inertia of body i in world coordinates (about the world origin).
+inline void worldInertia(const Model& m, int i, const SE3& X_world_body, Mat6& I) {
+  if (!m.rigid[i]) {
+    I = inertiaToParent(X_world_body, m.inertia[i]);
+    return;
+  }
+  // A = R Ic R^T + m (|c|^2 1 - c c^T), H = m [c]x, M = m 1; scalar code on the symmetric
+  // upper triangle (Eigen's 3x3 products are not competitive here).
+  const double mass = m.mass[i];
+  const Mat3& R = X_world_body.R;
+  const Mat3& Ic = m.I_com[i];
+  const Vec3 c = R * m.com[i] + X_world_body.p;
+  double T[3][3];  // T = R Ic
+  for (int r = 0; r < 3; ++r)
+    for (int k = 0; k < 3; ++k) T[r][k] = R(r, 0) * Ic(0, k) + R(r, 1) * Ic(1, k) + R(r, 2) * Ic(2, k);
+  const double c2 = c.squaredNorm();
+  for (int r = 0; r < 3; ++r)
+    for (int k = r; k < 3; ++k) {
+      const double a = T[r][0] * R(k, 0) + T[r][1] * R(k, 1) + T[r][2] * R(k, 2) +
+                       mass * ((r == k ? c2 : 0.0) - c[r] * c[k]);
+      I(r, k) = a;
+      I(k, r) = a;
+    }
+  const double mx = mass * c.x(), my = mass * c.y(), mz = mass * c.z();
+  I(0, 3) = 0.0, I(0, 4) = -mz, I(0, 5) = my;
+  I(1, 3) = mz, I(1, 4) = 0.0, I(1, 5) = -mx;
+  I(2, 3) = -my, I(2, 4) = mx, I(2, 5) = 0.0;
+  I(3, 0) = 0.0, I(4, 0) = -mz, I(5, 0) = my;
+  I(3, 1) = mz, I(4, 1) = 0.0, I(5, 1) = -mx;
+  I(3, 2) = -my, I(4, 2) = mx, I(5, 2) = 0.0;
+  I.bottomRightCorner<3, 3>() = mass * Mat3::Identity();
+}
+}  // namespace
+
+// The articulated-body algorithm in world coordinates: articulated inertias of children are
+// added to their parents without any per-body inertia transform (each body's rigid inertia is
+// moved to the world once, from its 10 parameters), which saves about half the flops of the
+// body-frame formulation.
 const Eigen::VectorXd& aba(const Model& model, Data& data, const ConstVecRef& q, const ConstVecRef& v,
                            const ConstVecRef& tau, const Force* f_ext) {
   const int nb = model.nbodies();
-  // pass 1: kinematics, rigid-body inertias and bias forces
+  // pass 1: poses, world-frame joint axes, velocities, rigid inertias, bias forces
   for (int i = 1; i < nb; ++i) {
     SE3& X = data.X_parent_body[i];
-    jointTransform(model.joint[i], q.data() + model.idx_q[i], X);
+    jointTransform(model, i, q.data() + model.idx_q[i], X);
     const int p = model.parent[i];
-    const Motion vJ = jointVelocity(model, i, v.data() + model.idx_v[i]);
-    if (p == 0) {
-      data.v[i] = vJ;
-      data.c[i].setZero();
-    } else {
-      data.v[i] = X.actInvMotion(data.v[p]) + vJ;
-      data.c[i] = crossMotion(data.v[i], vJ);
+    SE3& oM = data.X_world_body[i];
+    if (p == 0)
+      oM = X;
+    else {
+      oM.R.noalias() = data.X_world_body[p].R * X.R;
+      oM.p.noalias() = data.X_world_body[p].R * X.p;
+      oM.p += data.X_world_body[p].p;
     }
-    const Mat6& I = model.inertia[i];
-    data.IA[i] = I;
-    data.pA[i] = crossForce(data.v[i], I * data.v[i]);
-    if (f_ext) data.pA[i] -= f_ext[i];
+    const double* vi = v.data() + model.idx_v[i];
+    const Joint& j = model.joint[i];
+    Motion vJ;
+    switch (j.type) {
+      case JointType::Fixed: vJ.setZero(); break;
+      case JointType::Revolute: {
+        Motion& s = data.oS[i];
+        s.head<3>().noalias() = oM.R * j.axis;
+        s.tail<3>() = oM.p.cross(s.head<3>());
+        vJ = s * vi[0];
+        break;
+      }
+      case JointType::Prismatic: {
+        Motion& s = data.oS[i];
+        s.head<3>().setZero();
+        s.tail<3>().noalias() = oM.R * j.axis;
+        vJ = s * vi[0];
+        break;
+      }
+      case JointType::Spherical:
+      case JointType::Free: {
+        Mat6& S = data.oSm[i];  // columns: world images of the body-frame unit twists
+        S.topLeftCorner<3, 3>() = oM.R;
+        S.bottomLeftCorner<3, 3>() = skew(oM.p) * oM.R;
+        if (j.nv() == 6) {
+          S.topRightCorner<3, 3>().setZero();
+          S.bottomRightCorner<3, 3>() = oM.R;
+          vJ.noalias() = S * Eigen::Map<const Vec6>(vi);
+        } else {
+          vJ.noalias() = S.leftCols<3>() * Eigen::Map<const Vec3>(vi);
+        }
+        break;
+      }
+    }
+    if (p == 0) {
+      data.ov[i] = vJ;
+      data.oc[i].setZero();
+    } else {
+      data.ov[i] = data.ov[p] + vJ;
+      data.oc[i] = crossMotion(data.ov[i], vJ);
+    }
+    Mat6& IA = data.IA[i];
+    worldInertia(model, i, oM, IA);
+    data.pA[i] = crossForce(data.ov[i], IA * data.ov[i]);
+    if (f_ext) data.pA[i] -= oM.actForce(f_ext[i]);
+    if (model.has_added_inertia && model.added_inertia[i].any())
+      data.pA[i] += oM.actForce(addedInertiaGravityCorrection(model, data, i));
   }
-  if (model.has_added_inertia) {
-    forwardKinematics(model, data, q);
-    for (int i = 1; i < nb; ++i) data.pA[i] += addedInertiaGravityCorrection(model, data, i);
-  }
-  // pass 2: articulated inertias, leaves to root
+  // pass 2: articulated inertias and bias forces, leaves to root (all in world coordinates)
   for (int i = nb - 1; i >= 1; --i) {
     const Joint& j = model.joint[i];
     const int p = model.parent[i];
     const Mat6& IA = data.IA[i];
     const Force& pA = data.pA[i];
     const double* tau_i = tau.data() + model.idx_v[i];
-    Mat6 Ia;
-    Force pa;
     switch (j.type) {
       case JointType::Fixed:
-        Ia = IA;
-        pa = pA + IA * data.c[i];
+        if (p > 0) {
+          data.IA[p] += IA;
+          data.pA[p] += pA;  // c = 0 across a fixed joint
+        }
         break;
       case JointType::Revolute:
       case JointType::Prismatic: {
+        const Motion& s = data.oS[i];
         Vec6& U = data.U[i];
-        if (j.type == JointType::Revolute)
-          U.noalias() = IA.leftCols<3>() * j.axis;
-        else
-          U.noalias() = IA.rightCols<3>() * j.axis;
-        const double D = model.S[i].dot(U);
-        const double Dinv = 1.0 / D;
+        U.noalias() = IA * s;
+        const double Dinv = 1.0 / s.dot(U);
         data.Dinv[i] = Dinv;
-        data.u[i] = tau_i[0] - model.S[i].dot(pA);
-        if (p == 0) continue;
-        Ia = IA;
-        Ia.noalias() -= (U * Dinv) * U.transpose();
-        pa = pA;
-        pa.noalias() += Ia * data.c[i];
-        pa += U * (Dinv * data.u[i]);
+        data.u[i] = tau_i[0] - s.dot(pA);
+        if (p == 0) break;
+        // parent += IA - U U^T / D  and  pA + IA c + U (u - U.c) / D, without forming Ia
+        const Motion& c = data.oc[i];
+        const double k = Dinv * (data.u[i] - U.dot(c));
+        data.IA[p] += IA;
+        data.IA[p].noalias() -= (U * Dinv) * U.transpose();
+        data.pA[p] += pA;
+        data.pA[p].noalias() += IA * c;
+        data.pA[p] += k * U;
         break;
       }
       case JointType::Spherical: {
+        const auto S = data.oSm[i].leftCols<3>();
         auto U = data.Umulti[i].leftCols<3>();
-        U = IA.leftCols<3>();
-        const Mat3 Dinv = IA.topLeftCorner<3, 3>().llt().solve(Mat3::Identity());
+        U.noalias() = IA * S;
+        const Mat3 D = S.transpose() * U;
+        const Mat3 Dinv = D.llt().solve(Mat3::Identity());
         data.Dmulti[i].topLeftCorner<3, 3>() = Dinv;
-        const Vec3 u = Eigen::Map<const Vec3>(tau_i) - pA.head<3>();
+        const Vec3 u = Eigen::Map<const Vec3>(tau_i) - S.transpose() * pA;
         data.umulti[i].head<3>() = u;
-        if (p == 0) continue;
+        if (p == 0) break;
         const Eigen::Matrix<double, 6, 3> UD = U * Dinv;
-        Ia = IA;
-        Ia.noalias() -= UD * U.transpose();
-        pa = pA;
-        pa.noalias() += Ia * data.c[i];
-        pa.noalias() += UD * u;
+        const Motion& c = data.oc[i];
+        data.IA[p] += IA;
+        data.IA[p].noalias() -= UD * U.transpose();
+        data.pA[p] += pA;
+        data.pA[p].noalias() += IA * c;
+        data.pA[p].noalias() += UD * (u - U.transpose() * c);
         break;
       }
       case JointType::Free: {
-        data.Umulti[i] = IA;
-        data.Dmulti[i] = IA.llt().solve(Mat6::Identity());
-        data.umulti[i] = Eigen::Map<const Vec6>(tau_i) - pA;
-        if (p == 0) continue;
-        // S = 1: nothing of the inertia passes on; the parent feels the joint force only
-        Ia.setZero();
-        pa = Eigen::Map<const Vec6>(tau_i);
+        const Mat6& S = data.oSm[i];
+        data.Umulti[i].noalias() = IA * S;
+        const Mat6 D = S.transpose() * data.Umulti[i];
+        data.Dmulti[i] = D.llt().solve(Mat6::Identity());
+        data.umulti[i].noalias() = Eigen::Map<const Vec6>(tau_i) - S.transpose() * pA;
+        if (p == 0) break;
+        // S spans all motions: nothing of the inertia passes on; the parent feels the joint
+        // force only, tau mapped to a world wrench: S^-T tau (S is the Pluecker matrix of oM)
+        data.pA[p] += data.X_world_body[i].actForce(Eigen::Map<const Vec6>(tau_i));
         break;
       }
     }
-    data.IA[p] += inertiaToParent(data.X_parent_body[i], Ia);
-    data.pA[p] += data.X_parent_body[i].actForce(pa);
   }
   // pass 3: accelerations, root to leaves
   const Motion a0 = rootAcceleration(model);
   for (int i = 1; i < nb; ++i) {
     const int p = model.parent[i];
     const Joint& j = model.joint[i];
-    Motion a = data.X_parent_body[i].actInvMotion(p == 0 ? a0 : data.a[p]);
-    a += data.c[i];
+    Motion a = (p == 0 ? a0 : data.oa[p]) + data.oc[i];
     double* qdd_i = data.qdd.data() + model.idx_v[i];
     switch (j.type) {
       case JointType::Fixed: break;
       case JointType::Revolute:
       case JointType::Prismatic:
         qdd_i[0] = data.Dinv[i] * (data.u[i] - data.U[i].dot(a));
-        a += model.S[i] * qdd_i[0];
+        a += data.oS[i] * qdd_i[0];
         break;
       case JointType::Spherical: {
         const Vec3 w = data.Dmulti[i].topLeftCorner<3, 3>() *
                        (data.umulti[i].head<3>() - data.Umulti[i].leftCols<3>().transpose() * a);
         Eigen::Map<Vec3>{qdd_i} = w;
-        a.head<3>() += w;
+        a.noalias() += data.oSm[i].leftCols<3>() * w;
         break;
       }
       case JointType::Free: {
         const Vec6 w = data.Dmulti[i] * (data.umulti[i] - data.Umulti[i].transpose() * a);
         Eigen::Map<Vec6>{qdd_i} = w;
-        a += w;
+        a.noalias() += data.oSm[i] * w;
         break;
       }
     }
-    data.a[i] = a;
+    data.oa[i] = a;
   }
   return data.qdd;
 }
@@ -266,7 +342,7 @@ const Eigen::VectorXd& aba(const Model& model, Data& data, const ConstVecRef& q,
 const Eigen::MatrixXd& crba(const Model& model, Data& data, const ConstVecRef& q) {
   const int nb = model.nbodies();
   for (int i = 1; i < nb; ++i) {
-    jointTransform(model.joint[i], q.data() + model.idx_q[i], data.X_parent_body[i]);
+    jointTransform(model, i, q.data() + model.idx_q[i], data.X_parent_body[i]);
     data.IA[i] = model.inertia[i];
   }
   for (int i = nb - 1; i >= 1; --i) {

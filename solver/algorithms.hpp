@@ -29,7 +29,9 @@ void forwardKinematics(const Model& model, Data& data, const ConstVecRef& q, con
 const Eigen::VectorXd& rnea(const Model& model, Data& data, const ConstVecRef& q, const ConstVecRef& v,
                             const ConstVecRef& qdd, const Force* f_ext = nullptr);
 
-/// Forward dynamics (articulated-body algorithm): data.qdd. Returns data.qdd.
+/// Forward dynamics (articulated-body algorithm, run in world coordinates): data.qdd. Returns
+/// data.qdd. Also leaves the body poses in data.X_world_body and world-frame velocities in
+/// data.ov; body-frame velocities and accelerations (data.v, data.a) need forwardKinematics.
 const Eigen::VectorXd& aba(const Model& model, Data& data, const ConstVecRef& q, const ConstVecRef& v,
                            const ConstVecRef& tau, const Force* f_ext = nullptr);
 

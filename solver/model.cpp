@@ -70,7 +70,34 @@ Model::Model() {
   idx_q.push_back(0);
   idx_v.push_back(0);
   S.push_back(Motion::Zero());
+  rev_B.push_back(Mat3::Zero());
+  rev_C.push_back(Mat3::Zero());
+  rigid.push_back(1);
+  mass.push_back(0.0);
+  com.push_back(Vec3::Zero());
+  I_com.push_back(Mat3::Zero());
 }
+
+namespace {
+/// Splits a spatial inertia into (mass, com, I_com) when it has rigid-body structure.
+bool rigidParts(const Mat6& I, double& m, Vec3& c, Mat3& Ic) {
+  m = I(3, 3);
+  const double scale = 1e-12 * (1.0 + I.cwiseAbs().maxCoeff());
+  if (!((I.bottomRightCorner<3, 3>() - m * Mat3::Identity()).cwiseAbs().maxCoeff() <= scale)) return false;
+  const Mat3 H = I.topRightCorner<3, 3>();
+  if (!((H + H.transpose()).cwiseAbs().maxCoeff() <= scale)) return false;
+  if (!((H.transpose() - I.bottomLeftCorner<3, 3>()).cwiseAbs().maxCoeff() <= scale)) return false;
+  if (m <= 0.0) {
+    if (H.cwiseAbs().maxCoeff() > scale) return false;
+    c.setZero();
+  } else {
+    c = Vec3(H(2, 1), H(0, 2), H(1, 0)) / m;
+  }
+  const Mat3 cx = skew(c);
+  Ic = I.topLeftCorner<3, 3>() + m * cx * cx;
+  return true;
+}
+}  // namespace
 
 int Model::addBody(int parent_index, const Joint& j, const Mat6& I, std::string body_name) {
   const int i = nbodies();
@@ -96,6 +123,21 @@ int Model::addBody(int parent_index, const Joint& j, const Mat6& I, std::string 
   if (j.type == JointType::Revolute) s.head<3>() = j.axis;
   if (j.type == JointType::Prismatic) s.tail<3>() = j.axis;
   S.push_back(s);
+  Mat3 B = Mat3::Zero(), C = Mat3::Zero();
+  if (j.type == JointType::Revolute) {
+    const Mat3 K = skew(j.axis);
+    B = j.X_parent_joint.R * K;
+    C = B * K;
+  }
+  rev_B.push_back(B);
+  rev_C.push_back(C);
+  double m = 0.0;
+  Vec3 c = Vec3::Zero();
+  Mat3 Ic = Mat3::Zero();
+  rigid.push_back(rigidParts(I, m, c, Ic) ? 1 : 0);
+  mass.push_back(m);
+  com.push_back(c);
+  I_com.push_back(Ic);
   nq += j.nq();
   nv += j.nv();
   return i;
@@ -107,6 +149,7 @@ void Model::addAddedInertia(int i, const Mat6& added) {
     throw std::invalid_argument("body '" + name[i] + "': added inertia is not symmetric");
   inertia[i] += added;
   added_inertia[i] += added;
+  rigid[i] = 0;
   has_added_inertia = true;
 }
 
@@ -132,6 +175,11 @@ Data::Data(const Model& model) {
   v.assign(n, Motion::Zero());
   a.assign(n, Motion::Zero());
   c.assign(n, Motion::Zero());
+  ov.assign(n, Motion::Zero());
+  oa.assign(n, Motion::Zero());
+  oc.assign(n, Motion::Zero());
+  oS.assign(n, Motion::Zero());
+  oSm.assign(n, Mat6::Zero());
   f.assign(n, Force::Zero());
   IA.assign(n, Mat6::Zero());
   pA.assign(n, Force::Zero());

@@ -78,6 +78,13 @@ class Model {
   std::vector<int> idx_v;  ///< first velocity coordinate of the body's joint
   std::vector<Motion> S;   ///< motion subspace column for 1-DOF joints (body frame)
 
+  // Derived at addBody for speed (not to be set by hand):
+  std::vector<Mat3> rev_B, rev_C;  ///< revolute: R(q) = P + sin(q) B + (1 - cos(q)) C (P placement)
+  std::vector<char> rigid;         ///< inertia has rigid-body structure (mass, com, I_com valid)
+  std::vector<double> mass;        ///< kg
+  std::vector<Vec3> com;           ///< centre of mass, body frame, m
+  std::vector<Mat3> I_com;         ///< rotational inertia about the centre of mass, kg m^2
+
   /// Neutral configuration: zeros, identity quaternions.
   Eigen::VectorXd neutralConfiguration() const;
 };
@@ -91,6 +98,10 @@ struct Data {
   std::vector<Motion> v;           ///< body spatial velocity, body frame
   std::vector<Motion> a;           ///< body spatial acceleration, body frame (no gravity)
   std::vector<Motion> c;           ///< velocity-product acceleration v x (S qd), body frame
+  // world-frame quantities of the articulated-body algorithm (about the world origin)
+  std::vector<Motion> ov, oa, oc;  ///< velocity, acceleration (with the -g root trick), bias
+  std::vector<Motion> oS;          ///< 1-DOF joint axis in world coordinates
+  std::vector<Mat6> oSm;           ///< multi-DOF motion subspace in world coordinates (first nv columns)
   std::vector<Force> f;            ///< RNEA body forces / ABA bias forces
   std::vector<Mat6> IA;            ///< articulated (ABA) / composite (CRBA) inertias
   std::vector<Force> pA;           ///< articulated bias forces
