@@ -61,8 +61,10 @@ inline void projectS(const Model& m, int i, const Force& f, double* out) {
   }
 }
 
-/// Gravity acceleration trick a_0 = -g as a spatial motion in world coordinates.
-inline Motion rootAcceleration(const Model& m) { return motion(Vec3::Zero(), -m.gravity); }
+/// Gravity acceleration trick a_0 = a_base - g as a spatial motion in world coordinates.
+inline Motion rootAcceleration(const Model& m, const Data& d) {
+  return motion(Vec3::Zero(), d.base_acceleration - m.gravity);
+}
 
 /// Body-frame correction for non-gravitating (added) inertia: the a_0 = -g trick applies
 /// gravity to the whole inertia; adding A [0; R^T g] to the body's force balance (RNEA f,
@@ -105,7 +107,7 @@ void forwardKinematics(const Model& model, Data& data, const ConstVecRef& q, con
 
 const Eigen::VectorXd& rnea(const Model& model, Data& data, const ConstVecRef& q, const ConstVecRef& v,
                             const ConstVecRef& qdd, const Force* f_ext) {
-  const Motion a0 = rootAcceleration(model);
+  const Motion a0 = rootAcceleration(model, data);
   const int nb = model.nbodies();
   for (int i = 1; i < nb; ++i) {
     SE3& X = data.X_parent_body[i];
@@ -307,7 +309,7 @@ const Eigen::VectorXd& aba(const Model& model, Data& data, const ConstVecRef& q,
     }
   }
   // pass 3: accelerations, root to leaves
-  const Motion a0 = rootAcceleration(model);
+  const Motion a0 = rootAcceleration(model, data);
   for (int i = 1; i < nb; ++i) {
     const int p = model.parent[i];
     const Joint& j = model.joint[i];

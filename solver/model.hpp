@@ -112,6 +112,12 @@ struct Data {
   std::vector<Eigen::Matrix<double, 6, 6>> Dmulti;   ///< ABA: D^-1 for multi-DOF joints
   std::vector<Vec6> umulti;                          ///< ABA: tau - S^T pA for multi-DOF joints
 
+  /// Acceleration of the root (world) frame relative to an inertial frame, m/s^2, world axes.
+  /// The root frame may translate (not rotate) with a prescribed motion, e.g. the deck of a
+  /// vessel in heave: the algorithms then give the dynamics seen in that frame, i.e. every
+  /// inertia feels the pseudo-gravity -base_acceleration besides gravity. Default zero.
+  Vec3 base_acceleration = Vec3::Zero();
+
   Eigen::VectorXd tau;   ///< RNEA output
   Eigen::VectorXd qdd;   ///< ABA output
   Eigen::MatrixXd M;     ///< CRBA output (both triangles)

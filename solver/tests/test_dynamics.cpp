@@ -217,3 +217,23 @@ TEST(Dynamics, ModelRejectsBadInput) {
   m.addBody(0, Joint::fixed(), Mat6::Identity(), "z");
   EXPECT_THROW(m.addBody(0, Joint::fixed(), Mat6::Identity(), "z"), std::invalid_argument);
 }
+
+TEST(Dynamics, TranslatingBaseActsAsPseudoGravity) {
+  // a pendulum on a base accelerating upwards by a feels gravity g + a: same as a model with
+  // gravity scaled, in ABA, RNEA and CRBA-based dynamics
+  Model m;
+  m.addBody(0, Joint::revolute(Vec3::UnitY()), rigidInertia(2.0, Vec3(0.3, 0, -1.0), Mat3::Identity() * 0.1), "p");
+  m.addBody(1, Joint::prismatic(Vec3::UnitX()), rigidInertia(1.0, Vec3(0, 0, -0.2), Mat3::Identity() * 0.05), "s");
+  Model mg = m;
+  const Vec3 a_base(0.4, -0.1, 2.5);
+  mg.gravity = m.gravity - a_base;
+  Data d(m), dg(mg);
+  d.base_acceleration = a_base;
+  Eigen::VectorXd q(2), v(2), tau(2);
+  q << 0.4, 0.2;
+  v << -0.3, 0.7;
+  tau << 1.0, -2.0;
+  EXPECT_LT((aba(m, d, q, v, tau) - aba(mg, dg, q, v, tau)).norm(), 1e-13);
+  EXPECT_LT((rnea(m, d, q, v, tau) - rnea(mg, dg, q, v, tau)).norm(), 1e-13);
+  EXPECT_GT((aba(m, d, q, v, tau) - aba(m, dg, q, v, tau)).norm(), 0.1);  // and it matters
+}
