@@ -10,3 +10,8 @@ add_library(heavesim_models STATIC yaml_input.cpp model_file.cpp)
 target_include_directories(heavesim_models PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(heavesim_models PUBLIC heavesim_solver yaml-cpp)
 heavesim_add_tests(models_tests SOURCES tests/test_model_file.cpp LIBS heavesim_models)
+
+# The seven-body mechanism (issue 3): closed loops built from the generic kernel.
+add_library(heavesim_seven_body STATIC seven_body.cpp)
+target_include_directories(heavesim_seven_body PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(heavesim_seven_body PUBLIC heavesim_constraints)

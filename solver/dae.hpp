@@ -43,6 +43,8 @@ struct DaeOptions {
   /// increments carry round-off amplified by 1/h^2.
   std::vector<double> atol_per_component;
   double max_step = 0.0;        ///< s, 0 = unlimited
+  double initial_step = 0.0;    ///< s, 0 = IDA's estimate (tiny at tight tolerances; index-2
+                                ///< Newton matrices are ill-conditioned ~ 1/h^2 there)
   long max_steps = 500000;      ///< per output interval
   LinearSolver linear_solver = LinearSolver::Dense;
   bool suppress_algebraic_error = true;  ///< IDASetSuppressAlg (needs differentialIds)

@@ -7,3 +7,6 @@ target_link_libraries(heavesim_seven_body_oracle PUBLIC Eigen3::Eigen)
 heavesim_add_tests(validation_seven_body_oracle
   SOURCES seven_body_oracle_test.cpp
   LIBS heavesim_seven_body_oracle)
+heavesim_add_tests(validation_seven_body
+  SOURCES seven_body_test.cpp
+  LIBS heavesim_seven_body heavesim_seven_body_oracle)
