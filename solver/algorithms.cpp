@@ -216,15 +216,14 @@ const Eigen::VectorXd& aba(const Model& model, Data& data, const ConstVecRef& q,
       case JointType::Spherical:
       case JointType::Free: {
         Mat6& S = data.oSm[i];  // columns: world images of the body-frame unit twists
-        S.topLeftCorner<3, 3>() = oM.R;
-        S.bottomLeftCorner<3, 3>() = skew(oM.p) * oM.R;
-        if (j.nv() == 6) {
-          S.topRightCorner<3, 3>().setZero();
-          S.bottomRightCorner<3, 3>() = oM.R;
-          vJ.noalias() = S * Eigen::Map<const Vec6>(vi);
-        } else {
-          vJ.noalias() = S.leftCols<3>() * Eigen::Map<const Vec3>(vi);
+        if (j.nv() == 3) {
+          S.topLeftCorner<3, 3>() = oM.R;
+          S.bottomLeftCorner<3, 3>() = skew(oM.p) * oM.R;
         }
+        if (j.nv() == 6)
+          vJ = oM.actMotion(Eigen::Map<const Vec6>(vi));
+        else
+          vJ.noalias() = S.leftCols<3>() * Eigen::Map<const Vec3>(vi);
         break;
       }
     }
@@ -295,15 +294,13 @@ const Eigen::VectorXd& aba(const Model& model, Data& data, const ConstVecRef& q,
         break;
       }
       case JointType::Free: {
-        const Mat6& S = data.oSm[i];
-        data.Umulti[i].noalias() = IA * S;
-        const Mat6 D = S.transpose() * data.Umulti[i];
-        data.Dmulti[i] = D.llt().solve(Mat6::Identity());
-        data.umulti[i].noalias() = Eigen::Map<const Vec6>(tau_i) - S.transpose() * pA;
-        if (p == 0) break;
-        // S spans all motions: nothing of the inertia passes on; the parent feels the joint
-        // force only, tau mapped to a world wrench: S^-T tau (S is the Pluecker matrix of oM)
-        data.pA[p] += data.X_world_body[i].actForce(Eigen::Map<const Vec6>(tau_i));
+        // S (the Pluecker matrix of oM) spans all motions, so the joint transmits exactly the
+        // wrench S^-T tau: the body's acceleration is IA^-1 (S^-T tau - pA) whatever its
+        // parent does, nothing of its inertia passes on, and the parent feels S^-T tau.
+        const Force f_joint = data.X_world_body[i].actForce(Eigen::Map<const Vec6>(tau_i));
+        data.Dmulti[i] = IA.llt().solve(Mat6::Identity());
+        data.umulti[i] = f_joint - pA;
+        if (p > 0) data.pA[p] += f_joint;
         break;
       }
     }
@@ -330,9 +327,9 @@ const Eigen::VectorXd& aba(const Model& model, Data& data, const ConstVecRef& q,
         break;
       }
       case JointType::Free: {
-        const Vec6 w = data.Dmulti[i] * (data.umulti[i] - data.Umulti[i].transpose() * a);
-        Eigen::Map<Vec6>{qdd_i} = w;
-        a.noalias() += data.oSm[i] * w;
+        const Motion a_body = data.Dmulti[i] * data.umulti[i];
+        Eigen::Map<Vec6>{qdd_i} = data.X_world_body[i].actInvMotion(a_body - a);  // S^-1 (a_i - a')
+        a = a_body;
         break;
       }
     }
