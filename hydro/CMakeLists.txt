@@ -6,6 +6,7 @@ add_library(heavesim_hydro STATIC
   waves.cpp
   retardation.cpp
   radiation.cpp
+  platform.cpp
   io/wamit.cpp
 )
 target_include_directories(heavesim_hydro PUBLIC ${PROJECT_SOURCE_DIR})

@@ -104,6 +104,7 @@ Eigen::VectorXd solveLs(Eigen::MatrixXd M, const Eigen::VectorXd& rhs) {
 
 struct Samples {
   std::vector<Complex> s, f;
+  std::vector<double> w;  // least-squares weight per sample
 };
 
 // Residues for fixed poles by least squares on the samples; optional constraint rows ask
@@ -118,13 +119,17 @@ Eigen::VectorXd fitResidues(const Samples& d, const std::vector<Complex>& poles,
   Eigen::VectorXd rhs(2 * M + C);
   for (int k = 0; k < M; ++k) {
     basis(poles, d.s[k], phi);
+    const double wk = d.w[k];
     for (int q = 0; q < n; ++q) {
-      Amat(2 * k, q) = phi[q].real();
-      Amat(2 * k + 1, q) = phi[q].imag();
+      Amat(2 * k, q) = wk * phi[q].real();
+      Amat(2 * k + 1, q) = wk * phi[q].imag();
     }
-    rhs(2 * k) = d.f[k].real();
-    rhs(2 * k + 1) = d.f[k].imag();
+    rhs(2 * k) = wk * d.f[k].real();
+    rhs(2 * k + 1) = wk * d.f[k].imag();
   }
+  double wmax = 0.0;
+  for (double wk : d.w) wmax = std::max(wmax, wk);
+  weight *= wmax;
   for (int c = 0; c < C; ++c) {
     basis(poles, Complex(0.0, w_c[c]), phi);
     for (int q = 0; q < n; ++q) Amat(2 * M + c, q) = weight * phi[q].real();
@@ -147,7 +152,7 @@ void vectorFit(const Samples& d, int order, int iterations, double w_lo, double 
   const int M = static_cast<int>(d.s.size());
   std::vector<Complex> phi;
   double fnorm = 0.0;
-  for (const Complex& f : d.f) fnorm += std::norm(f);
+  for (std::size_t k = 0; k < d.f.size(); ++k) fnorm += std::norm(d.w[k] * d.f[k]);
   fnorm = std::sqrt(fnorm);
   for (int it = 0; it < iterations; ++it) {
     const int n = stateCount(poles);
@@ -156,16 +161,17 @@ void vectorFit(const Samples& d, int order, int iterations, double w_lo, double 
     Eigen::VectorXd rhs = Eigen::VectorXd::Zero(2 * M + 1);
     for (int k = 0; k < M; ++k) {
       basis(poles, d.s[k], phi);
+      const double wk = d.w[k];
       for (int q = 0; q < n; ++q) {
-        const Complex a = phi[q], b = -d.f[k] * phi[q];
+        const Complex a = wk * phi[q], b = -wk * d.f[k] * phi[q];
         Amat(2 * k, q) = a.real();
         Amat(2 * k + 1, q) = a.imag();
         Amat(2 * k, n + 1 + q) = b.real();
         Amat(2 * k + 1, n + 1 + q) = b.imag();
         Amat(2 * M, n + 1 + q) += phi[q].real();
       }
-      Amat(2 * k, n) = -d.f[k].real();
-      Amat(2 * k + 1, n) = -d.f[k].imag();
+      Amat(2 * k, n) = -wk * d.f[k].real();
+      Amat(2 * k + 1, n) = -wk * d.f[k].imag();
     }
     // relaxation (Gustavsen 2006): Re sum_k sigma(s_k) = M, scaled like the data
     const double w = fnorm / M;
@@ -309,6 +315,16 @@ PairFit fitKernel(int i, int j, const std::vector<double>& omega, const std::vec
   for (std::size_t k = 0; k < omega.size(); ++k) {
     d.s.emplace_back(0.0, omega[k]);
     d.f.emplace_back(B[k], omega[k] * (A[k] - A_inf));
+  }
+  // weights: relative error where |K| is large, floored at a fraction of max |K| (absolute
+  // error there) so that the near-zero samples do not dominate
+  double fmax = 0.0;
+  for (const Complex& f : d.f) fmax = std::max(fmax, std::abs(f));
+  for (std::size_t k = 0; k < d.f.size(); ++k) {
+    double wk = opt.weight_floor > 0.0 ? fmax / std::max(std::abs(d.f[k]), opt.weight_floor * fmax) : 1.0;
+    const double w = d.s[k].imag();
+    if (w >= opt.band_lo && w <= opt.band_hi) wk *= opt.band_weight;
+    d.w.push_back(wk);
   }
   auto evaluate = [&](PairFit& f) {
     std::vector<double> bf(omega.size()), af(omega.size()), kf(K_t.size());

@@ -32,10 +32,15 @@ std::vector<double> ogilvieAddedMass(const std::vector<double>& K, double dt, do
 double rSquared(const std::vector<double>& data, const std::vector<double>& fit);
 
 struct PairFitOptions {
-  double r2_threshold = 0.99;  ///< both R^2 of B(omega) and of A(omega) must reach this
+  double r2_threshold = 0.995;  ///< both R^2 of B(omega) and of A(omega) must reach this
   int min_order = 2;
   int max_order = 20;
   int iterations = 30;         ///< vector-fitting pole relocations per order
+  double weight_floor = 0.0;   ///< > 0: sample weight 1 / max(|K|, floor max|K|) (relative fit)
+  /// Least-squares weight band_weight on samples in [band_lo, band_hi] (rad/s): the wave band
+  /// (periods 5.2 .. 31 s) where the platform responds and RAO accuracy matters.
+  double band_lo = 0.2, band_hi = 1.2;
+  double band_weight = 5.0;
   double passivity_grid_max = 3.0;  ///< diagonal passivity enforced on (0, this * omega_max]
 };
 

@@ -10,3 +10,8 @@ heavesim_add_tests(validation_seven_body_oracle
 heavesim_add_tests(validation_seven_body
   SOURCES seven_body_test.cpp
   LIBS heavesim_seven_body heavesim_seven_body_oracle)
+
+# Floating platform hydrodynamics (issue 4).
+heavesim_add_tests(validation_hydro
+  SOURCES hydro_platform_validation.cpp
+  LIBS heavesim_hydro)

@@ -1,0 +1,314 @@
+#include "hydro/platform.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include <Eigen/Dense>
+
+#include "hydro/errors.hpp"
+
+namespace heavesim {
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+[[noreturn]] void bad(const std::string& field, const std::string& msg) {
+  throw HydroInputError("platform", 0, field, msg);
+}
+
+Mat3 zyx(double roll, double pitch, double yaw) {
+  return axisAngle(Vec3::UnitZ(), yaw) * axisAngle(Vec3::UnitY(), pitch) * axisAngle(Vec3::UnitX(), roll);
+}
+
+// Natural frequency of one DOF with frequency-dependent added mass: w = sqrt(C / (M + A(w))).
+double naturalFrequency(const HydroDatabase& db, int i, double M, double C) {
+  double w = std::sqrt(C / (M + db.A_inf(i, i)));
+  for (int it = 0; it < 50; ++it) w = std::sqrt(C / (M + db.addedMass(w)(i, i)));
+  return w;
+}
+
+}  // namespace
+
+void validatePlatformParams(const PlatformParams& p) {
+  if (!(p.mass > 0.0) || !std::isfinite(p.mass)) bad("mass", "must be positive (kg)");
+  if (!p.com.allFinite()) bad("com", "must be finite (m)");
+  if (!(p.inertia_com - p.inertia_com.transpose()).isZero(1e-9 * p.inertia_com.norm()))
+    bad("inertia_com", "must be symmetric (kg m^2)");
+  if (Eigen::SelfAdjointEigenSolver<Mat3>(p.inertia_com).eigenvalues().minCoeff() <= 0.0)
+    bad("inertia_com", "must be positive definite (kg m^2)");
+  if (!(p.displaced_volume >= 0.0)) bad("displaced_volume", "must be >= 0 (m^3)");
+  const Mat6 Bs = 0.5 * (p.B_linear + p.B_linear.transpose());
+  if (Eigen::SelfAdjointEigenSolver<Mat6>(Bs).eigenvalues().minCoeff() < -1e-9 * (1.0 + Bs.norm()))
+    bad("B_linear", "must be positive semi-definite (it would feed energy in)");
+  for (int i = 0; i < 6; ++i)
+    if (!(p.B_quadratic(i) >= 0.0)) bad("B_quadratic[" + std::to_string(i) + "]", "must be >= 0");
+  const std::pair<const char*, double> nonneg[] = {{"k_surge", p.k_surge}, {"k_sway", p.k_sway}, {"k_yaw", p.k_yaw},
+                                                   {"c_surge", p.c_surge}, {"c_sway", p.c_sway}, {"c_yaw", p.c_yaw}};
+  for (const auto& [name, v] : nonneg)
+    if (!(v >= 0.0)) bad(name, "must be >= 0");
+}
+
+PlatformParams volturnusDrillingPlatform(const HydroDatabase& db) {
+  PlatformParams p;
+  const double V = 20132.0;  // WAMIT VOLZ, m^3
+  const double m_hull = 1.7838e7, z_hull = -14.4;
+  const Mat3 I_hull = Vec3(1.2507e10, 1.2507e10, 2.3667e10).asDiagonal();
+  const double m_eq = db.rho * V - m_hull, z_eq = 25.0;  // drilling equipment as a point mass
+  p.mass = m_hull + m_eq;
+  p.com = Vec3(0, 0, (m_hull * z_hull + m_eq * z_eq) / p.mass);
+  const double dh = z_hull - p.com.z(), de = z_eq - p.com.z();
+  p.inertia_com = I_hull;
+  p.inertia_com(0, 0) += m_hull * dh * dh + m_eq * de * de;
+  p.inertia_com(1, 1) += m_hull * dh * dh + m_eq * de * de;
+  p.displaced_volume = V;
+  // 5 % of critical (viscous) damping in heave, roll and pitch
+  const Mat6 C = totalRestoring(db, p);
+  const double M_dof[6] = {p.mass, p.mass, p.mass, p.inertia_com(0, 0) + p.mass * p.com.z() * p.com.z(),
+                           p.inertia_com(1, 1) + p.mass * p.com.z() * p.com.z(), p.inertia_com(2, 2)};
+  for (int i : {2, 3, 4}) {
+    const double wn = naturalFrequency(db, i, M_dof[i], C(i, i));
+    p.B_linear(i, i) = 2.0 * 0.05 * (M_dof[i] + db.addedMass(wn)(i, i)) * wn;
+  }
+  // station keeping: 120 s surge/sway, 80 s yaw, 10 % of critical
+  auto spring = [&](int i, double M, double T, double& k, double& c) {
+    const double w = 2.0 * kPi / T;
+    const double Mt = M + db.addedMass(w)(i, i);
+    k = Mt * w * w;
+    c = 2.0 * 0.1 * Mt * w;
+  };
+  spring(0, p.mass, 120.0, p.k_surge, p.c_surge);
+  spring(1, p.mass, 120.0, p.k_sway, p.c_sway);
+  spring(5, p.inertia_com(2, 2), 80.0, p.k_yaw, p.c_yaw);
+  validatePlatformParams(p);
+  return p;
+}
+
+Mat6 rigidBodyMassMatrix(const PlatformParams& p) {
+  return wamitToSpatial(rigidInertia(p.mass, p.com, p.inertia_com));  // the block swap is an involution
+}
+
+Mat6 totalRestoring(const HydroDatabase& db, const PlatformParams& p) {
+  Mat6 C = db.C_buoyancy + gravityRestoring(p.mass, p.com, db.g);
+  C(0, 0) += p.k_surge;
+  C(1, 1) += p.k_sway;
+  C(5, 5) += p.k_yaw;
+  return C;
+}
+
+Mat6 additionalDamping(const PlatformParams& p) {
+  Mat6 B = p.B_linear;
+  B(0, 0) += p.c_surge;
+  B(1, 1) += p.c_sway;
+  B(5, 5) += p.c_yaw;
+  return B;
+}
+
+Vec6 platformDisplacement(const SE3& X) {
+  const Mat3& R = X.R;
+  Vec6 eta;
+  eta.head<3>() = X.p;
+  eta(3) = std::atan2(R(2, 1), R(2, 2));
+  eta(4) = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
+  eta(5) = std::atan2(R(1, 0), R(0, 0));
+  return eta;
+}
+
+Vec6 platformVelocity(const SE3& X, const Motion& v_body) {
+  Vec6 u;
+  u.head<3>().noalias() = X.R * v_body.tail<3>();
+  u.tail<3>().noalias() = X.R * v_body.head<3>();
+  return u;
+}
+
+namespace {
+Model platformModel(const HydroDatabase& db, const PlatformParams& p) {
+  validatePlatformParams(p);
+  Model m;
+  m.gravity = Vec3(0.0, 0.0, -db.g);
+  const int b = m.addBody(0, Joint::free(), rigidInertia(p.mass, p.com, p.inertia_com), "platform");
+  Mat6 A = 0.5 * (db.A_inf + db.A_inf.transpose());
+  m.addAddedInertia(b, wamitToSpatial(A));
+  return m;
+}
+}  // namespace
+
+FloatingPlatform::FloatingPlatform(const HydroDatabase& db, const PlatformParams& params, const RadiationFit& fit,
+                                   PlatformOptions options)
+    : MultibodySystem(platformModel(db, params)),
+      p_(params),
+      opt_(std::move(options)),
+      rho_(db.rho),
+      g_(db.g),
+      C_buoyancy_(db.C_buoyancy) {
+  if (opt_.radiation == RadiationModel::StateSpace) ss_ = makeRadiationStateSpace(fit);
+  if (opt_.radiation == RadiationModel::Convolution)
+    conv_ = std::make_unique<ConvolutionRadiation>(kernelsFromFit(fit));
+  if (opt_.waves) excitation_ = makeExcitation(db, *opt_.waves);
+  if (opt_.hydrostatics == HydrostaticsModel::Nonlinear && opt_.hull.tri.empty())
+    throw HydroInputError("platform", 0, "hull", "nonlinear hydrostatics needs a closed hull mesh");
+  scratch_.assign(ss_.nstates + 1, 0.0);
+}
+
+Eigen::VectorXd FloatingPlatform::initialState(const Vec6& eta, const Vec6& u) const {
+  Eigen::VectorXd q = model_.neutralConfiguration(), v = Eigen::VectorXd::Zero(model_.nv);
+  const Mat3 R = zyx(eta(3), eta(4), eta(5));
+  const Quat quat(R);
+  q.head<3>() = eta.head<3>();
+  q(3) = quat.w();
+  q(4) = quat.x();
+  q(5) = quat.y();
+  q(6) = quat.z();
+  v.head<3>() = R.transpose() * u.tail<3>();
+  v.tail<3>() = R.transpose() * u.head<3>();
+  return state(q, v);
+}
+
+void FloatingPlatform::setSteadyRadiation(Eigen::VectorXd& x, double w, const Vec6c& u_hat, double t0) {
+  if (ss_.nstates > 0) radiationSteadyState(ss_, w, u_hat, t0, x.data() + model_.nq + model_.nv);
+  if (conv_) conv_->reset(t0, [&](double t) { return Vec6((u_hat * std::polar(1.0, w * t)).real()); });
+}
+
+Vec6 FloatingPlatform::displacement(const Eigen::VectorXd& x) const {
+  const Quat quat(x(3), x(4), x(5), x(6));
+  return platformDisplacement(SE3(quat.normalized().toRotationMatrix(), x.head<3>()));
+}
+
+Vec6 FloatingPlatform::velocity(const Eigen::VectorXd& x) const {
+  const Quat quat(x(3), x(4), x(5), x(6));
+  const SE3 X(quat.normalized().toRotationMatrix(), x.head<3>());
+  return platformVelocity(X, x.segment<6>(model_.nq));
+}
+
+void FloatingPlatform::recordAccepted(double t, const Eigen::VectorXd& x) {
+  if (conv_) conv_->record(t, velocity(x));
+}
+
+double FloatingPlatform::historyStep() const { return conv_ ? conv_->dt() : 0.0; }
+
+Vec6 FloatingPlatform::hydroForce(double t, const Eigen::VectorXd& x) {
+  const Eigen::Map<const Eigen::VectorXd> q(x.data(), model_.nq), v(x.data() + model_.nq, model_.nv);
+  forwardKinematics(model_, data_, q, v);
+  return wrench(t, data_.X_world_body[kBody], data_.v[kBody], x.data() + model_.nq + model_.nv, scratch_.data());
+}
+
+Vec6 FloatingPlatform::wrench(double t, const SE3& X, const Motion& v_body, const double* extra, double* extra_dot) {
+  const Vec6 eta = platformDisplacement(X);
+  const Vec6 u = platformVelocity(X, v_body);
+  Vec6 F = Vec6::Zero();
+  if (opt_.hydrostatics == HydrostaticsModel::Linear) {
+    F += linearHydrostatics(C_buoyancy_, p_.displaced_volume, rho_, g_, eta);
+  } else {
+    const WaveField* w = (opt_.hydrostatics_in_waves && opt_.waves) ? &*opt_.waves : nullptr;
+    const HydrostaticLoad h = nonlinearHydrostatics(opt_.hull, X, rho_, g_, w, t);
+    F.head<3>() += h.force;
+    F.tail<3>() += h.moment;
+  }
+  if (opt_.waves) F += excitation_.force(t);
+  if (ss_.nstates > 0) {
+    Vec6 Fr;
+    radiationStateDerivative(ss_, extra, u, extra_dot, Fr);
+    F += Fr;
+  } else if (conv_) {
+    F += conv_->force(t, u);
+  }
+  F.noalias() -= p_.B_linear * u;
+  F -= p_.B_quadratic.cwiseProduct(u.cwiseAbs().cwiseProduct(u));
+  F(0) -= p_.k_surge * eta(0) + p_.c_surge * u(0);
+  F(1) -= p_.k_sway * eta(1) + p_.c_sway * u(1);
+  F(5) -= p_.k_yaw * eta(5) + p_.c_yaw * u(5);
+  return F;
+}
+
+void FloatingPlatform::appliedForces(double t, const ConstVecRef&, const ConstVecRef&, const double* extra, VecRef,
+                                     Force* f_ext, double* extra_dot) {
+  const SE3& X = data_.X_world_body[kBody];
+  const Vec6 F = wrench(t, X, data_.v[kBody], extra, extra_dot);
+  Force f;
+  f.head<3>().noalias() = X.R.transpose() * F.tail<3>();  // moment about the body origin
+  f.tail<3>().noalias() = X.R.transpose() * F.head<3>();
+  f_ext[kBody] += f;
+}
+
+Vec6c solveRao(const HydroDatabase& db, const Mat6& M, const Mat6& C, const Mat6& B_add, double w, double beta) {
+  const Mat6c Z = (-w * w * (M + db.addedMass(w)) + C).cast<Complex>() +
+                  Complex(0.0, w) * (db.damping(w) + B_add).cast<Complex>();
+  return Z.partialPivLu().solve(db.excitation(w, beta));
+}
+
+Vec6c RaoTable::at(double omega) const {
+  if (period.empty()) throw std::logic_error("RaoTable: empty");
+  const double T = 2.0 * kPi / omega;
+  int k = 0;
+  double s = 0.0;
+  if (period.size() == 1 || T <= period.front()) {
+    k = 0;
+    s = 0.0;
+  } else if (T >= period.back()) {
+    k = static_cast<int>(period.size()) - 2;
+    s = 1.0;
+  } else {
+    k = static_cast<int>(std::upper_bound(period.begin(), period.end(), T) - period.begin()) - 1;
+    s = (T - period[k]) / (period[k + 1] - period[k]);
+  }
+  const int k1 = period.size() > 1 ? k + 1 : k;
+  Vec6c h;
+  for (int i = 0; i < 6; ++i) {
+    const double dphi = std::remainder(phase[k1](i) - phase[k](i), 2.0 * kPi);
+    const double amp = (1.0 - s) * amplitude[k](i) + s * amplitude[k1](i);
+    h(i) = std::polar(amp, phase[k](i) + s * dphi);
+  }
+  return h;
+}
+
+PrescribedMotion::PrescribedMotion(const RaoTable& rao, const WaveField& waves) : ramp_time_(waves.ramp_time) {
+  for (const WaveComponent& c : waves.components) {
+    aH_.push_back(c.amplitude * std::polar(1.0, c.phase) * rao.at(c.omega));
+    w_.push_back(c.omega);
+  }
+}
+
+void PrescribedMotion::evaluate(double t, Vec6* x, Vec6* v, Vec6* a) const {
+  Vec6 s = Vec6::Zero(), sd = Vec6::Zero(), sdd = Vec6::Zero();
+  for (std::size_t k = 0; k < w_.size(); ++k) {
+    const Complex e = std::polar(1.0, w_[k] * t);
+    const Vec6c z = aH_[k] * e;
+    s += z.real();
+    sd += (Complex(0.0, w_[k]) * z).real();
+    sdd += (-w_[k] * w_[k]) * z.real();
+  }
+  double r = 1.0, rd = 0.0, rdd = 0.0;
+  const double T = ramp_time_;
+  if (T > 0.0 && t < T) {
+    if (t <= 0.0) {
+      r = 0.0;
+    } else {
+      r = 0.5 * (1.0 - std::cos(kPi * t / T));
+      rd = 0.5 * kPi / T * std::sin(kPi * t / T);
+      rdd = 0.5 * (kPi / T) * (kPi / T) * std::cos(kPi * t / T);
+    }
+  }
+  if (x) *x = r * s;
+  if (v) *v = rd * s + r * sd;
+  if (a) *a = rdd * s + 2.0 * rd * sd + r * sdd;
+}
+
+Vec6 PrescribedMotion::displacement(double t) const {
+  Vec6 x;
+  evaluate(t, &x, nullptr, nullptr);
+  return x;
+}
+Vec6 PrescribedMotion::velocity(double t) const {
+  Vec6 v;
+  evaluate(t, nullptr, &v, nullptr);
+  return v;
+}
+Vec6 PrescribedMotion::acceleration(double t) const {
+  Vec6 a;
+  evaluate(t, nullptr, nullptr, &a);
+  return a;
+}
+
+}  // namespace heavesim

@@ -1,0 +1,147 @@
+// The floating platform as a free-joint body of the multibody kernel, with hydrodynamic force
+// elements: radiation (state space, or direct convolution as the reference), first-order wave
+// excitation, linear or nonlinear hydrostatics, linear and quadratic viscous damping and a
+// horizontal station-keeping model (surge, sway, yaw springs and dampers standing for mooring
+// and dynamic positioning).
+//
+// Frames: the body frame origin is the WAMIT reference point (still-water plane, on the
+// platform axis); at q = neutral the body axes are the world axes. Hydrodynamic quantities are
+// WAMIT-ordered [x y z roll pitch yaw] in world axes about the body origin; they are turned into
+// a body-frame spatial wrench [moment; force] for the kernel. A_inf enters the body's spatial
+// inertia as non-gravitating added inertia (Model::addAddedInertia).
+#pragma once
+
+#include <memory>
+#include <optional>
+
+#include "hydro/hydrostatics.hpp"
+#include "hydro/radiation.hpp"
+#include "hydro/waves.hpp"
+#include "solver/multibody_system.hpp"
+
+namespace heavesim {
+
+struct PlatformParams {
+  double mass = 0.0;                       ///< total mass carried by the hull, kg
+  Vec3 com = Vec3::Zero();                 ///< centre of mass, body frame, m
+  Mat3 inertia_com = Mat3::Zero();         ///< rotational inertia about the com, kg m^2
+  double displaced_volume = 0.0;           ///< V at the reference draft, m^3 (linear hydrostatics)
+  Mat6 B_linear = Mat6::Zero();            ///< additional linear damping, WAMIT order (N s/m, N m s/rad)
+  Vec6 B_quadratic = Vec6::Zero();         ///< diagonal quadratic damping (N s^2/m^2, N m s^2/rad^2)
+  double k_surge = 0.0, k_sway = 0.0;      ///< station-keeping springs, N/m
+  double k_yaw = 0.0;                      ///< N m/rad
+  double c_surge = 0.0, c_sway = 0.0;      ///< station-keeping dampers, N s/m
+  double c_yaw = 0.0;                      ///< N m s/rad
+};
+
+/// Throws HydroInputError (source "platform", field name) for impossible values: mass <= 0,
+/// inertia not symmetric positive definite, negative volume, springs or dampers, quadratic
+/// damping, or a B_linear that is not positive semi-definite.
+void validatePlatformParams(const PlatformParams& p);
+
+/// The documented drilling-platform variant of the VolturnUS-S hull (hydro/README.md): hull
+/// and ballast 1.7838e7 kg at z = -14.4 m (OpenFAST deck inertias), plus drilling equipment
+/// 2.797e6 kg at z = +25 m so that the total mass balances the buoyancy rho V = 2.0635e7 kg
+/// (V = 20132 m^3); 5 % of critical linear heave damping and station keeping with natural
+/// periods of 120 s in surge/sway and 80 s in yaw at 10 % of critical damping.
+PlatformParams volturnusDrillingPlatform(const HydroDatabase& db);
+
+/// Rigid-body mass matrix about the reference point, WAMIT order.
+Mat6 rigidBodyMassMatrix(const PlatformParams& p);
+/// Total linear restoring for frequency-domain analysis: C_buoyancy + gravity terms + springs.
+Mat6 totalRestoring(const HydroDatabase& db, const PlatformParams& p);
+/// Additional linear damping for frequency-domain analysis: B_linear + station-keeping dampers.
+Mat6 additionalDamping(const PlatformParams& p);
+
+enum class RadiationModel { None, StateSpace, Convolution };
+enum class HydrostaticsModel { Linear, Nonlinear };
+
+struct PlatformOptions {
+  RadiationModel radiation = RadiationModel::StateSpace;
+  HydrostaticsModel hydrostatics = HydrostaticsModel::Linear;
+  TriMesh hull;                    ///< closed hull (body frame) for Nonlinear hydrostatics
+  bool hydrostatics_in_waves = false;  ///< nonlinear: integrate pressure up to the incident wave
+  std::optional<WaveField> waves;  ///< excitation (and wave elevation) source; none = calm water
+};
+
+/// WAMIT-ordered displacement [x y z roll pitch yaw] of the reference point (Z-Y-X angles, rad).
+Vec6 platformDisplacement(const SE3& X_world_body);
+/// WAMIT-ordered world velocity [v; omega] of the reference point from the body twist.
+Vec6 platformVelocity(const SE3& X_world_body, const Motion& v_body);
+
+class FloatingPlatform : public MultibodySystem {
+ public:
+  FloatingPlatform(const HydroDatabase& db, const PlatformParams& params, const RadiationFit& fit,
+                   PlatformOptions options);
+
+  static constexpr int kBody = 1;  ///< the platform's body index
+
+  /// State for a platform displaced by eta (WAMIT order, rad for angles) moving with the WAMIT
+  /// velocity u; radiation states zero (or set by setSteadyRadiationStates).
+  Eigen::VectorXd initialState(const Vec6& eta, const Vec6& u) const;
+  /// Periodic steady state of the radiation states (state-space model) and history
+  /// (convolution) for the platform velocity Re(u_hat e^{i w t}), at time t0.
+  void setSteadyRadiation(Eigen::VectorXd& x, double w, const Vec6c& u_hat, double t0);
+
+  Vec6 displacement(const Eigen::VectorXd& x) const;  ///< WAMIT order
+  Vec6 velocity(const Eigen::VectorXd& x) const;      ///< WAMIT order, world axes
+
+  /// Convolution model: record an accepted output point (call from the integrator observer;
+  /// outputs must be spaced exactly historyStep()). No effect for the state-space model.
+  void recordAccepted(double t, const Eigen::VectorXd& x);
+  double historyStep() const;
+  const RadiationStateSpace& stateSpace() const { return ss_; }
+
+  /// Hydrodynamic wrench (WAMIT order, world axes, about the reference point) at the given
+  /// state, for output and tests (not for the RHS path: it computes kinematics itself).
+  Vec6 hydroForce(double t, const Eigen::VectorXd& x);
+
+ protected:
+  int extraStates() const override { return ss_.nstates; }
+  bool needsKinematics() const override { return true; }
+  void appliedForces(double t, const ConstVecRef& q, const ConstVecRef& v, const double* extra, VecRef tau,
+                     Force* f_ext, double* extra_dot) override;
+
+ private:
+  Vec6 wrench(double t, const SE3& X, const Motion& v_body, const double* extra, double* extra_dot);
+
+  PlatformParams p_;
+  PlatformOptions opt_;
+  double rho_, g_;
+  Mat6 C_buoyancy_;
+  RadiationStateSpace ss_;
+  std::unique_ptr<ConvolutionRadiation> conv_;
+  WaveExcitation excitation_;
+  std::vector<double> scratch_;  // dummy derivative storage for hydroForce()
+};
+
+/// Frequency-domain response per unit wave amplitude (WAMIT order, m/m and rad/m):
+/// [-w^2 (M + A(w)) + i w (B(w) + B_add) + C] xi = X(w, beta).
+Vec6c solveRao(const HydroDatabase& db, const Mat6& M, const Mat6& C, const Mat6& B_add, double w, double beta);
+
+/// Response amplitude operators from a table (per unit wave amplitude, one heading):
+/// amplitude (m/m, rad/m) and phase (rad, relative to the wave crest at the origin) per DOF.
+struct RaoTable {
+  std::vector<double> period;           ///< s, strictly increasing
+  std::vector<Vec6> amplitude, phase;
+  /// Complex RAO at omega, linear interpolation in period of amplitude and unwrapped phase,
+  /// clamped at the table ends.
+  Vec6c at(double omega) const;
+};
+
+/// Prescribed platform motion from RAOs: xi(t) = ramp(t) sum_k Re(a_k H(w_k) e^{i(w_k t + phase_k)}).
+class PrescribedMotion {
+ public:
+  PrescribedMotion(const RaoTable& rao, const WaveField& waves);
+  Vec6 displacement(double t) const;  ///< WAMIT order, m and rad
+  Vec6 velocity(double t) const;
+  Vec6 acceleration(double t) const;
+
+ private:
+  void evaluate(double t, Vec6* x, Vec6* v, Vec6* a) const;
+  std::vector<Vec6c> aH_;
+  std::vector<double> w_;
+  double ramp_time_;
+};
+
+}  // namespace heavesim
