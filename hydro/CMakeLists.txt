@@ -8,10 +8,11 @@ add_library(heavesim_hydro STATIC
   radiation.cpp
   platform.cpp
   io/wamit.cpp
+  io/rao_table.cpp
 )
 target_include_directories(heavesim_hydro PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(heavesim_hydro PUBLIC heavesim_solver Eigen3::Eigen)
 
 heavesim_add_tests(hydro_tests
-  SOURCES tests/test_wamit_io.cpp tests/test_mesh_hydrostatics.cpp tests/test_waves.cpp tests/test_radiation.cpp
+  SOURCES tests/test_wamit_io.cpp tests/test_mesh_hydrostatics.cpp tests/test_waves.cpp tests/test_radiation.cpp tests/test_platform.cpp
   LIBS heavesim_hydro)

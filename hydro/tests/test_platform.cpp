@@ -1,0 +1,154 @@
+// Platform parameters, mass matrix conventions, RAO tables and RAO-prescribed motion.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "hydro/errors.hpp"
+#include "hydro/io/rao_table.hpp"
+#include "hydro/io/wamit.hpp"
+#include "hydro/platform.hpp"
+#include "hydro/tests/test_support.hpp"
+
+using namespace heavesim;
+
+namespace {
+constexpr double kPi = std::numbers::pi;
+
+PlatformParams simple() {
+  PlatformParams p;
+  p.mass = 1e6;
+  p.com = Vec3(0, 0, -5);
+  p.inertia_com = Vec3(1e8, 1e8, 2e8).asDiagonal();
+  return p;
+}
+
+void expectMessage(const PlatformParams& p, const std::string& text) {
+  try {
+    validatePlatformParams(p);
+    FAIL() << "accepted: " << text;
+  } catch (const HydroInputError& e) {
+    EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
+  }
+}
+}  // namespace
+
+TEST(Platform, ImpossibleParametersAreRejectedByName) {
+  PlatformParams p = simple();
+  validatePlatformParams(p);
+  p.mass = 0.0;
+  expectMessage(p, "platform: mass: must be positive (kg)");
+  p = simple();
+  p.inertia_com(0, 0) = -1.0;
+  expectMessage(p, "platform: inertia_com: must be positive definite");
+  p = simple();
+  p.inertia_com(0, 1) = 5e7;
+  expectMessage(p, "platform: inertia_com: must be symmetric");
+  p = simple();
+  p.B_linear(2, 2) = -1.0;
+  expectMessage(p, "platform: B_linear: must be positive semi-definite");
+  p = simple();
+  p.k_yaw = -1.0;
+  expectMessage(p, "platform: k_yaw: must be >= 0");
+  p = simple();
+  p.B_quadratic(4) = -2.0;
+  expectMessage(p, "platform: B_quadratic[4]: must be >= 0");
+}
+
+TEST(Platform, DrillingPresetBalancesBuoyancyAndIsStable) {
+  const HydroDatabase db = loadWamitDatabase(test::volturnus1());
+  const PlatformParams p = volturnusDrillingPlatform(db);
+  EXPECT_NEAR(p.mass, 1025.0 * 20132.0, 1.0);  // = rho V: weight balances buoyancy
+  // composite centre of mass of hull (1.7838e7 kg at -14.4 m) and equipment at +25 m
+  EXPECT_NEAR(p.com.z(), (1.7838e7 * -14.4 + (1025.0 * 20132.0 - 1.7838e7) * 25.0) / p.mass, 1e-9);
+  const Mat6 C = totalRestoring(db, p);
+  EXPECT_GT(C(3, 3), 0.0);
+  EXPECT_GT(C(4, 4), 0.0);
+  EXPECT_NEAR(C(3, 3), db.C_buoyancy(3, 3) - p.mass * db.g * p.com.z(), 1.0);
+  // surge station keeping: natural period 120 s with the low-frequency added mass
+  EXPECT_NEAR(2 * kPi * std::sqrt((p.mass + db.addedMass(2 * kPi / 120)(0, 0)) / p.k_surge), 120.0, 1e-6);
+}
+
+TEST(Platform, RigidBodyMassMatrixFollowsWamitConvention) {
+  const PlatformParams p = simple();
+  const Mat6 M = rigidBodyMassMatrix(p);
+  EXPECT_DOUBLE_EQ(M(0, 0), 1e6);
+  EXPECT_DOUBLE_EQ(M(0, 4), 1e6 * -5.0);  // M15 = m z_G
+  EXPECT_DOUBLE_EQ(M(1, 3), -1e6 * -5.0);  // M24 = -m z_G
+  EXPECT_DOUBLE_EQ(M(3, 3), 1e8 + 1e6 * 25.0);
+  EXPECT_DOUBLE_EQ(M(5, 5), 2e8);
+}
+
+TEST(Platform, DisplacementAndVelocityConversions) {
+  const double roll = 0.01, pitch = -0.02, yaw = 0.03;
+  const Mat3 R = axisAngle(Vec3::UnitZ(), yaw) * axisAngle(Vec3::UnitY(), pitch) * axisAngle(Vec3::UnitX(), roll);
+  const Vec6 eta = platformDisplacement(SE3(R, Vec3(1, 2, 3)));
+  EXPECT_NEAR(eta(3), roll, 1e-15);
+  EXPECT_NEAR(eta(4), pitch, 1e-15);
+  EXPECT_NEAR(eta(5), yaw, 1e-15);
+  const Motion vb = motion(Vec3(0.1, 0.2, 0.3), Vec3(1.0, 2.0, 3.0));
+  const Vec6 u = platformVelocity(SE3(R, Vec3::Zero()), vb);
+  EXPECT_NEAR((u.head<3>() - R * vb.tail<3>()).norm(), 0.0, 1e-15);
+  EXPECT_NEAR((u.tail<3>() - R * vb.head<3>()).norm(), 0.0, 1e-15);
+}
+
+TEST(Platform, RaoTableInterpolatesAmplitudeAndUnwrappedPhase) {
+  RaoTable t;
+  t.period = {8.0, 12.0};
+  t.amplitude = {Vec6::Constant(0.1), Vec6::Constant(0.3)};
+  t.phase = {Vec6::Constant(3.1), Vec6::Constant(-3.1)};
+  const Vec6c h = t.at(2 * kPi / 10.0);
+  EXPECT_NEAR(std::abs(h(2)), 0.2, 1e-12);
+  EXPECT_NEAR(std::abs(std::remainder(std::arg(h(2)) - kPi, 2 * kPi)), 0.0, 1e-12);  // through pi, not 0
+  EXPECT_NEAR(std::abs(t.at(2 * kPi / 30.0)(0)), 0.3, 1e-12);  // clamped
+}
+
+TEST(Platform, PrescribedMotionFromTheNotesHeaveRao) {
+  RaoTable t;
+  t.period = {8.0, 10.0, 12.0};
+  t.amplitude.assign(3, Vec6::Zero());
+  t.phase.assign(3, Vec6::Zero());
+  t.amplitude[1](2) = 0.1491;  // the technical note: platform heave RAO 0.1491 m/m at 10 s
+  t.phase[1](2) = 0.4;
+  const double a = 8.0, w = 2 * kPi / 10.0;
+  const PrescribedMotion m(t, regularWave(a, 10.0, 0.0, 0.0, 0.0, 20.0));
+  double peak = 0.0;
+  for (double s = 30.0; s < 40.0; s += 0.01) peak = std::max(peak, m.displacement(s)(2));
+  EXPECT_NEAR(peak, 1.1928, 1e-3);  // 8 m waves: the note's 1.1931 m
+  EXPECT_NEAR(m.displacement(33.0)(2), a * 0.1491 * std::cos(w * 33.0 + 0.4), 1e-12);
+  EXPECT_EQ(m.displacement(33.0)(0), 0.0);
+  // derivatives, including the ramp, against central differences
+  for (double s : {5.0, 15.0, 33.0}) {
+    const double h = 1e-4;
+    EXPECT_NEAR(m.velocity(s)(2), (m.displacement(s + h)(2) - m.displacement(s - h)(2)) / (2 * h), 1e-7);
+    EXPECT_NEAR(m.acceleration(s)(2), (m.velocity(s + h)(2) - m.velocity(s - h)(2)) / (2 * h), 1e-7);
+  }
+}
+
+TEST(Platform, RaoCsvRoundTripAndErrors) {
+  RaoTable t;
+  t.period = {6.0, 10.0};
+  t.amplitude = {Vec6::Constant(0.5), Vec6::Constant(0.25)};
+  t.phase = {Vec6::Constant(-1.0), Vec6::Constant(2.0)};
+  const RaoTable r = readRaoTable(test::writeTemp("rao.csv", raoTableCsv(t)));
+  ASSERT_EQ(r.period.size(), 2u);
+  EXPECT_DOUBLE_EQ(r.amplitude[1](4), 0.25);
+  EXPECT_DOUBLE_EQ(r.phase[0](5), -1.0);
+  std::string csv = raoTableCsv(t);
+  auto expectErr = [](const std::string& name, const std::string& text, const std::string& frag) {
+    const std::string p = test::writeTemp(name, text);
+    try {
+      readRaoTable(p);
+      FAIL() << frag;
+    } catch (const HydroInputError& e) {
+      EXPECT_NE(std::string(e.what()).find(p + frag), std::string::npos) << e.what();
+    }
+  };
+  std::string bad = csv;
+  bad.replace(bad.find("heave_phase_rad"), 15, "heave_phase_deg");
+  expectErr("nocol.csv", bad, ":1: heave_phase_rad: column missing");
+  bad = csv;
+  bad.replace(bad.rfind("0.25"), 4, "abc.");
+  expectErr("nan.csv", bad, ":3: ");
+  expectErr("dup.csv", csv + csv.substr(csv.find('\n') + 1), ":4: period_s: period 6 s appears twice");
+}
