@@ -15,3 +15,8 @@ heavesim_add_tests(validation_seven_body
 heavesim_add_tests(validation_hydro
   SOURCES hydro_platform_validation.cpp
   LIBS heavesim_hydro)
+# `heavesim validate` (app/cmd_validate.cpp) called in-process
+heavesim_add_tests(validation_cli
+  SOURCES seven_body_cli_test.cpp ${PROJECT_SOURCE_DIR}/app/cmd_validate.cpp ${PROJECT_SOURCE_DIR}/app/common.cpp
+  LIBS heavesim_seven_body Boost::program_options nlohmann_json::nlohmann_json)
+target_compile_definitions(validation_cli PRIVATE HEAVESIM_VERSION="${PROJECT_VERSION}")
