@@ -1,5 +1,5 @@
 # app/: the heavesim command line. One file per subcommand (cmd_*.cpp), dispatched in main.cpp.
-add_executable(heavesim main.cpp common.cpp cmd_run.cpp cmd_dynamics.cpp cmd_validate.cpp)
+add_executable(heavesim main.cpp common.cpp plot.cpp sweep.cpp cmd_run.cpp cmd_dynamics.cpp cmd_sweep.cpp cmd_validate.cpp)
 target_compile_definitions(heavesim PRIVATE HEAVESIM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(heavesim PRIVATE heavesim_models heavesim_solver Boost::program_options nlohmann_json::nlohmann_json)
 target_link_libraries(heavesim PRIVATE heavesim_seven_body)  # cmd_validate.cpp
@@ -7,3 +7,8 @@ target_link_libraries(heavesim PRIVATE heavesim_seven_body)  # cmd_validate.cpp
 heavesim_add_tests(cli_tests SOURCES tests/test_cli.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_tests PRIVATE HEAVESIM_EXE="$<TARGET_FILE:heavesim>")
 add_dependencies(cli_tests heavesim)
+
+heavesim_add_tests(sweep_tests SOURCES tests/test_sweep.cpp sweep.cpp common.cpp
+  LIBS yaml-cpp nlohmann_json::nlohmann_json Eigen3::Eigen)
+target_compile_definitions(sweep_tests PRIVATE HEAVESIM_VERSION="${PROJECT_VERSION}")
+target_include_directories(sweep_tests PRIVATE ${PROJECT_SOURCE_DIR})

@@ -5,5 +5,7 @@ namespace heavesim::app {
 
 int cmdDynamics(int argc, char** argv);
 int cmdRun(int argc, char** argv);
+int cmdSweep(int argc, char** argv);
+int cmdValidate(int argc, char** argv);
 
 }  // namespace heavesim::app

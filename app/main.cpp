@@ -21,6 +21,8 @@ struct Command {
 
 const Command kCommands[] = {
     {"run", heavesim::app::cmdRun, "simulate (default: the built-in demo) and write time series + summary"},
+    {"sweep", heavesim::app::cmdSweep, "design study: a grid of scenario values, in parallel, resumable, shardable"},
+    {"validate", heavesim::app::cmdValidate, "validation cases against closed forms and the literature"},
     {"dynamics", heavesim::app::cmdDynamics, "evaluate ABA / CRBA / RNEA of a model file at one state (JSON)"},
 };
 

@@ -1,0 +1,143 @@
+// heavesim sweep [SCENARIO.yaml] --param PATH=... [--param ...] [--set PATH=VALUE ...] --out DIR
+//                [--jobs N] [--shard K/N] [--no-plots] [--quiet]
+// heavesim sweep merge SHARD_DIR... --out DIR
+#include <unistd.h>
+
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <thread>
+
+#include <boost/program_options.hpp>
+
+#include "app/commands.hpp"
+#include "app/common.hpp"
+#include "app/plot.hpp"
+#include "app/sweep.hpp"
+
+namespace po = boost::program_options;
+namespace fs = std::filesystem;
+
+namespace heavesim::app {
+
+namespace {
+
+fs::path selfExecutable() {
+  std::error_code ec;
+  const fs::path p = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) throw std::runtime_error("cannot locate the heavesim executable (/proc/self/exe)");
+  return p;
+}
+
+std::pair<std::string, std::string> parseSet(const std::string& s) {
+  const auto eq = s.find('=');
+  if (eq == std::string::npos || eq == 0) throw UsageError("--set: expected PATH=VALUE, got '" + s + "'");
+  return {s.substr(0, eq), s.substr(eq + 1)};
+}
+
+int cmdSweepMerge(int argc, char** argv) {
+  po::options_description opts(
+      "Usage: heavesim sweep merge SHARD_DIR... --out DIR\n"
+      "Merges the sweep.csv of the shards of one sweep (heavesim sweep --shard K/N) into DIR/sweep.csv.\n"
+      "Options");
+  opts.add_options()("help,h", "show this help")("out,o", po::value<std::string>(), "merged output directory");
+  po::options_description hidden;
+  hidden.add_options()("dirs", po::value<std::vector<std::string>>());
+  po::positional_options_description pos;
+  pos.add("dirs", -1);
+  po::options_description all;
+  all.add(opts).add(hidden);
+  po::variables_map vm;
+  po::store(po::command_line_parser(argc, argv).options(all).positional(pos).run(), vm);
+  po::notify(vm);
+  if (vm.count("help")) {
+    std::cout << opts << "\n";
+    return kOk;
+  }
+  if (!vm.count("out")) throw UsageError("sweep merge: --out DIR is required");
+  if (!vm.count("dirs")) throw UsageError("sweep merge: no shard directories given");
+  std::vector<fs::path> dirs;
+  for (const auto& d : vm["dirs"].as<std::vector<std::string>>()) dirs.emplace_back(d);
+  const int rows = mergeSweeps(dirs, vm["out"].as<std::string>());
+  std::cout << "heavesim sweep merge: " << rows << " cases from " << dirs.size() << " shards -> "
+            << (fs::path(vm["out"].as<std::string>()) / "sweep.csv").string() << "\n";
+  return kOk;
+}
+
+}  // namespace
+
+int cmdSweep(int argc, char** argv) {
+  if (argc >= 2 && std::string(argv[1]) == "merge") return cmdSweepMerge(argc - 1, argv + 1);
+  po::options_description opts(
+      "Usage: heavesim sweep [SCENARIO.yaml] --param PATH=VALUES [--param ...] --out DIR [options]\n"
+      "       heavesim sweep merge SHARD_DIR... --out DIR\n"
+      "Runs the cartesian grid of the swept scenario values (default scenario: the built-in one), each case\n"
+      "with `heavesim run` in DIR/cases/case_NNNNN/, and writes DIR/sweep.csv (one row per finished case) as\n"
+      "cases finish. Rerunning the same command resumes: finished cases are skipped. Values are in the\n"
+      "scenario's SI units (see docs/scenario.md).\n"
+      "Options");
+  opts.add_options()("help,h", "show this help")
+      ("param,p", po::value<std::vector<std::string>>(), "swept value: PATH=START:STOP:STEP or PATH=V1,V2,...")
+      ("set", po::value<std::vector<std::string>>(), "fixed override for every case: PATH=VALUE")
+      ("out,o", po::value<std::string>(), "sweep directory (created if missing)")
+      ("jobs,j", po::value<int>()->default_value(static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))),
+       "cases run in parallel (default: all cores)")
+      ("shard", po::value<std::string>(), "run only shard K of N (K/N): cases with index % N == K - 1")
+      ("no-plots", "do not render the efficiency plots")
+      ("quiet,q", "no progress output");
+  po::options_description hidden;
+  hidden.add_options()("scenario", po::value<std::string>());
+  po::positional_options_description pos;
+  pos.add("scenario", 1);
+  po::options_description all;
+  all.add(opts).add(hidden);
+  po::variables_map vm;
+  po::store(po::command_line_parser(argc, argv).options(all).positional(pos).run(), vm);
+  po::notify(vm);
+  if (vm.count("help")) {
+    std::cout << opts << "\n";
+    return kOk;
+  }
+  if (!vm.count("out")) throw UsageError("sweep: --out DIR is required");
+  if (!vm.count("param")) throw UsageError("sweep: at least one --param PATH=VALUES is required");
+  SweepOptions o;
+  for (const auto& p : vm["param"].as<std::vector<std::string>>()) o.params.push_back(parseSweepParam(p));
+  if (vm.count("set"))
+    for (const auto& s : vm["set"].as<std::vector<std::string>>()) o.sets.push_back(parseSet(s));
+  if (vm.count("scenario")) {
+    o.scenario = vm["scenario"].as<std::string>();
+    std::ifstream in(o.scenario);
+    if (!in) throw UsageError(o.scenario.string() + ": cannot open file");
+    std::stringstream buf;
+    buf << in.rdbuf();
+    o.scenario_text = buf.str();
+  }
+  o.out = vm["out"].as<std::string>();
+  o.jobs = vm["jobs"].as<int>();
+  if (o.jobs < 1) throw UsageError("--jobs: expected at least 1");
+  if (vm.count("shard")) std::tie(o.shard, o.shards) = parseShard(vm["shard"].as<std::string>());
+  o.quiet = vm.count("quiet") > 0;
+  o.progress_bar = isatty(2) != 0;
+  installInterruptHandlers();
+  const SweepOutcome r = runSweep(o, processRunner(selfExecutable(), {}));
+  if (!o.quiet)
+    std::cerr << "heavesim sweep: " << r.total << " cases, " << r.skipped << " already done, " << r.ran << " run, "
+              << r.failed << " failed" << (r.interrupted ? " (interrupted: rerun the same command to resume)" : "")
+              << "\n  " << (o.out / "sweep.csv").string() << "\n";
+  if (r.interrupted) return 130;
+  if (!vm.count("no-plots") && o.shards == 1) {
+    std::string msg;
+    for (const auto& p : o.params) {
+      PlotSpec spec{"efficiency vs " + p.path, p.path, "efficiency (-)", p.path, {"efficiency"}, true};
+      std::string name = p.path;
+      std::replace(name.begin(), name.end(), '.', '_');
+      if (!renderPlot(o.out / "sweep.csv", spec, o.out / ("efficiency_vs_" + name), msg)) {
+        std::cerr << "heavesim sweep: " << msg << "\n";
+        break;
+      }
+    }
+  }
+  return kOk;
+}
+
+}  // namespace heavesim::app

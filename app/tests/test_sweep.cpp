@@ -1,0 +1,176 @@
+// The sweep machinery with an in-process case runner: grids, overrides, resume, failures,
+// shards and merge, atomic outputs.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <fstream>
+#include <sstream>
+
+#include "app/common.hpp"
+#include "app/sweep.hpp"
+
+using namespace heavesim::app;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path freshDir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("heavesim_sweep_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  return d;
+}
+
+std::vector<std::string> lines(const fs::path& p) {
+  std::ifstream in(p);
+  std::vector<std::string> out;
+  for (std::string l; std::getline(in, l);) out.push_back(l);
+  return out;
+}
+
+/// A fake `run`: reads the two swept values from the case's scenario.yaml and writes a
+/// summary with efficiency = 1 - 0.01 * factor * amplitude (fails for amplitude 8).
+struct FakeRunner {
+  std::atomic<int> calls{0};
+  CaseResult operator()(const fs::path& dir) {
+    ++calls;
+    const YAML::Node s = YAML::LoadFile((dir / "scenario.yaml").string());
+    const double f = s["dsc"]["apv_volume_factor"].as<double>(), a = s["waves"]["amplitude"].as<double>();
+    EXPECT_EQ(s["dsc"]["kept"].as<std::string>(), "yes");  // the base scenario's other keys survive
+    EXPECT_EQ(s["integrator"]["rtol"].as<double>(), 1e-7);  // --set applies to every case
+    CaseResult r;
+    nlohmann::json j = {{"efficiency", 1.0 - 0.01 * f * a}, {"steps", 10}};
+    if (a == 8.0) {
+      j["error"] = "integration failed at t = 3 s: too much work";
+      r.status = CaseResult::Status::Failed;
+      r.error = j["error"];
+    }
+    std::ofstream(dir / "summary.json") << j.dump();
+    r.summary = j;
+    return r;
+  }
+};
+
+SweepOptions options(const fs::path& out) {
+  SweepOptions o;
+  o.scenario_text = "dsc:\n  apv_volume_factor: 1.0\n  kept: \"yes\"\nwaves:\n  amplitude: 4\n";
+  o.params = {parseSweepParam("dsc.apv_volume_factor=1.0:1.4:0.2"), parseSweepParam("waves.amplitude=1,2,8")};
+  o.sets = {{"integrator.rtol", "1e-7"}};
+  o.out = out;
+  o.jobs = 2;
+  o.quiet = true;
+  return o;
+}
+
+}  // namespace
+
+TEST(Sweep, ParsesRangesAndLists) {
+  const SweepParam r = parseSweepParam("dsc.apv_volume_factor=1.0:1.8:0.1");
+  EXPECT_EQ(r.path, "dsc.apv_volume_factor");
+  ASSERT_EQ(r.values.size(), 9u);
+  EXPECT_EQ(r.values.front(), "1");
+  EXPECT_EQ(r.values[1], "1.1");
+  EXPECT_EQ(r.values.back(), "1.8");
+  const SweepParam l = parseSweepParam("waves.amplitude=1,2,4,8");
+  EXPECT_EQ(l.values, (std::vector<std::string>{"1", "2", "4", "8"}));
+  EXPECT_THROW(parseSweepParam("waves.amplitude"), UsageError);
+  EXPECT_THROW(parseSweepParam("a=1:0:0.1"), UsageError);
+  EXPECT_THROW(parseSweepParam("a=1:2:-1"), UsageError);
+  EXPECT_THROW(parseSweepParam("a=1:x:1"), UsageError);
+  EXPECT_THROW(parseSweepParam("a=1,,2"), UsageError);
+  try {
+    parseSweepParam("a=1:x:1");
+  } catch (const UsageError& e) {
+    EXPECT_STREQ(e.what(), "--param a: expected a number, got 'x'");
+  }
+  EXPECT_EQ(parseShard("2/8"), (std::pair<int, int>{2, 8}));
+  EXPECT_THROW(parseShard("0/8"), UsageError);
+  EXPECT_THROW(parseShard("9/8"), UsageError);
+  EXPECT_THROW(parseShard("2-8"), UsageError);
+}
+
+TEST(Sweep, GridIsTheCartesianProductFirstParameterSlowest) {
+  const auto g = sweepGrid({parseSweepParam("a=1,2"), parseSweepParam("b=x,y,z")});
+  ASSERT_EQ(g.size(), 6u);
+  EXPECT_EQ(g[0].values[0].second, "1");
+  EXPECT_EQ(g[0].values[1].second, "x");
+  EXPECT_EQ(g[2].values[1].second, "z");
+  EXPECT_EQ(g[3].values[0].second, "2");
+  EXPECT_EQ(g[5].index, 5);
+}
+
+TEST(Sweep, OverridesCreateMapsAndReplaceValues) {
+  YAML::Node root = YAML::Load("a:\n  b: 1\n  c: keep\nd: 2\n");
+  applyOverride(root, "a.b", "3.5");
+  applyOverride(root, "x.y.z", "[1, 2]");
+  EXPECT_EQ(root["a"]["b"].as<double>(), 3.5);
+  EXPECT_EQ(root["a"]["c"].as<std::string>(), "keep");
+  EXPECT_EQ(root["d"].as<int>(), 2);
+  EXPECT_EQ(root["x"]["y"]["z"].size(), 2u);
+  EXPECT_THROW(applyOverride(root, "d.e", "1"), UsageError);  // d is a number, not a map
+  EXPECT_THROW(applyOverride(root, "a..b", "1"), UsageError);
+}
+
+TEST(Sweep, RunsRecordsFailuresAndResumes) {
+  const fs::path dir = freshDir("resume");
+  FakeRunner fake;
+  auto runner = [&](const fs::path& d) { return fake(d); };
+  SweepOutcome r = runSweep(options(dir), runner);
+  EXPECT_EQ(r.total, 9);
+  EXPECT_EQ(r.ran, 9);
+  EXPECT_EQ(r.failed, 3);  // amplitude 8 fails, the sweep goes on
+  auto csv = lines(dir / "sweep.csv");
+  ASSERT_EQ(csv.size(), 10u);
+  EXPECT_EQ(csv[0], "case,status,dsc.apv_volume_factor,waves.amplitude,efficiency,steps,error");
+  EXPECT_EQ(csv[1], "0,ok,1,1,0.98999999999999999,10,");
+  EXPECT_EQ(csv[3].substr(0, 17), "2,failed,1,8,0.92");
+  EXPECT_NE(csv[3].find("too much work"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir / "sweep.csv.tmp"));
+  // rerun: everything finished is skipped
+  r = runSweep(options(dir), runner);
+  EXPECT_EQ(fake.calls, 9);
+  EXPECT_EQ(r.skipped, 9);
+  // an interrupted case (no summary) is rerun, and only it
+  fs::remove(dir / "cases" / "case_00004" / "summary.json");
+  r = runSweep(options(dir), runner);
+  EXPECT_EQ(fake.calls, 10);
+  EXPECT_EQ(r.ran, 1);
+  EXPECT_EQ(lines(dir / "sweep.csv"), csv);
+  // a different sweep into the same directory is refused
+  SweepOptions other = options(dir);
+  other.params[1] = parseSweepParam("waves.amplitude=1,2");
+  EXPECT_THROW(runSweep(other, runner), UsageError);
+  fs::remove_all(dir);
+}
+
+TEST(Sweep, ShardsMergeIntoTheFullTable) {
+  const fs::path full = freshDir("full"), s1 = freshDir("s1"), s2 = freshDir("s2"), merged = freshDir("merged");
+  FakeRunner fake;
+  auto runner = [&](const fs::path& d) { return fake(d); };
+  runSweep(options(full), runner);
+  SweepOptions o1 = options(s1), o2 = options(s2);
+  o1.shard = 1, o1.shards = 2;
+  o2.shard = 2, o2.shards = 2;
+  EXPECT_EQ(runSweep(o1, runner).total, 5);
+  EXPECT_EQ(runSweep(o2, runner).total, 4);
+  EXPECT_EQ(mergeSweeps({s1, s2}, merged), 9);
+  EXPECT_EQ(lines(merged / "sweep.csv"), lines(full / "sweep.csv"));
+  // shards of different sweeps do not merge
+  const fs::path s3 = freshDir("s3");
+  SweepOptions o3 = options(s3);
+  o3.sets = {{"integrator.rtol", "1e-7"}, {"waves.period", "12"}};
+  EXPECT_THROW(
+      {
+        try {
+          runSweep(o3, [](const fs::path& d) {
+            std::ofstream(d / "summary.json") << "{}";
+            return CaseResult{};
+          });
+          mergeSweeps({s1, s3}, merged);
+        } catch (const UsageError& e) {
+          EXPECT_NE(std::string(e.what()).find("different sweep"), std::string::npos);
+          throw;
+        }
+      },
+      UsageError);
+  for (const auto& d : {full, s1, s2, s3, merged}) fs::remove_all(d);
+}
