@@ -3,6 +3,7 @@ add_library(heavesim_solver STATIC
   model.cpp
   algorithms.cpp
   integrator.cpp
+  sparse_jacobian.cpp
   multibody_system.cpp
 )
 target_include_directories(heavesim_solver PUBLIC ${PROJECT_SOURCE_DIR})
@@ -19,3 +20,6 @@ target_link_libraries(heavesim_constraints PUBLIC heavesim_solver)
 heavesim_add_tests(constraint_tests
   SOURCES tests/test_constraints_dae.cpp tests/test_constraints.cpp tests/random_models.cpp
   LIBS heavesim_constraints)
+
+# Sparse stiff integration (issue 7): CSC patterns, CPR coloring, CVODE BDF + KLU, RK4 stability estimate.
+heavesim_add_tests(sparse_integrator_tests SOURCES tests/test_sparse_integrator.cpp LIBS heavesim_solver)

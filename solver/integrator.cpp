@@ -3,13 +3,17 @@
 #include <cmath>
 #include <cstdlib>
 #include <exception>
+#include <limits>
 #include <memory>
 
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
+#include <cvode/cvode_ls.h>
 #include <sunlinsol/sunlinsol_dense.h>
+#include <sunlinsol/sunlinsol_klu.h>
 #include <sunmatrix/sunmatrix_dense.h>
+#include <sunmatrix/sunmatrix_sparse.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 #include "solver/sundials_util.hpp"
@@ -30,6 +34,20 @@ Method parseMethod(const std::string& s) {
   if (s == "cvode-adams") return Method::CvodeAdams;
   if (s == "cvode-bdf") return Method::CvodeBdf;
   throw std::invalid_argument("unknown integrator '" + s + "' (expected rk4, cvode-adams or cvode-bdf)");
+}
+
+const char* jacobianSourceName(JacobianSource s) {
+  switch (s) {
+    case JacobianSource::Auto: return "auto";
+    case JacobianSource::Analytic: return "analytic";
+    case JacobianSource::ColoredDifferences: return "colored-differences";
+    case JacobianSource::DenseDifferences: return "dense-differences";
+  }
+  return "?";
+}
+
+void OdeSystem::jacobian(double, const double*, const double*, double*) {
+  throw std::logic_error("OdeSystem::jacobian called on a system without an analytic Jacobian");
 }
 
 IntegrationError::IntegrationError(double t_, std::string component_, std::string reason_)
@@ -67,8 +85,19 @@ IntegratorStats integrateRk4(OdeSystem& sys, const Eigen::VectorXd& x0, const st
                              const IntegratorOptions& opt, const Observer& observe) {
   if (!(opt.dt > 0.0)) throw std::invalid_argument("RK4 step dt must be > 0 s");
   const int n = sys.size();
+  if (opt.rk4_stability_iterations < 0) throw std::invalid_argument("rk4_stability_iterations must be >= 0");
   Eigen::VectorXd x = x0, k1(n), k2(n), k3(n), k4(n), tmp(n);
   IntegratorStats st;
+  if (opt.rk4_stability_iterations > 0) {
+    try {
+      st.spectral_radius = estimateSpectralRadius(sys, times[0], x0, opt.rk4_stability_iterations);
+    } catch (const std::exception& e) {
+      IntegrationError err(times[0], "", std::string("right-hand side failed: ") + e.what());
+      throw err;
+    }
+    st.rhs_evaluations += 2L * opt.rk4_stability_iterations + 1;
+    if (st.spectral_radius > 0.0) st.rk4_stable_step = kRk4StabilityRadius / st.spectral_radius;
+  }
   observe(times[0], x);
   for (size_t m = 1; m < times.size(); ++m) {
     const double ta = times[m - 1], tb = times[m];
@@ -109,11 +138,23 @@ IntegratorStats integrateRk4(OdeSystem& sys, const Eigen::VectorXd& x0, const st
 }
 
 struct CvodeUser {
-  OdeSystem* sys;
-  int n;
+  OdeSystem* sys = nullptr;
+  int n = 0;
   std::exception_ptr error;
   double error_t = 0.0;  ///< time of the evaluation that threw
+  const char* error_where = "right-hand side";
   std::string last_message;
+  // user-supplied Jacobian (analytic or colored differences), preallocated
+  void* mem = nullptr;
+  bool analytic = false;
+  bool sparse = false;
+  const CscPattern* pattern = nullptr;
+  std::unique_ptr<ColoredDifferences> colored;
+  Eigen::VectorXd values;       ///< system-order analytic values
+  Eigen::VectorXd csc_values;   ///< CSC-order values (dense target)
+  Eigen::VectorXd increments;
+  N_Vector ewt = nullptr;
+  long fd_rhs = 0;
 };
 
 int cvodeRhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
@@ -130,6 +171,58 @@ int cvodeRhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
   return firstNonFinite(N_VGetArrayPointer(ydot), u->n) >= 0 ? 1 : 0;
 }
 
+// df/dx into CVODE's matrix (sparse CSC with the structural pattern, or dense) from the
+// analytic Jacobian or colored forward differences. CVODE forms I - gamma J itself.
+int cvodeJac(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void* user, N_Vector, N_Vector, N_Vector) {
+  auto* u = static_cast<CvodeUser*>(user);
+  if (u->error) return -1;
+  try {
+    const CscPattern& p = *u->pattern;
+    const double* x = N_VGetArrayPointer(y);
+    const double* f = N_VGetArrayPointer(fy);
+    double* out = u->sparse ? SUNSparseMatrix_Data(J) : u->csc_values.data();
+    if (u->analytic) {
+      u->sys->jacobian(t, x, f, u->values.data());
+      std::fill(out, out + p.nnz(), 0.0);
+      for (size_t k = 0; k < p.position.size(); ++k) out[p.position[k]] += u->values[static_cast<Eigen::Index>(k)];
+    } else {
+      // increments as CVODE's own difference quotient: max(sqrt(eps) |x_j|, min_inc / ewt_j)
+      sunrealtype h = 0.0;
+      if (CVodeGetCurrentStep(u->mem, &h) != CV_SUCCESS) return -1;
+      if (CVodeGetErrWeights(u->mem, u->ewt) != CV_SUCCESS) return -1;
+      const double* w = N_VGetArrayPointer(u->ewt);
+      double fnorm = 0.0;
+      for (int k = 0; k < u->n; ++k) fnorm += (f[k] * w[k]) * (f[k] * w[k]);
+      fnorm = std::sqrt(fnorm / u->n);
+      const double uround = std::numeric_limits<double>::epsilon(), srur = std::sqrt(uround);
+      const double min_inc = fnorm != 0.0 ? 1000.0 * std::abs(h) * uround * u->n * fnorm : 1.0;
+      for (int k = 0; k < u->n; ++k) u->increments[k] = std::max(srur * std::abs(x[k]), min_inc / w[k]);
+      u->fd_rhs += u->colored->evaluate(*u->sys, t, x, f, u->increments.data(), out);
+    }
+    if (u->sparse) {
+      sunindextype* colptr = SUNSparseMatrix_IndexPointers(J);
+      sunindextype* rowind = SUNSparseMatrix_IndexValues(J);
+      for (int j = 0; j <= u->n; ++j) colptr[j] = p.colptr[static_cast<size_t>(j)];
+      for (int k = 0; k < p.nnz(); ++k) rowind[k] = p.rowind[static_cast<size_t>(k)];
+    } else {
+      if (SUNMatZero(J) != 0) return -1;
+      for (int j = 0; j < u->n; ++j) {
+        double* col = SUNDenseMatrix_Column(J, j);
+        for (int k = p.colptr[static_cast<size_t>(j)]; k < p.colptr[static_cast<size_t>(j) + 1]; ++k)
+          col[p.rowind[static_cast<size_t>(k)]] = out[k];
+      }
+    }
+    for (int k = 0; k < p.nnz(); ++k)
+      if (!std::isfinite(out[k])) return 1;  // recoverable: CVODE retries with a smaller step
+  } catch (...) {
+    u->error = std::current_exception();
+    u->error_t = t;
+    u->error_where = "Jacobian";
+    return -1;
+  }
+  return 0;
+}
+
 void cvodeErrHandler(int, const char* module, const char* function, char* msg, void* user) {
   auto* u = static_cast<CvodeUser*>(user);
   u->last_message = std::string(module ? module : "") + "/" + (function ? function : "") + ": " + (msg ? msg : "");
@@ -138,16 +231,37 @@ void cvodeErrHandler(int, const char* module, const char* function, char* msg, v
 IntegratorStats integrateCvode(OdeSystem& sys, const Eigen::VectorXd& x0, const std::vector<double>& times,
                                const IntegratorOptions& opt, const Observer& observe) {
   if (!(opt.rtol > 0.0) || !(opt.atol > 0.0)) throw std::invalid_argument("CVODE needs rtol > 0 and atol > 0");
-  if (opt.linear_solver == LinearSolver::Klu)
-    throw std::invalid_argument("CVODE with KLU needs a system that provides a sparse Jacobian");
   const int n = sys.size();
-  sundials::Context ctx;
-  sundials::Vector y(n, ctx.get());
-  Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(y.get()), n) = x0;
   const bool bdf = opt.method == Method::CvodeBdf;
+  const bool newton = bdf || opt.adams_newton;
+  // Jacobian source and pattern
+  const bool klu = opt.linear_solver == LinearSolver::Klu;
+  JacobianSource jsrc = opt.jacobian;
+  if (jsrc == JacobianSource::Auto)
+    jsrc = sys.hasJacobian() ? JacobianSource::Analytic
+                             : (klu ? JacobianSource::ColoredDifferences : JacobianSource::DenseDifferences);
+  if (jsrc == JacobianSource::Analytic && !sys.hasJacobian())
+    throw std::invalid_argument("analytic Jacobian requested but the system has none");
+  if (klu && jsrc == JacobianSource::DenseDifferences)
+    throw std::invalid_argument("KLU needs an analytic Jacobian or colored differences, not dense differences");
+  CscPattern pattern;
+  if (newton && jsrc != JacobianSource::DenseDifferences) {
+    const JacobianPattern jp = sys.jacobianPattern();
+    if (jp.empty())
+      throw std::invalid_argument(std::string(klu ? "CVODE with KLU" : "a sparse Jacobian") +
+                                  " needs a system that provides jacobianPattern()");
+    pattern = compressPattern(n, jp);
+  }
+  sundials::Context ctx;
+  sundials::Vector y(n, ctx.get()), ewt(n, ctx.get());
+  Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(y.get()), n) = x0;
   sundials::CvodeMem mem(CVodeCreate(bdf ? CV_BDF : CV_ADAMS, ctx.get()));
   if (!mem.get()) throw std::runtime_error("CVodeCreate failed");
-  CvodeUser user{&sys, n, nullptr, {}};
+  CvodeUser user;
+  user.sys = &sys;
+  user.n = n;
+  user.mem = mem.get();
+  user.ewt = ewt.get();
   auto check = [&](int flag, const char* what) {
     if (flag < 0) throw std::runtime_error(std::string(what) + " failed: " + sundials::cvodeFlagName(flag));
   };
@@ -160,11 +274,32 @@ IntegratorStats integrateCvode(OdeSystem& sys, const Eigen::VectorXd& x0, const 
   sundials::Matrix A;
   sundials::LinearSolver LS;
   sundials::NonlinearSolver NLS;
-  if (bdf || opt.adams_newton) {
-    A.reset(SUNDenseMatrix(n, n, ctx.get()));
-    LS.reset(SUNLinSol_Dense(y.get(), A.get(), ctx.get()));
-    if (!A.get() || !LS.get()) throw std::runtime_error("dense linear solver allocation failed");
+  if (newton) {
+    if (klu) {
+      A.reset(SUNSparseMatrix(n, n, pattern.nnz(), CSC_MAT, ctx.get()));
+      if (!A.get()) throw std::runtime_error("SUNSparseMatrix allocation failed");
+      LS.reset(SUNLinSol_KLU(y.get(), A.get(), ctx.get()));
+      if (!LS.get()) throw std::runtime_error("SUNLinSol_KLU allocation failed");
+    } else {
+      A.reset(SUNDenseMatrix(n, n, ctx.get()));
+      LS.reset(SUNLinSol_Dense(y.get(), A.get(), ctx.get()));
+      if (!A.get() || !LS.get()) throw std::runtime_error("dense linear solver allocation failed");
+    }
     check(CVodeSetLinearSolver(mem.get(), LS.get(), A.get()), "CVodeSetLinearSolver");
+    if (jsrc != JacobianSource::DenseDifferences) {
+      user.pattern = &pattern;
+      user.sparse = klu;
+      user.analytic = jsrc == JacobianSource::Analytic;
+      if (user.analytic) {
+        user.values.resize(static_cast<Eigen::Index>(pattern.position.size()));
+      } else {
+        user.colored = std::make_unique<ColoredDifferences>(pattern);
+        user.pattern = &user.colored->pattern();
+        user.increments.resize(n);
+      }
+      if (!klu) user.csc_values.resize(pattern.nnz());
+      check(CVodeSetJacFn(mem.get(), cvodeJac), "CVodeSetJacFn");
+    }
   } else {
     NLS.reset(SUNNonlinSol_FixedPoint(y.get(), 0, ctx.get()));
     if (!NLS.get()) throw std::runtime_error("fixed-point solver allocation failed");
@@ -180,9 +315,12 @@ IntegratorStats integrateCvode(OdeSystem& sys, const Eigen::VectorXd& x0, const 
     CVodeGetNumRhsEvals(mem.get(), &st.rhs_evaluations);
     if (LS.get()) {
       CVodeGetNumJacEvals(mem.get(), &st.jacobian_evaluations);
-      CVodeGetNumLinRhsEvals(mem.get(), &v);
-      st.rhs_evaluations += v;
+      CVodeGetNumLinRhsEvals(mem.get(), &v);  // CVODE's own dense difference quotient
+      st.jacobian_rhs_evaluations = v + user.fd_rhs;
+      st.rhs_evaluations += st.jacobian_rhs_evaluations;
       CVodeGetNumLinSolvSetups(mem.get(), &st.linear_solver_setups);
+      CVodeGetNumNonlinSolvIters(mem.get(), &st.linear_solves);
+      if (user.colored) st.jacobian_groups = user.colored->groups();
     }
     CVodeGetNumErrTestFails(mem.get(), &st.error_test_failures);
     CVodeGetNumNonlinSolvConvFails(mem.get(), &st.nonlinear_failures);
@@ -199,7 +337,7 @@ IntegratorStats integrateCvode(OdeSystem& sys, const Eigen::VectorXd& x0, const 
         try {
           std::rethrow_exception(user.error);
         } catch (const std::exception& e) {
-          IntegrationError err(user.error_t, "", std::string("right-hand side failed: ") + e.what());
+          IntegrationError err(user.error_t, "", std::string(user.error_where) + " failed: " + e.what());
           err.stats = stats();
           throw err;
         }

@@ -13,6 +13,8 @@
 
 #include <Eigen/Core>
 
+#include "solver/sparse_jacobian.hpp"
+
 namespace heavesim {
 
 /// A first-order ODE system x' = f(t, x).
@@ -25,6 +27,14 @@ class OdeSystem {
   virtual void rhs(double t, const double* x, double* xdot) = 0;
   /// Name of state component k, for failure reports (e.g. "q[3] body 'crown' revolute").
   virtual std::string componentName(int k) const { return "x[" + std::to_string(k) + "]"; }
+  /// Structural nonzeros of df/dx (empty = unknown, i.e. dense). Needed for KLU; gives colored
+  /// finite differences when there is no analytic Jacobian. Called once per integration.
+  virtual JacobianPattern jacobianPattern() const { return {}; }
+  /// True if jacobian() is implemented.
+  virtual bool hasJacobian() const { return false; }
+  /// df/dx at (t, x) (f = f(t, x) given): one value per entry of jacobianPattern(), in its
+  /// order. Must not allocate. May throw (handled like rhs()).
+  virtual void jacobian(double t, const double* x, const double* f, double* values);
 };
 
 enum class Method { RK4, CvodeAdams, CvodeBdf };
@@ -33,7 +43,14 @@ const char* methodName(Method m);
 /// Parses "rk4", "cvode-adams", "cvode-bdf"; throws std::invalid_argument otherwise.
 Method parseMethod(const std::string& s);
 
+/// Newton-matrix linear solver of CVODE BDF (and Adams with adams_newton): dense LU, or KLU on
+/// the system's sparse pattern (needs jacobianPattern()).
 enum class LinearSolver { Dense, Klu };
+
+/// Where df/dx comes from. Auto: the analytic Jacobian if the system has one, otherwise colored
+/// differences with KLU and CVODE's own dense difference quotient with Dense.
+enum class JacobianSource { Auto, Analytic, ColoredDifferences, DenseDifferences };
+const char* jacobianSourceName(JacobianSource s);
 
 struct IntegratorOptions {
   Method method = Method::CvodeBdf;
@@ -44,13 +61,22 @@ struct IntegratorOptions {
   long max_steps = 1000000;     ///< CVODE maximum internal steps per output interval
   bool adams_newton = false;    ///< Adams with Newton + dense solver instead of fixed-point
   LinearSolver linear_solver = LinearSolver::Dense;
+  JacobianSource jacobian = JacobianSource::Auto;
+  /// RK4: estimate the spectral radius at the initial state by this many power iterations
+  /// (2 RHS evaluations each, counted in rhs_evaluations) and report the stable step; 0 = off.
+  int rk4_stability_iterations = 0;
 };
 
 struct IntegratorStats {
   long steps = 0;
   long rhs_evaluations = 0;      ///< including those spent on finite-difference Jacobians
   long jacobian_evaluations = 0;
-  long linear_solver_setups = 0;
+  long jacobian_rhs_evaluations = 0;  ///< RHS evaluations spent on difference-quotient Jacobians
+  long linear_solver_setups = 0;      ///< Newton matrix (re)factorisations
+  long linear_solves = 0;             ///< = Newton iterations (direct solvers: one solve each)
+  long jacobian_groups = 0;           ///< colored differences: column groups (RHS per Jacobian)
+  double spectral_radius = 0.0;       ///< RK4: estimate of max |lambda(df/dx)| at x0, 1/s (0 = not estimated)
+  double rk4_stable_step = 0.0;       ///< RK4: kRk4StabilityRadius / spectral_radius, s (0 = not estimated)
   long error_test_failures = 0;
   long nonlinear_failures = 0;
   double last_step = 0.0;        ///< s

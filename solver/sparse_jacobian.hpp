@@ -1,0 +1,73 @@
+// Sparse Jacobians df/dx for the stiff integrators: the structural pattern an OdeSystem
+// declares, compressed to CSC with the diagonal always present (CVODE forms I - gamma J in
+// place), Curtis-Powell-Reid column grouping for colored finite differences, and a power
+// iteration estimate of the spectral radius (RK4's stable step limit).
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace heavesim {
+
+class OdeSystem;
+
+/// Structural nonzeros (row, col) of df/dx, in a fixed order. An analytic Jacobian writes one
+/// value per entry in that order; repeated entries are summed.
+struct JacobianPattern {
+  std::vector<int> rows, cols;
+  void add(int row, int col) {
+    rows.push_back(row);
+    cols.push_back(col);
+  }
+  size_t size() const { return rows.size(); }
+  bool empty() const { return rows.empty(); }
+};
+
+/// A JacobianPattern in compressed sparse column form with rows sorted in each column,
+/// duplicates merged and the diagonal added; `position[k]` is where entry k of the source
+/// pattern lands in the CSC value array.
+struct CscPattern {
+  int n = 0;
+  std::vector<int> colptr;    ///< n + 1
+  std::vector<int> rowind;    ///< nnz
+  std::vector<int> position;  ///< source entry -> CSC index
+  int nnz() const { return static_cast<int>(rowind.size()); }
+};
+
+/// Throws std::invalid_argument for an entry outside the n x n matrix.
+CscPattern compressPattern(int n, const JacobianPattern& pattern);
+
+/// Curtis-Powell-Reid grouping: columns of one group share no row, so one RHS evaluation per
+/// group gives all their columns. Greedy in column order; returns the group of each column and
+/// sets `groups` to their number (3 for a tridiagonal matrix).
+std::vector<int> groupColumns(const CscPattern& p, int& groups);
+
+/// Colored forward differences into CSC values: J(:, j) = (f(x + inc_j e_j) - f(x)) / inc_j,
+/// all columns of one group perturbed together. Preallocated; no heap allocation per call.
+class ColoredDifferences {
+ public:
+  explicit ColoredDifferences(CscPattern pattern);
+  const CscPattern& pattern() const { return p_; }
+  int groups() const { return ngroups_; }
+  /// `f0` = f(t, x); `inc` the increment of each column; `values` receives nnz values.
+  /// Returns the number of RHS evaluations spent (= groups()).
+  int evaluate(OdeSystem& sys, double t, const double* x, const double* f0, const double* inc, double* values);
+
+ private:
+  CscPattern p_;
+  int ngroups_ = 0;
+  std::vector<int> group_start_, group_cols_;  // columns of each group, CSR-like
+  Eigen::VectorXd xp_, fp_;
+};
+
+/// Estimate of the spectral radius of df/dx at (t, x) by a power iteration on J^2 (so that a
+/// dominant complex-conjugate or imaginary pair converges too), J v from forward differences.
+/// Costs 2 * iterations + 1 RHS evaluations. Returns 0 if the iteration collapses.
+double estimateSpectralRadius(OdeSystem& sys, double t, const Eigen::VectorXd& x, int iterations = 40);
+
+/// RK4's stability interval on the imaginary and negative real axes is at least 2.78 |h lambda|;
+/// the stable step estimate is that over the spectral radius.
+constexpr double kRk4StabilityRadius = 2.78;
+
+}  // namespace heavesim
