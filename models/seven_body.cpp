@@ -124,6 +124,7 @@ RunResult run(const RunOptions& opt) {
       d.atol_per_component = dae.absoluteTolerances(opt.atol, opt.multiplier_atol);
       d.linear_solver = opt.linear_solver;
       d.initial_step = opt.ida_initial_step;
+      d.nonlinear_convergence = opt.ida_nonlinear_convergence;
       res.stats = integrateDae(dae, y0, yp0, times, d,
                                [&](double t, const Eigen::VectorXd& y, const Eigen::VectorXd&) { record(t, y.head(7)); });
     } else {

@@ -48,6 +48,8 @@ struct RunOptions {
   double multiplier_atol = 1.0;    ///< IDA absolute tolerance on the multipliers (see dae.hpp)
   double ida_initial_step = 1e-9;  ///< s; IDA's own estimate is ~1e-20 s at rtol <= 1e-10, where
                                    ///< the index-2 Newton matrix is too ill-conditioned to converge
+  double ida_nonlinear_convergence = 0.1;  ///< IDA corrector coefficient (IDA default 0.33): at
+                                           ///< 0.1, ~1.3 more correct digits at rtol 1e-12, fewer steps
   double dt = 1e-5;                ///< RK4 step, s
   double t_end = 0.03;             ///< s
   int intervals = 300;             ///< output intervals (intervals + 1 rows)

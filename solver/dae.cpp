@@ -184,6 +184,8 @@ IntegratorStats integrateDae(DaeSystem& system, const Eigen::VectorXd& y0, const
   check(IDASetUserData(mem.get(), &c), "IDASetUserData", c);
   check(IDASetMaxNumSteps(mem.get(), opt.max_steps), "IDASetMaxNumSteps", c);
   if (opt.max_step > 0.0) check(IDASetMaxStep(mem.get(), opt.max_step), "IDASetMaxStep", c);
+  if (opt.nonlinear_convergence > 0.0)
+    check(IDASetNonlinConvCoef(mem.get(), opt.nonlinear_convergence), "IDASetNonlinConvCoef", c);
   if (opt.initial_step > 0.0) check(IDASetInitStep(mem.get(), opt.initial_step), "IDASetInitStep", c);
   check(IDASetStopTime(mem.get(), times.back()), "IDASetStopTime", c);
   system.differentialIds(id.data());

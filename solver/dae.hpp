@@ -47,6 +47,8 @@ struct DaeOptions {
                                 ///< Newton matrices are ill-conditioned ~ 1/h^2 there)
   long max_steps = 500000;      ///< per output interval
   LinearSolver linear_solver = LinearSolver::Dense;
+  double nonlinear_convergence = 0.0;  ///< IDASetNonlinConvCoef (0 = IDA's 0.33): smaller values
+                                       ///< solve each step's corrector more tightly
   bool suppress_algebraic_error = true;  ///< IDASetSuppressAlg (needs differentialIds)
   bool compute_initial_algebraic = false;  ///< IDACalcIC(IDA_YA_YDP_INIT) before the first step
 };

@@ -20,3 +20,6 @@ heavesim_add_tests(validation_cli
   SOURCES seven_body_cli_test.cpp ${PROJECT_SOURCE_DIR}/app/cmd_validate.cpp ${PROJECT_SOURCE_DIR}/app/common.cpp
   LIBS heavesim_seven_body Boost::program_options nlohmann_json::nlohmann_json)
 target_compile_definitions(validation_cli PRIVATE HEAVESIM_VERSION="${PROJECT_VERSION}")
+# work-precision table of validation/README.md (a program, not a test)
+add_executable(seven_body_work_precision seven_body_work_precision.cpp)
+target_link_libraries(seven_body_work_precision PRIVATE heavesim_seven_body)
