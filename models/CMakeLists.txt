@@ -15,3 +15,8 @@ heavesim_add_tests(models_tests SOURCES tests/test_model_file.cpp LIBS heavesim_
 add_library(heavesim_seven_body STATIC seven_body.cpp)
 target_include_directories(heavesim_seven_body PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(heavesim_seven_body PUBLIC heavesim_constraints)
+
+# Elastic drill string (issue 7): axial lumped-mass model, standalone OdeSystem and embeddable component.
+add_library(heavesim_elastic_string STATIC elastic_string.cpp)
+target_link_libraries(heavesim_elastic_string PUBLIC heavesim_drillstring heavesim_solver)
+heavesim_add_tests(elastic_string_tests SOURCES tests/test_elastic_string.cpp LIBS heavesim_elastic_string)
