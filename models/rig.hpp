@@ -1,0 +1,253 @@
+// The heave compensation rig of the technical note (heave_rig.md), built with the generic
+// multibody kernel and loop closures.
+//
+// Frame: the root ("world") frame of the tree is the PLATFORM frame (derrick fixed to it), x
+// horizontal in the plane of the mechanism, y out of plane (all revolute axes), z up. Its origin
+// is the crown-block reference point at mid-stroke. The platform translates in heave with the
+// prescribed z_p(t); the kernel sees it as pseudo-gravity (Data::base_acceleration = z_p'' e_z).
+//
+// Tree (bodies, joints) and closures:
+//   derrick                fixed to the platform
+//   ahc_tube               fixed to the derrick (vertical hydraulic cylinder)
+//   ahc_rod                prismatic along z in the tube: q = s, the crown block's heave relative
+//                          to the derrick from mid-stroke = the compensator STROKE (m)
+//   crown_block            fixed to the AHC rod (the AHC guides the crown block vertically)
+//   travelling_block, top_drive, drill_string   fixed below the crown block (rigid string, the
+//                          rocker arms keep the drill-line length constant)
+//   cylinder_tube_{l,r}    revolute (y) to the derrick at (+-(c + d), -y_ref)
+//   cylinder_rod_{l,r}     prismatic along the tube axis: q = extension x from mid-stroke (m)
+//   rocker_lower_{l,r}     revolute (y) to the derrick at (+-a_x, a_z)
+//   rocker_upper_{l,r}     revolute (y) to the lower link at the elbow
+//   closures (revolute, y): rod end <-> crown-block pin (+-c, 0); upper link end <-> crown-block
+//                          pin (+-b_x, b_z). In 3D each gives 5 rows of which 3 are redundant for
+//                          the planar mechanism; the constraint machinery removes them.
+// The mechanism has one degree of freedom (the stroke s).
+//
+// Forces (one AppliedForces element, RigForces): gas spring on the two rod coordinates (one
+// shared circuit, V = V_G0 + A_C (x_l + x_r)), Stribeck seal friction on each rod coordinate,
+// end stops on the stroke s, AHC force on s (its controller state z and actuator force F are
+// integrator states of RigOde), buoyancy of the drill string in the (earth-fixed) mud.
+// The full state is x = (q, v, z_ahc, F_ahc).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "models/drill_string.hpp"
+#include "pneumatics/active_compensator.hpp"
+#include "pneumatics/end_stop.hpp"
+#include "pneumatics/gas_spring.hpp"
+#include "pneumatics/seal_friction.hpp"
+#include "solver/constrained_system.hpp"
+#include "solver/integrator.hpp"
+
+namespace heavesim {
+
+/// Geometry of the compensator, platform frame, origin at the crown-block reference point at
+/// mid-stroke. Defaults: the calibrated set (validation/README.md, "Calibration"); tagged (A)
+/// in heave_rig.md terms: engineering assumptions.
+struct RigGeometry {
+  double cylinder_crown_pin_x = 1.0;   ///< c, |x| of the cylinder rod-end pins on the crown block, m (>= 0)
+  double cylinder_offset = 1.3554861;    ///< d, horizontal offset of the derrick pin outward of the crown pin, m (>= 0) (calibrated)
+  double cylinder_height = 12.0;       ///< y_ref, derrick pin below the crown pin at mid-stroke, m (> 0)
+  double rocker_derrick_pin_x = 6.0;   ///< a_x, |x| of the rocker lower-link pivot on the derrick, m
+  double rocker_derrick_pin_z = 0.0;   ///< a_z, z of that pivot, m
+  double rocker_crown_pin_x = 1.5;     ///< b_x, |x| of the upper-link pin on the crown block, m
+  double rocker_crown_pin_z = 0.0;     ///< b_z, z of that pin relative to the crown-block reference, m
+  double rocker_lower_length = 4.0;    ///< l_1, m (> 0)
+  double rocker_upper_length = 4.0;    ///< l_2, m (> 0)
+};
+
+/// Masses (kg). "Crown block and moving compensator parts 40 t" (heave_rig.md (A)) is split as
+/// below (34 + 2 + 2 x 1.5 + 4 x 0.25 = 40 t); cylinder tubes (rotating with the cylinders) extra.
+struct RigMasses {
+  double crown_block = 34000.0;
+  double ahc_rod = 2000.0;
+  double cylinder_tube = 2000.0;   ///< each, slender, centre of mass at 1/4 of the mid-stroke pin distance
+  double cylinder_rod = 1500.0;    ///< each, slender, centre of mass at 3/4 of the mid-stroke pin distance
+  double rocker_link = 250.0;      ///< each of the four links, slender, centre of mass at mid-length
+};
+
+struct RigGas {
+  double piston_area = 0.018638806;       ///< A_C of each of the two cylinders, m^2 (calibrated)
+  double cylinder_gas_volume = 0.0;    ///< gas inside each cylinder at mid-stroke, m^3 (the note's V_G0 has none)
+  std::vector<double> vessel_volumes{16.55};  ///< APV volumes at factor 1, m^3 (the note: 16.550 m^3 in total)
+  double apv_factor = 1.0;             ///< the note's APV factor, -
+  double polytropic_exponent = 1.4;    ///< n, -
+  /// p_G0, Pa; <= 0: computed for static balance at mid-stroke (the default).
+  double reference_pressure = 0.0;
+};
+
+/// Prescribed platform heave z_p(t) = rao A r(t) sin(2 pi t / T + phase), r a C2 quintic ramp
+/// from 0 at t = 0 to 1 at t = ramp_duration.
+struct PlatformMotion {
+  bool waves = true;            ///< false: z_p = 0 (static balance)
+  double amplitude = 4.0;       ///< wave amplitude, m
+  double period = 10.0;         ///< s
+  double heave_rao = 0.1491;    ///< platform heave / wave amplitude at the period, m/m
+  double phase = 0.0;           ///< rad
+  double ramp_duration = 60.0;  ///< s (>= 0)
+};
+
+struct PlatformState {
+  double z = 0.0, zd = 0.0, zdd = 0.0;  ///< m, m/s, m/s^2
+};
+PlatformState platformHeave(const PlatformMotion& m, double t);
+
+struct RigAhc {
+  AhcParams params{false};             ///< enabled defaults to false (passive compensator)
+  double bandwidth_hz = 0.5;           ///< PD tuning (withPdTuning on the moving mass), Hz; 0 = use the gains in params
+  double damping_ratio = 0.7;          ///< for the tuning, -
+};
+
+struct RigParams {
+  RigGeometry geometry;
+  RigMasses masses;
+  RigGas gas;
+  bool friction_enabled = false;
+  SealFrictionSpec friction;
+  EndStopParams end_stops;             ///< on the stroke s (default +-3.81 m: 7.62 m stroke)
+  RigAhc ahc;
+  DrillStringParams drill_string;
+  PlatformMotion platform;
+  double initial_stroke = 0.0;         ///< s(0), m (inside the end stops)
+  double baumgarte_alpha = 2.0;        ///< 1/s
+  double baumgarte_beta = 2.0;         ///< 1/s
+};
+
+/// Problem in the rig parameters: `field` is the scenario key path relative to the rig
+/// (e.g. "geometry.cylinder_height"), `message` is "expected ..., got ...".
+class RigParameterError : public std::invalid_argument {
+ public:
+  RigParameterError(std::string field, std::string message)
+      : std::invalid_argument(field + ": " + message), field(std::move(field)), message(std::move(message)) {}
+  std::string field, message;
+};
+
+/// Checks values and the mechanism's assemblability over the whole stroke; throws RigParameterError.
+void validate(const RigParams& p);
+
+/// Indices of the rig's bodies and coordinates.
+struct RigLayout {
+  int crown = 0, string = 0, ahc_rod = 0;
+  int tube[2]{}, rod[2]{}, lower[2]{}, upper[2]{};
+  int v_stroke = 0, v_rod[2]{};      ///< velocity indices (1-DOF joints: q index = v index)
+};
+
+/// Output quantities at one state.
+struct RigOutputs {
+  PlatformState platform;
+  double stroke = 0.0, stroke_rate = 0.0, stroke_acceleration = 0.0;  ///< m, m/s, m/s^2 (relative to the derrick)
+  double crown_heave = 0.0, crown_heave_rate = 0.0;   ///< earth frame, m, m/s
+  double extension[2]{};                ///< cylinder extensions, m
+  double gas_volume = 0.0, gas_pressure = 0.0;        ///< m^3, Pa
+  double cylinder_force = 0.0;          ///< axial gas force of each cylinder A_C p, N
+  double friction_force = 0.0;          ///< sum of both cylinders' seal friction along their axes, N
+  double end_stop_force = 0.0;          ///< along +s, N
+  double ahc_force = 0.0;               ///< on the crown block, + up, N
+  double hook_load = 0.0;               ///< force in the hook carrying the drill string (weight in mud + inertia), N
+  double constraint_residual = 0.0;     ///< max |g|, m or rad
+  double kinetic_energy = 0.0, potential_energy = 0.0, gas_energy = 0.0;  ///< J (platform frame; potential incl. buoyancy)
+};
+
+class RigForces;
+struct RigForceInputs;
+
+/// The assembled rig: multibody system with closures, force element, derived constants.
+class Rig {
+ public:
+  /// Validates, builds, assembles at the initial stroke, computes p_G0 (if not given) and the
+  /// friction and AHC parameters. Throws RigParameterError for bad values.
+  explicit Rig(const RigParams& params);
+  ~Rig();
+
+  const RigParams& params() const { return params_; }
+  const RigLayout& layout() const { return layout_; }
+  ConstrainedMultibody& system() { return *sys_; }
+  const GasSpringParams& gas() const { return gas_; }
+  const SealFrictionParams& friction() const { return friction_; }
+  const AhcParams& ahc() const { return ahc_; }
+  const DrillStringLoad& drillString() const { return load_; }
+  double referencePressure() const { return gas_.reference_pressure; }
+  double movingMass() const { return moving_mass_; }   ///< effective mass at mid-stroke, kg
+  double buoyancy() const { return buoyancy_; }         ///< N (upward on the drill string)
+  const RedundancyReport& redundancy() const { return redundancy_; }
+
+  /// Assembled configuration at stroke s (m), the tangent dq/ds, all at rest.
+  struct Statics {
+    Eigen::VectorXd q, tangent;
+    double force = 0.0;           ///< generalised force along s (N): gas + gravity + buoyancy (+ end stops)
+    double effective_mass = 0.0;  ///< tangent^T M tangent, kg
+    double gas_pressure = 0.0, gas_volume = 0.0;  ///< Pa, m^3
+    double extension = 0.0;       ///< of each cylinder, m
+    /// Mass the platform's heave acceleration drives along s: -dF/d(base acceleration), kg
+    /// (sum of m_i dz_i/ds; equals effective_mass when everything moves with the crown block).
+    double forcing_mass = 0.0;
+  };
+  Statics statics(double s);
+  /// Effective vertical stiffness -dF/ds at stroke s, N/m (central difference, h in m).
+  double stiffness(double s, double h = 1e-3);
+
+  /// Initial state x0 = (q, v, z, F) at rest at the initial stroke.
+  Eigen::VectorXd initialState();
+
+ private:
+  friend class RigOde;
+  RigParams params_;
+  RigLayout layout_;
+  GasSpringParams gas_;
+  SealFrictionParams friction_;
+  AhcParams ahc_;
+  DrillStringLoad load_;
+  double moving_mass_ = 0.0, buoyancy_ = 0.0;
+  std::shared_ptr<RigForceInputs> inputs_;
+  std::shared_ptr<RigForces> forces_;
+  std::unique_ptr<ConstrainedMultibody> sys_;
+  RedundancyReport redundancy_;
+  Eigen::VectorXd q_ref_;
+  double computeForceAtRest(const Eigen::VectorXd& q, const Eigen::VectorXd& tangent);
+};
+
+/// Linearised passive response at mid-stroke (no friction, no AHC): effective mass m, forcing
+/// mass m_f, stiffness k; crown-block / platform heave amplitude ratio at angular frequency w,
+/// |k - (m - m_f) w^2| / |k - m w^2|, and efficiency 1 - ratio.
+struct RigLinearResponse {
+  double stiffness = 0.0, effective_mass = 0.0, forcing_mass = 0.0;  ///< N/m, kg, kg
+  double natural_period = 0.0;  ///< s (infinite if k <= 0)
+  double ratio = 0.0, efficiency = 0.0;
+};
+RigLinearResponse linearResponse(const RigParams& p, double wave_period);
+
+/// Calibration of the unknown geometry against the note: finds the piston area and the
+/// cylinder offset (the other parameters as in `base`) such that the linearised efficiency at
+/// APV factor `factor_efficiency` and period `wave_period` is `efficiency`, and the mid-stroke
+/// stiffness vanishes at APV factor `factor_neutral`. Newton iteration on the static analysis of
+/// the mechanism (finite-difference Jacobian). Throws std::runtime_error if it does not converge.
+struct RigCalibration {
+  double piston_area = 0.0, cylinder_offset = 0.0;  ///< m^2, m
+  int iterations = 0;
+  double efficiency = 0.0, stiffness_neutral = 0.0;  ///< achieved (-, N/m)
+};
+RigCalibration calibrateGeometry(const RigParams& base, double efficiency = 0.967, double wave_period = 10.0,
+                                 double factor_efficiency = 1.0, double factor_neutral = 1.8);
+
+/// x = (q, v, z_ahc, F_ahc): the rig as an OdeSystem (CVODE / RK4).
+class RigOde : public OdeSystem {
+ public:
+  explicit RigOde(Rig& rig);
+  int size() const override { return nq_ + nv_ + kAhcStates; }
+  void rhs(double t, const double* x, double* xdot) override;
+  std::string componentName(int k) const override;
+  /// Output quantities at (t, x) (evaluates the right-hand side once; not for the hot path).
+  RigOutputs outputs(double t, const Eigen::VectorXd& x);
+
+ private:
+  Rig& rig_;
+  int nq_, nv_;
+  Eigen::VectorXd qdd_, lambda_, qdot_, xdot_;
+};
+
+}  // namespace heavesim

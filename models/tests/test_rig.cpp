@@ -1,0 +1,153 @@
+// The rig model: topology, redundant rows, static balance and stiffness against the closed-form
+// inclined-cylinder statics (pneumatics/inclined_cylinder), platform motion, parameter errors,
+// and no allocation on the right-hand side.
+#include <cmath>
+#include <cstdlib>
+#include <new>
+
+#include <gtest/gtest.h>
+
+#include "models/rig.hpp"
+#include "pneumatics/inclined_cylinder.hpp"
+
+namespace {
+long g_allocations = 0;
+}
+
+void* operator new(std::size_t n) {
+  ++g_allocations;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+using namespace heavesim;
+
+namespace {
+
+/// Everything but the crown block and the hanging load nearly massless: the mechanism reduces to
+/// the two inclined cylinders of the closed form.
+RigParams lightParts() {
+  RigParams p;
+  p.masses.ahc_rod = 1e-3;
+  p.masses.cylinder_tube = 1e-3;
+  p.masses.cylinder_rod = 1e-3;
+  p.masses.rocker_link = 1e-3;
+  return p;
+}
+
+double totalStaticLoad(const RigParams& p) {
+  const DrillStringLoad l = drillStringLoad(p.drill_string);
+  return l.static_load + (p.masses.crown_block + p.masses.ahc_rod) * p.drill_string.gravity;
+}
+
+}  // namespace
+
+TEST(Rig, TopologyOneDegreeOfFreedomAndRedundantPlanarRowsRemoved) {
+  Rig rig{RigParams{}};
+  const Model& m = rig.system().model();
+  EXPECT_EQ(m.nv, 9);  // stroke, 2 x (tube, rod), 2 x (lower, upper)
+  EXPECT_EQ(rig.system().nc(), 8);
+  EXPECT_EQ(m.nv - rig.system().nc(), 1);
+  // 4 revolute closures x 5 rows, of which 3 each are redundant in the plane
+  ASSERT_EQ(rig.redundancy().dropped.size(), 12u);
+  for (const std::string& msg : rig.redundancy().messages) EXPECT_NE(msg.find("_crown"), std::string::npos) << msg;
+}
+
+TEST(Rig, StaticBalancePressureEqualsInclinedCylinderClosedForm) {
+  const RigParams p = lightParts();
+  Rig rig(p);
+  GasSpringParams gas = rig.gas();
+  const InclinedCylinderGeometry geo{p.geometry.cylinder_offset, p.geometry.cylinder_height};
+  const double expected = inclinedStaticBalancePressure(totalStaticLoad(p), gas, geo);
+  EXPECT_NEAR(rig.referencePressure() / expected, 1.0, 1e-7);
+  // and the generalised force at mid-stroke vanishes
+  EXPECT_NEAR(rig.statics(0.0).force, 0.0, 1e-6);
+}
+
+TEST(Rig, StiffnessAlongTheStrokeEqualsInclinedCylinderClosedForm) {
+  const RigParams p = lightParts();
+  Rig rig(p);
+  const InclinedCylinderGeometry geo{p.geometry.cylinder_offset, p.geometry.cylinder_height};
+  const double W = totalStaticLoad(p);
+  // the gas term alone is n W A_tot cos / V ~ 5 kN/m: compare on that scale
+  const double scale = gasSpringStiffness(rig.gas(), 0.0);
+  for (double s : {-3.0, -1.0, 0.0, 0.5, 2.0, 3.5}) {
+    const InclinedCylinderState cf = inclinedCylinder(rig.gas(), geo, s);
+    const Rig::Statics st = rig.statics(s);
+    EXPECT_NEAR(st.force, cf.vertical_force - W, 1e-6 * W) << "s = " << s;
+    EXPECT_NEAR(rig.stiffness(s), cf.vertical_stiffness, 2e-4 * scale) << "s = " << s;
+    EXPECT_NEAR(st.extension, cf.extension, 1e-9) << "s = " << s;
+    EXPECT_NEAR(st.gas_pressure / cf.pressure, 1.0, 1e-10) << "s = " << s;
+  }
+}
+
+TEST(Rig, PlatformHeaveRampIsSmoothAndConsistent) {
+  PlatformMotion m;
+  m.phase = 0.7;
+  EXPECT_EQ(platformHeave(m, 0.0).z, 0.0);
+  EXPECT_EQ(platformHeave(m, 0.0).zd, 0.0);
+  EXPECT_EQ(platformHeave(m, 0.0).zdd, 0.0);
+  const double h = 1e-5;
+  for (double t : {3.0, 30.0, 59.9, 60.1, 200.0}) {
+    const PlatformState a = platformHeave(m, t - h), b = platformHeave(m, t + h), c = platformHeave(m, t);
+    EXPECT_NEAR((b.z - a.z) / (2 * h), c.zd, 1e-7) << t;
+    EXPECT_NEAR((b.zd - a.zd) / (2 * h), c.zdd, 1e-7) << t;
+  }
+  const PlatformState s = platformHeave(m, 100.0);
+  EXPECT_NEAR(s.z, 0.1491 * 4.0 * std::sin(2 * M_PI * 10.0 + 0.7), 1e-12);
+  m.waves = false;
+  EXPECT_EQ(platformHeave(m, 100.0).z, 0.0);
+}
+
+TEST(Rig, RightHandSideDoesNotAllocate) {
+  RigParams p;
+  p.friction_enabled = true;
+  p.ahc.params.enabled = true;
+  Rig rig(p);
+  RigOde ode(rig);
+  Eigen::VectorXd x = rig.initialState(), xd(x.size());
+  x[ode.size() - 1] = 1e4;
+  ode.rhs(0.0, x.data(), xd.data());  // warm-up
+  const long before = g_allocations;
+  for (int k = 0; k < 100; ++k) ode.rhs(70.0 + 0.01 * k, x.data(), xd.data());
+  EXPECT_EQ(g_allocations - before, 0);
+  EXPECT_TRUE(xd.allFinite());
+}
+
+TEST(Rig, ParameterErrorsNameTheField) {
+  auto expectError = [](RigParams p, const std::string& field, const std::string& text) {
+    try {
+      Rig rig(p);
+      ADD_FAILURE() << "no error for " << field;
+    } catch (const RigParameterError& e) {
+      EXPECT_EQ(e.field, field);
+      EXPECT_NE(e.message.find(text), std::string::npos) << e.what();
+    }
+  };
+  RigParams p;
+  p.masses.crown_block = -1.0;
+  expectError(p, "masses.crown_block", "expected a mass > 0 kg, got -1");
+  p = RigParams{};
+  p.gas.piston_area = 0.0;
+  expectError(p, "dsc.piston_area", "expected an area > 0 m^2, got 0");
+  p = RigParams{};
+  p.gas.vessel_volumes = {16.0, -1.0};
+  expectError(p, "dsc.vessel_volumes", "expected volumes > 0 m^3, got -1");
+  p = RigParams{};
+  p.initial_stroke = 4.0;
+  expectError(p, "initial_stroke", "expected a stroke inside the end stops [-3.81, 3.81] m, got 4");
+  p = RigParams{};
+  p.geometry.rocker_lower_length = 1.0;
+  expectError(p, "geometry.rocker_lower_length", "expected rocker links that reach the crown-block pin");
+  p = RigParams{};
+  p.geometry.cylinder_height = 3.0;
+  expectError(p, "geometry.cylinder_height", "expected the derrick pin below the crown-block pin");
+  p = RigParams{};
+  p.gas.polytropic_exponent = 1.6;
+  expectError(p, "dsc.polytropic_exponent", "expected an exponent in [1, 1.4], got 1.6");
+  p = RigParams{};
+  p.drill_string.mud_density = 8000.0;
+  expectError(p, "drill_string.mud_density", "expected a density below the steel density 7850 kg/m^3, got 8000");
+}
