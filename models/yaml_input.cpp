@@ -24,6 +24,14 @@ std::string formatNumber(double x) {
 }
 }  // namespace
 
+std::string InputNode::keyOf(const YAML::Node& key) const {
+  if (!key.IsScalar())
+    throw InputError(prefix(*file_, key.Mark()) + (path_.empty() ? "(top level)" : path_) +
+                     ": expected a plain key name, got a " + (key.IsMap() ? "map" : key.IsSequence() ? "list" : "null") +
+                     " as key");
+  return key.Scalar();
+}
+
 InputNode::InputNode(YAML::Node node, std::string path, std::shared_ptr<const std::string> file)
     : node_(std::move(node)), path_(std::move(path)), file_(std::move(file)) {}
 
@@ -90,14 +98,14 @@ std::vector<InputNode> InputNode::elements() const {
 std::vector<std::string> InputNode::keys() const {
   if (!node_.IsMap()) fail("a map");
   std::vector<std::string> k;
-  for (const auto& kv : node_) k.push_back(kv.first.as<std::string>());
+  for (const auto& kv : node_) k.push_back(keyOf(kv.first));
   return k;
 }
 
 void InputNode::checkKeys(std::initializer_list<const char*> allowed) const {
   if (!node_.IsMap()) fail("a map");
   for (const auto& kv : node_) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = keyOf(kv.first);
     bool ok = false;
     for (const char* a : allowed) ok = ok || key == a;
     if (!ok) {

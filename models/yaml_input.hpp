@@ -68,6 +68,7 @@ class InputNode {
 
  private:
   std::string describe() const;  ///< the value as written, for messages
+  std::string keyOf(const YAML::Node& key) const;  ///< a map key as text; InputError if not scalar
   YAML::Node node_;
   std::string path_;
   std::shared_ptr<const std::string> file_;

@@ -82,6 +82,8 @@ TEST(ModelFile, ErrorsNameFileLineColumnAndKey) {
   EXPECT_EQ(errorOf("bodies: [\n"), errorOf("bodies: [\n"));  // deterministic
   EXPECT_NE(errorOf("bodies: [\n").find("m.yaml:"), std::string::npos);
   EXPECT_NE(errorOf("bodies: [\n").find("YAML syntax error"), std::string::npos);
+  EXPECT_EQ(errorOf("bodies:\n  - name: a\n    [x]: 1\n"),
+            "m.yaml:3:5: bodies[0]: expected a plain key name, got a list as key");
   EXPECT_EQ(errorOf("gravity: [0, 0]\nbodies: []\n"), "m.yaml:1:10: gravity: expected a list of 3 numbers, got a list of 2");
 }
 

@@ -1,0 +1,132 @@
+// Randomised-corpus fuzzing of the input readers (a libFuzzer stand-in that runs in CTest with
+// g++): each valid input file is mutated thousands of times (byte flips, deletions, duplicated
+// and truncated lines, hostile tokens); every reader must either accept the input or reject it
+// with its documented input-error type. Any other exception, a crash or a hang fails the test
+// (run under AddressSanitizer/UBSan in CI, see .ci/run).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <unistd.h>
+
+#include "hydro/errors.hpp"
+#include "hydro/io/wamit.hpp"
+#include "models/model_file.hpp"
+
+namespace fs = std::filesystem;
+using namespace heavesim;
+
+namespace {
+
+std::string readText(const fs::path& p, size_t max_lines = 0) {
+  std::ifstream in(p);
+  std::string line, out;
+  size_t n = 0;
+  while (std::getline(in, line) && (max_lines == 0 || n < max_lines)) out += line + "\n", ++n;
+  return out;
+}
+
+const char* kHostile[] = {"nan", "inf", "-inf", "1e999", "-1e999", "", "-", "[", "]", "{", "}", ":", "  ", "\t",
+                          "0x1p3", "1e-320", "-0", "99999999999999999999", "null", "~", "\"", "'", "#", "&a", "*a",
+                          "!!binary", "\r", "\r\n", "-1", "0", "7", "1.5e3x"};
+
+std::string mutate(const std::string& base, std::mt19937& rng) {
+  std::string s = base;
+  std::uniform_int_distribution<int> op(0, 6);
+  const int n_mut = 1 + static_cast<int>(rng() % 4);
+  for (int m = 0; m < n_mut && !s.empty(); ++m) {
+    const size_t pos = rng() % s.size();
+    switch (op(rng)) {
+      case 0: s[pos] = static_cast<char>(rng() % 256); break;                       // byte flip
+      case 1: s.erase(pos, 1 + rng() % 16); break;                                  // deletion
+      case 2: s.insert(pos, kHostile[rng() % (sizeof kHostile / sizeof *kHostile)]); break;
+      case 3: s.resize(pos); break;                                                  // truncation
+      case 4: {                                                                      // duplicate a line
+        const size_t b = s.rfind('\n', pos), e = s.find('\n', pos);
+        const size_t b0 = b == std::string::npos ? 0 : b + 1, e0 = e == std::string::npos ? s.size() : e + 1;
+        s.insert(b0, s.substr(b0, e0 - b0));
+        break;
+      }
+      case 5: {  // replace a whitespace-delimited token
+        const size_t b = s.find_last_of(" \t\n,:[", pos), e = s.find_first_of(" \t\n,]", pos);
+        const size_t b0 = b == std::string::npos ? 0 : b + 1, e0 = e == std::string::npos ? s.size() : e;
+        if (e0 >= b0) s.replace(b0, e0 - b0, kHostile[rng() % (sizeof kHostile / sizeof *kHostile)]);
+        break;
+      }
+      default: s.insert(pos, 1, "0123456789.-+eE \n"[rng() % 17]); break;
+    }
+  }
+  return s;
+}
+
+fs::path scratch(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("heavesim_fuzz_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d / name;
+}
+
+template <class Error, class Reader>
+void fuzzFile(const std::string& seed_text, const std::string& file_name, int iterations, unsigned seed,
+              Reader read) {
+  std::mt19937 rng(seed);
+  const fs::path p = scratch(file_name);
+  int accepted = 0, rejected = 0;
+  for (int k = 0; k < iterations; ++k) {
+    const std::string input = k == 0 ? seed_text : mutate(seed_text, rng);
+    std::ofstream(p, std::ios::binary) << input;
+    try {
+      read(p.string());
+      ++accepted;
+    } catch (const Error&) {
+      ++rejected;
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << file_name << " iteration " << k << ": undocumented exception: " << e.what();
+      std::ofstream(p.string() + ".crash") << input;
+      return;
+    }
+  }
+  EXPECT_GT(accepted, 0) << "the seed input itself must load";
+  EXPECT_GT(rejected, iterations / 10) << "mutations should be rejected";
+  fs::remove(p);
+}
+
+std::string sourceDir() {
+  const char* s = std::getenv("HEAVESIM_SOURCE_DIR");
+  return s ? s : ".";
+}
+
+}  // namespace
+
+TEST(Fuzz, ModelFiles) {
+  const std::string seed = readText(sourceDir() + "/examples/models/floating_box.yaml") +
+                           "  - {name: extra, parent: pendulum, joint: {type: prismatic, axis: [0, 1, 0], "
+                           "stiffness: 10, damping: 1}, mass: 1, com: [0, 0, 1], inertia: [1, 1, 1, 0, 0, 0]}\n";
+  fuzzFile<InputError>(seed, "model.yaml", 2000, 1, [](const std::string& p) { return loadModelFile(p); });
+}
+
+TEST(Fuzz, WamitRadiationFile) {
+  const std::string dir = sourceDir() + "/hydro/data/volturnus_s/";
+  const std::string seed = readText(dir + "IEA-15-240-RWT-UMaineSemi.1", 200);
+  fuzzFile<HydroInputError>(
+      seed, "fuzz.1", 600, 2, [](const std::string& p) { return readWamit1(p); });
+}
+
+TEST(Fuzz, WamitExcitationAndRestoringFiles) {
+  const std::string dir = sourceDir() + "/hydro/data/volturnus_s/";
+  fuzzFile<HydroInputError>(readText(dir + "IEA-15-240-RWT-UMaineSemi.3", 600), "fuzz.3",
+                                                   400, 3, [](const std::string& p) { return readWamit3(p); });
+  fuzzFile<HydroInputError>(readText(dir + "IEA-15-240-RWT-UMaineSemi.hst"), "fuzz.hst",
+                                                     600, 4, [](const std::string& p) { return readWamitHst(p); });
+}
+
+TEST(Fuzz, GdfMesh) {
+  const std::string dir = sourceDir() + "/hydro/data/volturnus_s/";
+  // a valid small mesh: the file's header with NPAN set to the first 60 panels
+  std::istringstream full(readText(dir + "IEA-15-240-RWT.gdf", 4 + 4 * 60));
+  std::string seed, line;
+  for (int k = 0; std::getline(full, line); ++k) seed += (k == 3 ? std::string("60") : line) + "\n";
+  fuzzFile<HydroInputError>(seed, "fuzz.gdf", 600, 5,
+                                                [](const std::string& p) { return readGdf(p); });
+}
