@@ -1,5 +1,5 @@
 // heavesim validate CASE --out DIR [--integrator ida|cvode-bdf|cvode-adams|rk4]
-//                              [--rtol R --atol A | --dt H] [--linear-solver dense|klu]
+//                              [--rtol R --atol A | --dt H] [--linear-solver dense|klu] [--project]
 // Runs a physics validation case and writes its results to DIR. Cases are a table: add a row
 // to kCases (name, summary, runner) for a new one.
 //   seven-body  Andrews' seven-body mechanism (closed kinematic loops), t in [0, 0.03] s:
@@ -30,6 +30,7 @@ struct Settings {
   bool tolerances_given = false, dt_given = false;
   double rtol = 1e-10, atol = 1e-10, dt = 1e-5;
   std::string linear_solver = "dense";
+  bool project = false;
 };
 
 int runSevenBody(const Settings& s, const fs::path& out) {
@@ -39,6 +40,7 @@ int runSevenBody(const Settings& s, const fs::path& out) {
   o.atol = s.atol;
   o.dt = s.dt;
   o.linear_solver = s.linear_solver == "klu" ? LinearSolver::Klu : LinearSolver::Dense;
+  o.project = s.project;
   const seven_body::RunResult r = seven_body::run(o);
 
   AtomicFile csv(out / "seven_body.csv");
@@ -65,6 +67,10 @@ int runSevenBody(const Settings& s, const fs::path& out) {
   j["atol"] = rk4 ? nlohmann::json(nullptr) : nlohmann::json(o.atol);
   j["dt_s"] = rk4 ? nlohmann::json(o.dt) : nlohmann::json(nullptr);
   if (o.integrator == seven_body::Integrator::Ida) j["linear_solver"] = s.linear_solver;
+  if (o.integrator != seven_body::Integrator::Ida) {
+    j["baumgarte_per_s"] = o.baumgarte;
+    j["projection"] = o.project;
+  }
   j["steps"] = r.stats.steps;
   j["rhs_evaluations"] = r.stats.rhs_evaluations;
   j["jacobian_evaluations"] = r.stats.jacobian_evaluations;
@@ -114,7 +120,7 @@ int cmdValidate(int argc, char** argv) {
   for (const ValidationCase& c : kCases) cases += std::string("\n  ") + c.name + "  " + c.summary;
   po::options_description opts(
       "Usage: heavesim validate CASE --out DIR [--integrator ida|cvode-bdf|cvode-adams|rk4]\n"
-      "                         [--rtol R --atol A | --dt H] [--linear-solver dense|klu]\n"
+      "                         [--rtol R --atol A | --dt H] [--linear-solver dense|klu] [--project]\n"
       "Runs a physics validation case and writes its results to DIR.\nCases:" +
       cases + "\nOptions");
   opts.add_options()("help,h", "show this help")
@@ -124,7 +130,8 @@ int cmdValidate(int argc, char** argv) {
       ("rtol", po::value<double>(), "relative tolerance (ida, cvode-*; default 1e-10)")
       ("atol", po::value<double>(), "absolute tolerance, rad and rad/s (ida, cvode-*; default 1e-10)")
       ("dt", po::value<double>(), "fixed step, s (rk4 only; default 1e-5)")
-      ("linear-solver", po::value<std::string>()->default_value("dense"), "dense or klu (ida only)");
+      ("linear-solver", po::value<std::string>()->default_value("dense"), "dense or klu (ida only)")
+      ("project", "coordinate projection onto g = 0, G v = 0 at every output time (cvode-*, rk4)");
   po::options_description hidden;
   hidden.add_options()("case", po::value<std::string>());
   po::positional_options_description pos;
@@ -172,6 +179,9 @@ int cmdValidate(int argc, char** argv) {
     throw UsageError("--linear-solver must be dense or klu, got '" + s.linear_solver + "'");
   if (s.integrator != "ida" && !vm["linear-solver"].defaulted())
     throw UsageError("--linear-solver applies to --integrator ida only");
+  s.project = vm.count("project") > 0;
+  if (s.project && s.integrator == "ida")
+    throw UsageError("--project applies to the ODE integrators (cvode-bdf, cvode-adams, rk4); ida solves g = 0");
   const fs::path out = vm["out"].as<std::string>();
   makeOutputDirectory(out);
   return vc->run(s, out);

@@ -136,8 +136,15 @@ RunResult run(const RunOptions& opt) {
       o.rtol = opt.rtol;
       o.atol = opt.atol;
       o.dt = opt.dt;
-      res.stats = integrate(ode, ode.state(q0, v0), times, o,
-                            [&](double t, const Eigen::VectorXd& x) { record(t, x.head(7)); });
+      double drift = 0.0;
+      try {
+        res.stats = integrateConstrained(ode, ode.state(q0, v0), times, o, opt.project,
+                                         [&](double t, const Eigen::VectorXd& x) { record(t, x.head(7)); }, &drift);
+      } catch (...) {
+        res.max_constraint_residual = std::max(res.max_constraint_residual, drift);
+        throw;
+      }
+      res.max_constraint_residual = std::max(res.max_constraint_residual, drift);
     }
   } catch (const IntegrationError& err) {
     res.stats = err.stats;

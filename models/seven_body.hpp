@@ -55,6 +55,7 @@ struct RunOptions {
   int intervals = 300;             ///< output intervals (intervals + 1 rows)
   LinearSolver linear_solver = LinearSolver::Dense;  ///< IDA only
   double baumgarte = 1000.0;       ///< ODE path: alpha = beta (1/s)
+  bool project = false;            ///< ODE path: coordinate projection at every output time
 };
 
 struct RunResult {
@@ -62,7 +63,7 @@ struct RunResult {
   std::vector<Angles> q;           ///< literature angles at each output time (rad)
   IntegratorStats stats;
   double wall_time_s = 0.0;
-  double max_constraint_residual = 0.0;  ///< max |g| over the outputs (m)
+  double max_constraint_residual = 0.0;  ///< max |g| over the outputs (m; with projection: before it)
   std::string error;               ///< non-empty when the solver stopped early (results so far kept)
 };
 

@@ -186,6 +186,60 @@ Eigen::VectorXd ConstrainedOde::state(const Eigen::VectorXd& q, const Eigen::Vec
   return x;
 }
 
+IntegratorStats integrateConstrained(ConstrainedOde& ode, const Eigen::VectorXd& x0, const std::vector<double>& times,
+                                     const IntegratorOptions& options, bool project, const Observer& observe,
+                                     double* max_drift) {
+  ConstrainedMultibody& sys = ode.system();
+  const int nq = sys.model().nq, nv = sys.model().nv;
+  double drift = 0.0;
+  auto measure = [&](const Eigen::VectorXd& x) { drift = std::max(drift, sys.positionResidual(x.head(nq))); };
+  if (!project) {
+    const IntegratorStats st = integrate(ode, x0, times, options, [&](double t, const Eigen::VectorXd& x) {
+      measure(x);
+      observe(t, x);
+    });
+    if (max_drift) *max_drift = drift;
+    return st;
+  }
+  if (times.empty()) throw std::invalid_argument("integrateConstrained: no output times");
+  IntegratorStats total;
+  Eigen::VectorXd x = x0;
+  auto projectState = [&](Eigen::VectorXd& s) {
+    measure(s);
+    Eigen::Ref<Eigen::VectorXd> q = s.head(nq), v = s.segment(nq, nv);
+    sys.project(q, v);
+  };
+  projectState(x);
+  observe(times.front(), x);
+  for (size_t k = 1; k < times.size(); ++k) {
+    Eigen::VectorXd x_end = x;
+    auto add = [&](const IntegratorStats& st) {
+      total.steps += st.steps;
+      total.rhs_evaluations += st.rhs_evaluations;
+      total.jacobian_evaluations += st.jacobian_evaluations;
+      total.linear_solver_setups += st.linear_solver_setups;
+      total.error_test_failures += st.error_test_failures;
+      total.nonlinear_failures += st.nonlinear_failures;
+      total.last_step = st.last_step;
+    };
+    try {
+      add(integrate(ode, x, {times[k - 1], times[k]}, options, [&](double t, const Eigen::VectorXd& xs) {
+        if (t == times[k]) x_end = xs;
+      }));
+    } catch (IntegrationError& e) {
+      add(e.stats);
+      e.stats = total;
+      if (max_drift) *max_drift = drift;
+      throw;
+    }
+    x = x_end;
+    projectState(x);
+    observe(times[k], x);
+  }
+  if (max_drift) *max_drift = drift;
+  return total;
+}
+
 ConstrainedDae::ConstrainedDae(ConstrainedMultibody& sys)
     : sys_(sys), nq_(sys.model().nq), nv_(sys.model().nv), nc_(sys.nc()), w_(sys.model().nv), qdot_(sys.model().nq) {}
 

@@ -137,6 +137,16 @@ class ConstrainedOde : public OdeSystem {
   Eigen::VectorXd qdd_, lambda_, qdot_;
 };
 
+/// Integrates a ConstrainedOde with integrate() and, if `project`, coordinate projection at every
+/// output time: q onto g = 0 and v onto G v = 0 (ConstrainedMultibody::project), after which the
+/// integrator restarts from the projected state (for CVODE: order 1 and a new initial step per
+/// output interval). `observe` receives the projected states. Statistics are summed over the
+/// intervals; `max_drift` (if non-null) receives the largest max |g| (m or rad) seen before
+/// projection at the output times. Throws like integrate().
+IntegratorStats integrateConstrained(ConstrainedOde& ode, const Eigen::VectorXd& x0, const std::vector<double>& times,
+                                     const IntegratorOptions& options, bool project, const Observer& observe,
+                                     double* max_drift = nullptr);
+
 /// y = (q, v, lambda, mu); see the file comment.
 class ConstrainedDae : public DaeSystem {
  public:

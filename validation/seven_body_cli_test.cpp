@@ -95,8 +95,14 @@ TEST(ValidateCli, Rk4AndCvodeRun) {
   // the RK4 result agrees with the published final beta to ~7 digits at this step
   EXPECT_NEAR(j["final"]["beta"].get<double>(), 15.81077119629904, 1e-5);
   ASSERT_EQ(call({"seven-body", "--out", dir.string(), "--integrator", "cvode-adams", "--rtol", "1e-9", "--atol",
-                  "1e-9"}),
+                  "1e-9", "--project"}),
             0);
+  std::ifstream in2(dir / "summary.json");
+  const nlohmann::json j2 = nlohmann::json::parse(in2);
+  EXPECT_TRUE(j2["projection"].get<bool>());
+  EXPECT_GT(j2["max_constraint_residual"].get<double>(), 0.0);  // drift before each projection
+  EXPECT_LT(j2["max_constraint_residual"].get<double>(), 1e-9);
+  EXPECT_NEAR(j2["final"]["beta"].get<double>(), 15.81077119629904, 1e-6);
   fs::remove_all(dir);
 }
 
@@ -139,5 +145,6 @@ TEST(ValidateCli, UsageErrorsNameTheProblem) {
   expectError({"seven-body", "--out", out, "--linear-solver", "lu"}, "--linear-solver must be dense or klu");
   expectError({"seven-body", "--out", out, "--integrator", "cvode-bdf", "--linear-solver", "klu"},
               "--linear-solver applies to --integrator ida only");
+  expectError({"seven-body", "--out", out, "--project"}, "--project applies to the ODE integrators");
   EXPECT_FALSE(fs::exists(out));  // nothing written on bad input
 }

@@ -17,6 +17,7 @@
 namespace {
 std::atomic<long> g_allocations{0};
 }
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"  // malloc/free pair by design
 void* operator new(std::size_t n) {
   ++g_allocations;
   if (void* p = std::malloc(n ? n : 1)) return p;
@@ -375,4 +376,34 @@ TEST(Constraints, RightHandSideAndResidualDoNotAllocate) {
   sys.project(q, v);
   EXPECT_EQ(g_allocations.load() - before, 0);
   EXPECT_LT(res.cwiseAbs().maxCoeff(), 1e-9);  // consistent initial values satisfy the DAE
+}
+
+TEST(Constraints, CoordinateProjectionRemovesDriftOfTheUnstabilisedOde) {
+  FourBar fb;
+  ConstrainedMultibody sys(fb.model, fb.closures, {});
+  double th3, th4;
+  fb.angles(0.4, th3, th4);
+  AssemblyOptions opt;
+  opt.held = {0};
+  const AssemblyResult as = sys.assemble(Eigen::Vector3d(0.4, th3 - 0.4, th4), Eigen::Vector3d(3.0, 0, 0), opt);
+  ConstrainedOde ode(sys);  // no Baumgarte: the position constraint drifts
+  IntegratorOptions iopt;
+  iopt.method = Method::RK4;
+  iopt.dt = 2e-3;
+  const std::vector<double> times = outputTimes(0.0, 5.0, 0.05);
+  double drift_free = 0.0, drift_proj = 0.0, g_after = 0.0, gv_after = 0.0;
+  integrateConstrained(ode, ode.state(as.q, as.v), times, iopt, false, [](double, const Eigen::VectorXd&) {},
+                       &drift_free);
+  const IntegratorStats st = integrateConstrained(
+      ode, ode.state(as.q, as.v), times, iopt, true,
+      [&](double, const Eigen::VectorXd& x) {
+        g_after = std::max(g_after, sys.positionResidual(x.head(3)));
+        gv_after = std::max(gv_after, sys.velocityResidual(x.head(3), x.tail(3)));
+      },
+      &drift_proj);
+  EXPECT_EQ(st.steps, 2500);  // 100 intervals of 0.05 s at 2e-3 s
+  EXPECT_GT(drift_free, 1e-9);            // RK4 truncation error accumulates in g
+  EXPECT_LT(drift_proj, 0.1 * drift_free);  // projected: only one interval's drift at a time
+  EXPECT_LT(g_after, 1e-14);
+  EXPECT_LT(gv_after, 1e-12);
 }
