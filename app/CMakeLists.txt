@@ -12,3 +12,6 @@ heavesim_add_tests(sweep_tests SOURCES tests/test_sweep.cpp sweep.cpp common.cpp
   LIBS yaml-cpp nlohmann_json::nlohmann_json Eigen3::Eigen)
 target_compile_definitions(sweep_tests PRIVATE HEAVESIM_VERSION="${PROJECT_VERSION}")
 target_include_directories(sweep_tests PRIVATE ${PROJECT_SOURCE_DIR})
+
+heavesim_add_tests(vtk_tests SOURCES tests/test_vtk.cpp vtk.cpp common.cpp LIBS heavesim_solver)
+target_compile_definitions(vtk_tests PRIVATE HEAVESIM_VERSION="${PROJECT_VERSION}")
