@@ -118,7 +118,7 @@ void validate(const RigParams& p) {
   requireNonNegative("end_stops.damping", es.damping, "a damping >= 0 N s/m");
   requireNonNegative("end_stops.damping_depth", es.damping_depth, "a depth >= 0 m");
   if (!(p.initial_stroke >= es.lower_limit && p.initial_stroke <= es.upper_limit))
-    throw RigParameterError("initial_stroke", "expected a stroke inside the end stops [" + num(es.lower_limit) + ", " +
+    throw RigParameterError("dsc.initial_stroke", "expected a stroke inside the end stops [" + num(es.lower_limit) + ", " +
                                                   num(es.upper_limit) + "] m, got " + num(p.initial_stroke));
   const AhcParams& a = p.ahc.params;
   requirePositive("ahc.force_limit", a.force_limit, "a force > 0 N");

@@ -137,7 +137,7 @@ TEST(Rig, ParameterErrorsNameTheField) {
   expectError(p, "dsc.vessel_volumes", "expected volumes > 0 m^3, got -1");
   p = RigParams{};
   p.initial_stroke = 4.0;
-  expectError(p, "initial_stroke", "expected a stroke inside the end stops [-3.81, 3.81] m, got 4");
+  expectError(p, "dsc.initial_stroke", "expected a stroke inside the end stops [-3.81, 3.81] m, got 4");
   p = RigParams{};
   p.geometry.rocker_lower_length = 1.0;
   expectError(p, "geometry.rocker_lower_length", "expected rocker links that reach the crown-block pin");

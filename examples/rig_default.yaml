@@ -1,0 +1,83 @@
+# heavesim rig scenario (every key: docs/scenario.md). SI units; all keys optional.
+platform:
+  mode: prescribed            # prescribed: heave = RAO x wave (hydrodynamic: not yet coupled)
+  heave_rao: 0.1491          # platform heave amplitude / wave amplitude, m/m
+  phase: 0                 # rad
+  ramp_duration: 60        # smooth (C2) start of the motion, s
+waves:
+  enabled: true             # false: platform at rest (static balance)
+  amplitude: 4              # regular wave amplitude, m
+  period: 10                # s
+dsc:                       # drill string compensator: two cylinders on one gas circuit
+  piston_area: 0.018638806    # A_C of each cylinder, m^2 (calibrated)
+  cylinder_gas_volume: 0     # gas in each cylinder at mid-stroke, m^3
+  vessel_volumes: [16.55]    # air pressure vessels at factor 1, m^3
+  apv_factor: 1             # multiplies the vessel volumes, -
+  polytropic_exponent: 1.4  # n, 1 (isothermal) .. 1.4 (adiabatic)
+  reference_pressure: 0     # p_G0 at mid-stroke, Pa (0: static balance)
+  initial_stroke: 0         # s(0), crown block above mid-stroke, m
+geometry:                  # platform frame, origin: crown-block pin at mid-stroke, m
+  cylinder_crown_pin_x: 1
+  cylinder_offset: 1.3554861   # derrick pin outward of the crown pin (calibrated)
+  cylinder_height: 12       # derrick pin below the crown pin at mid-stroke
+  rocker_derrick_pin_x: 6
+  rocker_derrick_pin_z: 0
+  rocker_crown_pin_x: 1.5
+  rocker_crown_pin_z: 0
+  rocker_lower_length: 4
+  rocker_upper_length: 4
+end_stops:                 # on the stroke (crown block relative to the derrick)
+  lower_limit: -3.81         # m
+  upper_limit: 3.81          # m
+  stiffness: 1000000000          # N/m
+  damping: 10000000            # N s/m
+  damping_depth: 0.001       # m
+friction:                  # seal friction of each cylinder (Stribeck, smoothed)
+  enabled: false
+  coulomb_fraction: 0.02     # Coulomb force / static axial load of the cylinder, -
+  static_ratio: 1.5          # breakaway / Coulomb, -
+  stribeck_velocity: 0.01    # m/s
+  viscous_coefficient: 20000 # N s/m
+  smoothing_velocity: 0.0025 # m/s
+ahc:                       # active heave compensator on the earth-fixed crown-block heave
+  enabled: false
+  force_limit: 200000        # N
+  actuator_time_constant: 0.05 # s
+  bandwidth: 0.5            # PD tuning on the moving mass, Hz (0: the gains below)
+  damping_ratio: 0.7        # -
+  proportional_gain: 0      # N/m (bandwidth 0 only)
+  integral_gain: 0          # N/(m s)
+  derivative_gain: 0        # N s/m (bandwidth 0 only)
+  feedforward_position_gain: 0      # N/m
+  feedforward_velocity_gain: 0      # N s/m
+  feedforward_acceleration_gain: 0  # kg
+  anti_windup_time: 0       # s (0: off)
+drill_string:              # rigid string in mud below the hook
+  drill_pipe: {length: 1200, linear_mass: 35, steel_area: 0.003403}
+  heavy_weight_pipe: {length: 200, linear_mass: 73.4, steel_area: 0.008107}
+  drill_collars: {length: 100, linear_mass: 223, steel_area: 0.02842}
+  steel_density: 7850      # kg/m^3
+  mud_density: 1438        # kg/m^3
+masses:                    # kg
+  crown_block: 34000
+  ahc_rod: 2000
+  cylinder_tube: 2000       # each
+  cylinder_rod: 1500        # each
+  rocker_link: 250          # each of four
+  top_drive: 40000
+  travelling_block: 30000
+gravity: 9.80665           # m/s^2
+simulation:
+  duration: 600              # s
+  output_step: 0.05           # s
+  analysis_start: 120        # steady-state window for the amplitudes starts here, s
+integrator:
+  method: cvode-bdf          # rk4 | cvode-adams | cvode-bdf
+  rtol: 1e-08                # CVODE relative tolerance
+  atol: 1e-09                # CVODE absolute tolerance (state units)
+  rk4_step: 0.001           # s
+  max_step: 0              # CVODE maximum step, s (0: unlimited)
+  baumgarte_alpha: 2       # constraint stabilisation, 1/s
+  baumgarte_beta: 2        # 1/s
+outputs:
+  timeseries: true          # write timeseries.csv

@@ -1,0 +1,356 @@
+#include "models/scenario.hpp"
+
+#include <sstream>
+
+namespace heavesim {
+
+namespace {
+
+void get(const InputNode& n, const char* key, double& v) {
+  if (auto c = n.optional(key)) v = c->asDouble();
+}
+void get(const InputNode& n, const char* key, bool& v) {
+  if (auto c = n.optional(key)) v = c->asBool();
+}
+std::optional<InputNode> section(const InputNode& root, const char* key) {
+  auto n = root.optional(key);
+  if (n && !n->isMap()) n->fail("a map");
+  return n;
+}
+
+void parseSection(const InputNode& n, DrillStringSection& s) {
+  if (!n.isMap()) n.fail("a map");
+  n.checkKeys({"length", "linear_mass", "steel_area"});
+  get(n, "length", s.length);
+  get(n, "linear_mass", s.linear_mass);
+  get(n, "steel_area", s.steel_area);
+}
+
+/// Reports a RigParameterError at the key it names (or at the closest enclosing key present).
+[[noreturn]] void reportAt(const InputNode& root, const RigParameterError& e) {
+  InputNode node = root;
+  std::string rest = e.field;
+  while (!rest.empty()) {
+    const size_t dot = rest.find('.');
+    const std::string key = rest.substr(0, dot);
+    if (!node.isMap() || !node.has(key)) break;
+    node = node[key];
+    rest = dot == std::string::npos ? std::string() : rest.substr(dot + 1);
+  }
+  if (rest.empty()) node.failMessage(e.message);
+  node.failMessage(rest + " (default or derived value): " + e.message);
+}
+
+std::string fmt(double v) {
+  std::ostringstream s;
+  s.precision(10);
+  s << v;
+  return s.str();
+}
+
+}  // namespace
+
+Scenario::Scenario() {
+  integrator.method = Method::CvodeBdf;
+  integrator.rtol = 1e-8;
+  integrator.atol = 1e-9;
+  integrator.dt = 1e-3;
+}
+
+Scenario parseScenario(const InputNode& root) {
+  Scenario s;
+  s.name = "";
+  if (!root.isMap()) root.fail("a map of scenario sections");
+  root.checkKeys({"platform", "waves", "dsc", "geometry", "end_stops", "friction", "ahc", "drill_string", "masses",
+                  "gravity", "simulation", "integrator", "outputs"});
+  RigParams& r = s.rig;
+  if (auto n = section(root, "platform")) {
+    n->checkKeys({"mode", "heave_rao", "phase", "ramp_duration"});
+    if (auto m = n->optional("mode")) {
+      s.platform_mode = m->asChoice({"prescribed", "hydrodynamic"});
+      if (s.platform_mode == "hydrodynamic")
+        m->failMessage("expected prescribed (the hydrodynamic platform is not yet coupled to the rig), got 'hydrodynamic'");
+    }
+    get(*n, "heave_rao", r.platform.heave_rao);
+    get(*n, "phase", r.platform.phase);
+    get(*n, "ramp_duration", r.platform.ramp_duration);
+  }
+  if (auto n = section(root, "waves")) {
+    n->checkKeys({"enabled", "amplitude", "period"});
+    get(*n, "enabled", r.platform.waves);
+    get(*n, "amplitude", r.platform.amplitude);
+    get(*n, "period", r.platform.period);
+  }
+  if (auto n = section(root, "dsc")) {
+    n->checkKeys({"piston_area", "cylinder_gas_volume", "vessel_volumes", "apv_factor", "polytropic_exponent",
+                  "reference_pressure", "initial_stroke"});
+    get(*n, "piston_area", r.gas.piston_area);
+    get(*n, "cylinder_gas_volume", r.gas.cylinder_gas_volume);
+    if (auto v = n->optional("vessel_volumes")) r.gas.vessel_volumes = v->asDoubles();
+    get(*n, "apv_factor", r.gas.apv_factor);
+    get(*n, "polytropic_exponent", r.gas.polytropic_exponent);
+    get(*n, "reference_pressure", r.gas.reference_pressure);
+    get(*n, "initial_stroke", r.initial_stroke);
+  }
+  if (auto n = section(root, "geometry")) {
+    n->checkKeys({"cylinder_crown_pin_x", "cylinder_offset", "cylinder_height", "rocker_derrick_pin_x",
+                  "rocker_derrick_pin_z", "rocker_crown_pin_x", "rocker_crown_pin_z", "rocker_lower_length",
+                  "rocker_upper_length"});
+    RigGeometry& g = r.geometry;
+    get(*n, "cylinder_crown_pin_x", g.cylinder_crown_pin_x);
+    get(*n, "cylinder_offset", g.cylinder_offset);
+    get(*n, "cylinder_height", g.cylinder_height);
+    get(*n, "rocker_derrick_pin_x", g.rocker_derrick_pin_x);
+    get(*n, "rocker_derrick_pin_z", g.rocker_derrick_pin_z);
+    get(*n, "rocker_crown_pin_x", g.rocker_crown_pin_x);
+    get(*n, "rocker_crown_pin_z", g.rocker_crown_pin_z);
+    get(*n, "rocker_lower_length", g.rocker_lower_length);
+    get(*n, "rocker_upper_length", g.rocker_upper_length);
+  }
+  if (auto n = section(root, "end_stops")) {
+    n->checkKeys({"lower_limit", "upper_limit", "stiffness", "damping", "damping_depth"});
+    get(*n, "lower_limit", r.end_stops.lower_limit);
+    get(*n, "upper_limit", r.end_stops.upper_limit);
+    get(*n, "stiffness", r.end_stops.stiffness);
+    get(*n, "damping", r.end_stops.damping);
+    get(*n, "damping_depth", r.end_stops.damping_depth);
+  }
+  if (auto n = section(root, "friction")) {
+    n->checkKeys({"enabled", "coulomb_fraction", "static_ratio", "stribeck_velocity", "viscous_coefficient",
+                  "smoothing_velocity"});
+    get(*n, "enabled", r.friction_enabled);
+    get(*n, "coulomb_fraction", r.friction.coulomb_fraction);
+    get(*n, "static_ratio", r.friction.static_ratio);
+    get(*n, "stribeck_velocity", r.friction.stribeck_velocity);
+    get(*n, "viscous_coefficient", r.friction.viscous_coefficient);
+    get(*n, "smoothing_velocity", r.friction.smoothing_velocity);
+  }
+  if (auto n = section(root, "ahc")) {
+    n->checkKeys({"enabled", "force_limit", "actuator_time_constant", "bandwidth", "damping_ratio", "proportional_gain",
+                  "integral_gain", "derivative_gain", "feedforward_position_gain", "feedforward_velocity_gain",
+                  "feedforward_acceleration_gain", "anti_windup_time"});
+    AhcParams& a = r.ahc.params;
+    get(*n, "enabled", a.enabled);
+    get(*n, "force_limit", a.force_limit);
+    get(*n, "actuator_time_constant", a.actuator_time_constant);
+    get(*n, "bandwidth", r.ahc.bandwidth_hz);
+    get(*n, "damping_ratio", r.ahc.damping_ratio);
+    get(*n, "proportional_gain", a.proportional_gain);
+    get(*n, "integral_gain", a.integral_gain);
+    get(*n, "derivative_gain", a.derivative_gain);
+    get(*n, "feedforward_position_gain", a.feedforward_position_gain);
+    get(*n, "feedforward_velocity_gain", a.feedforward_velocity_gain);
+    get(*n, "feedforward_acceleration_gain", a.feedforward_acceleration_gain);
+    get(*n, "anti_windup_time", a.anti_windup_time);
+  }
+  if (auto n = section(root, "drill_string")) {
+    n->checkKeys({"drill_pipe", "heavy_weight_pipe", "drill_collars", "steel_density", "mud_density"});
+    DrillStringParams& d = r.drill_string;
+    if (auto c = n->optional("drill_pipe")) parseSection(*c, d.drill_pipe);
+    if (auto c = n->optional("heavy_weight_pipe")) parseSection(*c, d.heavy_weight_pipe);
+    if (auto c = n->optional("drill_collars")) parseSection(*c, d.drill_collars);
+    get(*n, "steel_density", d.steel_density);
+    get(*n, "mud_density", d.mud_density);
+  }
+  if (auto n = section(root, "masses")) {
+    n->checkKeys({"crown_block", "ahc_rod", "cylinder_tube", "cylinder_rod", "rocker_link", "top_drive",
+                  "travelling_block"});
+    get(*n, "crown_block", r.masses.crown_block);
+    get(*n, "ahc_rod", r.masses.ahc_rod);
+    get(*n, "cylinder_tube", r.masses.cylinder_tube);
+    get(*n, "cylinder_rod", r.masses.cylinder_rod);
+    get(*n, "rocker_link", r.masses.rocker_link);
+    get(*n, "top_drive", r.drill_string.top_drive_mass);
+    get(*n, "travelling_block", r.drill_string.travelling_block_mass);
+  }
+  get(root, "gravity", r.drill_string.gravity);
+  if (auto n = section(root, "simulation")) {
+    n->checkKeys({"duration", "output_step", "analysis_start"});
+    if (auto c = n->optional("duration")) s.duration = c->asPositive();
+    if (auto c = n->optional("output_step")) s.output_step = c->asPositive();
+    if (auto c = n->optional("analysis_start")) s.analysis_start = c->asDouble(0.0, 1e300);
+  }
+  if (auto n = section(root, "integrator")) {
+    n->checkKeys({"method", "rtol", "atol", "rk4_step", "max_step", "baumgarte_alpha", "baumgarte_beta"});
+    if (auto c = n->optional("method")) s.integrator.method = parseMethod(c->asChoice({"rk4", "cvode-adams", "cvode-bdf"}));
+    if (auto c = n->optional("rtol")) s.integrator.rtol = c->asPositive();
+    if (auto c = n->optional("atol")) s.integrator.atol = c->asPositive();
+    if (auto c = n->optional("rk4_step")) s.integrator.dt = c->asPositive();
+    if (auto c = n->optional("max_step")) s.integrator.max_step = c->asDouble(0.0, 1e300);
+    get(*n, "baumgarte_alpha", r.baumgarte_alpha);
+    get(*n, "baumgarte_beta", r.baumgarte_beta);
+  }
+  if (auto n = section(root, "outputs")) {
+    n->checkKeys({"timeseries"});
+    get(*n, "timeseries", s.write_timeseries);
+  }
+  if (auto n = root.optional("simulation"); n && s.analysis_start >= s.duration) {
+    const InputNode at = n->has("analysis_start") ? (*n)["analysis_start"] : *n;
+    at.failMessage("expected analysis_start (" + fmt(s.analysis_start) + " s) before the end of the run (duration " +
+                   fmt(s.duration) + " s)");
+  }
+  try {
+    validate(s.rig);
+  } catch (const RigParameterError& e) {
+    reportAt(root, e);
+  }
+  return s;
+}
+
+Scenario loadScenarioFile(const std::string& path) {
+  Scenario s = parseScenario(InputNode::loadFile(path));
+  s.name = path;
+  return s;
+}
+
+Scenario loadScenarioString(const std::string& text, const std::string& name) {
+  Scenario s = parseScenario(InputNode::loadString(text, name));
+  s.name = name;
+  return s;
+}
+
+Scenario loadScenario(const std::string* path, const std::vector<std::string>& overrides) {
+  if (overrides.empty()) {
+    if (path) return loadScenarioFile(*path);
+    Scenario s;
+    validate(s.rig);
+    return s;
+  }
+  // parse the base document (for its syntax errors), then graft the overrides into its tree
+  const std::string name = (path ? *path : std::string("<built-in default>")) + " with --set";
+  InputNode base = path ? InputNode::loadFile(*path) : InputNode::loadString(scenarioYaml(Scenario{}), name);
+  YAML::Node root = YAML::Clone(base.raw());
+  for (const std::string& o : overrides) {
+    const size_t eq = o.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw InputError("--set " + o + ": expected key.path=value, got '" + o + "'");
+    const std::string key = o.substr(0, eq), value = o.substr(eq + 1);
+    YAML::Node v;
+    try {
+      v = YAML::Load(value);
+    } catch (const YAML::Exception& e) {
+      throw InputError("--set " + key + ": expected a YAML value, got '" + value + "' (" + e.msg + ")");
+    }
+    std::vector<std::string> parts;
+    for (size_t b = 0;;) {
+      const size_t d = key.find('.', b);
+      parts.push_back(key.substr(b, d == std::string::npos ? std::string::npos : d - b));
+      if (d == std::string::npos) break;
+      b = d + 1;
+    }
+    std::vector<YAML::Node> chain{root};
+    for (size_t i = 0; i + 1 < parts.size(); ++i) {
+      YAML::Node next = chain.back()[parts[i]];
+      if (!next.IsDefined() || next.IsNull()) {
+        chain.back()[parts[i]] = YAML::Node(YAML::NodeType::Map);
+        next = chain.back()[parts[i]];
+      }
+      if (!next.IsMap()) throw InputError("--set " + key + ": expected a key inside a map, got '" + parts[i] + "' (not a map)");
+      chain.push_back(next);
+    }
+    chain.back()[parts.back()] = v;
+  }
+  Scenario s = parseScenario(InputNode(root, "", std::make_shared<const std::string>(name)));
+  s.name = name;
+  return s;
+}
+
+std::string scenarioYaml(const Scenario& s) {
+  const RigParams& r = s.rig;
+  const RigGeometry& g = r.geometry;
+  const DrillStringParams& d = r.drill_string;
+  const AhcParams& a = r.ahc.params;
+  auto b = [](bool v) { return v ? "true" : "false"; };
+  auto sec = [&](const DrillStringSection& x) {
+    return "{length: " + fmt(x.length) + ", linear_mass: " + fmt(x.linear_mass) + ", steel_area: " + fmt(x.steel_area) + "}";
+  };
+  std::ostringstream o;
+  o << "# heavesim rig scenario (every key: docs/scenario.md). SI units; all keys optional.\n"
+       "platform:\n"
+       "  mode: " << s.platform_mode << "            # prescribed: heave = RAO x wave (hydrodynamic: not yet coupled)\n"
+       "  heave_rao: " << fmt(r.platform.heave_rao) << "          # platform heave amplitude / wave amplitude, m/m\n"
+       "  phase: " << fmt(r.platform.phase) << "                 # rad\n"
+       "  ramp_duration: " << fmt(r.platform.ramp_duration) << "        # smooth (C2) start of the motion, s\n"
+       "waves:\n"
+       "  enabled: " << b(r.platform.waves) << "             # false: platform at rest (static balance)\n"
+       "  amplitude: " << fmt(r.platform.amplitude) << "              # regular wave amplitude, m\n"
+       "  period: " << fmt(r.platform.period) << "                # s\n"
+       "dsc:                       # drill string compensator: two cylinders on one gas circuit\n"
+       "  piston_area: " << fmt(r.gas.piston_area) << "    # A_C of each cylinder, m^2 (calibrated)\n"
+       "  cylinder_gas_volume: " << fmt(r.gas.cylinder_gas_volume) << "     # gas in each cylinder at mid-stroke, m^3\n"
+       "  vessel_volumes: [";
+  for (size_t i = 0; i < r.gas.vessel_volumes.size(); ++i) o << (i ? ", " : "") << fmt(r.gas.vessel_volumes[i]);
+  o << "]    # air pressure vessels at factor 1, m^3\n"
+       "  apv_factor: " << fmt(r.gas.apv_factor) << "             # multiplies the vessel volumes, -\n"
+       "  polytropic_exponent: " << fmt(r.gas.polytropic_exponent) << "  # n, 1 (isothermal) .. 1.4 (adiabatic)\n"
+       "  reference_pressure: " << fmt(r.gas.reference_pressure) << "     # p_G0 at mid-stroke, Pa (0: static balance)\n"
+       "  initial_stroke: " << fmt(r.initial_stroke) << "         # s(0), crown block above mid-stroke, m\n"
+       "geometry:                  # platform frame, origin: crown-block pin at mid-stroke, m\n"
+       "  cylinder_crown_pin_x: " << fmt(g.cylinder_crown_pin_x) << "\n"
+       "  cylinder_offset: " << fmt(g.cylinder_offset) << "   # derrick pin outward of the crown pin (calibrated)\n"
+       "  cylinder_height: " << fmt(g.cylinder_height) << "       # derrick pin below the crown pin at mid-stroke\n"
+       "  rocker_derrick_pin_x: " << fmt(g.rocker_derrick_pin_x) << "\n"
+       "  rocker_derrick_pin_z: " << fmt(g.rocker_derrick_pin_z) << "\n"
+       "  rocker_crown_pin_x: " << fmt(g.rocker_crown_pin_x) << "\n"
+       "  rocker_crown_pin_z: " << fmt(g.rocker_crown_pin_z) << "\n"
+       "  rocker_lower_length: " << fmt(g.rocker_lower_length) << "\n"
+       "  rocker_upper_length: " << fmt(g.rocker_upper_length) << "\n"
+       "end_stops:                 # on the stroke (crown block relative to the derrick)\n"
+       "  lower_limit: " << fmt(r.end_stops.lower_limit) << "         # m\n"
+       "  upper_limit: " << fmt(r.end_stops.upper_limit) << "          # m\n"
+       "  stiffness: " << fmt(r.end_stops.stiffness) << "          # N/m\n"
+       "  damping: " << fmt(r.end_stops.damping) << "            # N s/m\n"
+       "  damping_depth: " << fmt(r.end_stops.damping_depth) << "       # m\n"
+       "friction:                  # seal friction of each cylinder (Stribeck, smoothed)\n"
+       "  enabled: " << b(r.friction_enabled) << "\n"
+       "  coulomb_fraction: " << fmt(r.friction.coulomb_fraction) << "     # Coulomb force / static axial load of the cylinder, -\n"
+       "  static_ratio: " << fmt(r.friction.static_ratio) << "          # breakaway / Coulomb, -\n"
+       "  stribeck_velocity: " << fmt(r.friction.stribeck_velocity) << "    # m/s\n"
+       "  viscous_coefficient: " << fmt(r.friction.viscous_coefficient) << " # N s/m\n"
+       "  smoothing_velocity: " << fmt(r.friction.smoothing_velocity) << " # m/s\n"
+       "ahc:                       # active heave compensator on the earth-fixed crown-block heave\n"
+       "  enabled: " << b(a.enabled) << "\n"
+       "  force_limit: " << fmt(a.force_limit) << "        # N\n"
+       "  actuator_time_constant: " << fmt(a.actuator_time_constant) << " # s\n"
+       "  bandwidth: " << fmt(r.ahc.bandwidth_hz) << "            # PD tuning on the moving mass, Hz (0: the gains below)\n"
+       "  damping_ratio: " << fmt(r.ahc.damping_ratio) << "        # -\n"
+       "  proportional_gain: " << fmt(a.proportional_gain) << "      # N/m (bandwidth 0 only)\n"
+       "  integral_gain: " << fmt(a.integral_gain) << "          # N/(m s)\n"
+       "  derivative_gain: " << fmt(a.derivative_gain) << "        # N s/m (bandwidth 0 only)\n"
+       "  feedforward_position_gain: " << fmt(a.feedforward_position_gain) << "      # N/m\n"
+       "  feedforward_velocity_gain: " << fmt(a.feedforward_velocity_gain) << "      # N s/m\n"
+       "  feedforward_acceleration_gain: " << fmt(a.feedforward_acceleration_gain) << "  # kg\n"
+       "  anti_windup_time: " << fmt(a.anti_windup_time) << "       # s (0: off)\n"
+       "drill_string:              # rigid string in mud below the hook\n"
+       "  drill_pipe: " << sec(d.drill_pipe) << "\n"
+       "  heavy_weight_pipe: " << sec(d.heavy_weight_pipe) << "\n"
+       "  drill_collars: " << sec(d.drill_collars) << "\n"
+       "  steel_density: " << fmt(d.steel_density) << "      # kg/m^3\n"
+       "  mud_density: " << fmt(d.mud_density) << "        # kg/m^3\n"
+       "masses:                    # kg\n"
+       "  crown_block: " << fmt(r.masses.crown_block) << "\n"
+       "  ahc_rod: " << fmt(r.masses.ahc_rod) << "\n"
+       "  cylinder_tube: " << fmt(r.masses.cylinder_tube) << "       # each\n"
+       "  cylinder_rod: " << fmt(r.masses.cylinder_rod) << "        # each\n"
+       "  rocker_link: " << fmt(r.masses.rocker_link) << "          # each of four\n"
+       "  top_drive: " << fmt(d.top_drive_mass) << "\n"
+       "  travelling_block: " << fmt(d.travelling_block_mass) << "\n"
+       "gravity: " << fmt(d.gravity) << "           # m/s^2\n"
+       "simulation:\n"
+       "  duration: " << fmt(s.duration) << "              # s\n"
+       "  output_step: " << fmt(s.output_step) << "           # s\n"
+       "  analysis_start: " << fmt(s.analysis_start) << "        # steady-state window for the amplitudes starts here, s\n"
+       "integrator:\n"
+       "  method: " << methodName(s.integrator.method) << "          # rk4 | cvode-adams | cvode-bdf\n"
+       "  rtol: " << fmt(s.integrator.rtol) << "                # CVODE relative tolerance\n"
+       "  atol: " << fmt(s.integrator.atol) << "                # CVODE absolute tolerance (state units)\n"
+       "  rk4_step: " << fmt(s.integrator.dt) << "           # s\n"
+       "  max_step: " << fmt(s.integrator.max_step) << "              # CVODE maximum step, s (0: unlimited)\n"
+       "  baumgarte_alpha: " << fmt(r.baumgarte_alpha) << "       # constraint stabilisation, 1/s\n"
+       "  baumgarte_beta: " << fmt(r.baumgarte_beta) << "        # 1/s\n"
+       "outputs:\n"
+       "  timeseries: " << b(s.write_timeseries) << "          # write timeseries.csv\n";
+  return o.str();
+}
+
+}  // namespace heavesim

@@ -1,0 +1,45 @@
+// Rig scenarios (YAML): one schema for a run of the heave compensation rig. Every key is
+// documented in docs/scenario.md (unit, default, range). Strict: unknown keys and wrong types
+// are errors; physically impossible values are found by validate(RigParams) and reported at
+// the offending key as `file:line:column: key.path: expected ..., got ...`.
+//
+// The built-in default (the technical note's case: regular wave 4 m, 10 s, platform heave RAO
+// 0.1491 m/m, prescribed motion, calibrated geometry) is Scenario{}; scenarioYaml() writes any
+// scenario back as a complete, commented YAML file (examples/rig_default.yaml is
+// scenarioYaml(Scenario{})).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "models/rig.hpp"
+#include "models/yaml_input.hpp"
+#include "solver/integrator.hpp"
+
+namespace heavesim {
+
+struct Scenario {
+  std::string name = "<built-in default>";  ///< file the scenario came from
+  RigParams rig;
+  std::string platform_mode = "prescribed";
+  double duration = 600.0;       ///< simulated time, s
+  double output_step = 0.05;     ///< output interval, s
+  double analysis_start = 120.0; ///< start of the steady-state window for the first-harmonic amplitudes, s
+  IntegratorOptions integrator;  ///< method, rtol, atol, dt (RK4 step), max_step
+  bool write_timeseries = true;
+  Scenario();
+};
+
+/// Parses and validates (InputError with file:line:column on any problem).
+Scenario parseScenario(const InputNode& root);
+Scenario loadScenarioFile(const std::string& path);
+Scenario loadScenarioString(const std::string& text, const std::string& name);
+
+/// `--set key.path=value` overrides applied to the YAML text before parsing: the value (YAML
+/// syntax) replaces or adds the key. Errors in the value are reported as `--set key.path: ...`.
+Scenario loadScenario(const std::string* path, const std::vector<std::string>& overrides);
+
+/// The complete scenario as commented YAML (every key, SI units).
+std::string scenarioYaml(const Scenario& s);
+
+}  // namespace heavesim

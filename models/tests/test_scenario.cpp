@@ -1,0 +1,143 @@
+// Rig scenarios: the built-in default round-trips through its YAML, examples/rig_default.yaml is
+// that YAML, overrides, and every kind of input error with its file:line:column message.
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "models/scenario.hpp"
+
+using namespace heavesim;
+
+namespace {
+
+std::string errorOf(const std::string& yaml) {
+  try {
+    loadScenarioString(yaml, "s.yaml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+}  // namespace
+
+TEST(Scenario, DefaultIsTheNotesCaseAndRoundTripsThroughItsYaml) {
+  const Scenario d;
+  EXPECT_EQ(d.rig.platform.amplitude, 4.0);
+  EXPECT_EQ(d.rig.platform.period, 10.0);
+  EXPECT_EQ(d.rig.platform.heave_rao, 0.1491);
+  EXPECT_EQ(d.platform_mode, "prescribed");
+  EXPECT_EQ(d.rig.gas.vessel_volumes, std::vector<double>{16.55});
+  const std::string text = scenarioYaml(d);
+  const Scenario p = loadScenarioString(text, "default.yaml");
+  EXPECT_EQ(scenarioYaml(p), text);  // every key written and read back
+  EXPECT_EQ(p.rig.gas.piston_area, d.rig.gas.piston_area);
+  EXPECT_EQ(p.rig.geometry.cylinder_offset, d.rig.geometry.cylinder_offset);
+  EXPECT_EQ(p.integrator.method, d.integrator.method);
+  // an empty file is the default too
+  EXPECT_EQ(scenarioYaml(loadScenarioString("", "empty.yaml")), text);
+}
+
+TEST(Scenario, ExampleFileEqualsTheBuiltInDefault) {
+  const char* src = std::getenv("HEAVESIM_SOURCE_DIR");
+  const std::string path = std::string(src ? src : ".") + "/examples/rig_default.yaml";
+  std::ifstream in(path);
+  ASSERT_TRUE(in) << path;
+  std::stringstream buf;
+  buf << in.rdbuf();
+  EXPECT_EQ(buf.str(), scenarioYaml(Scenario{}));
+}
+
+TEST(Scenario, ValuesAreRead) {
+  const Scenario s = loadScenarioString(
+      "waves: {amplitude: 8, period: 12}\ndsc: {apv_factor: 1.4, vessel_volumes: [8, 8.55]}\n"
+      "friction: {enabled: true}\nahc: {enabled: true, bandwidth: 0.3}\n"
+      "integrator: {method: rk4, rk4_step: 0.002}\nsimulation: {duration: 30, analysis_start: 10}\n",
+      "s.yaml");
+  EXPECT_EQ(s.rig.platform.amplitude, 8.0);
+  EXPECT_EQ(s.rig.platform.period, 12.0);
+  EXPECT_EQ(s.rig.gas.apv_factor, 1.4);
+  EXPECT_EQ(s.rig.gas.vessel_volumes, (std::vector<double>{8.0, 8.55}));
+  EXPECT_TRUE(s.rig.friction_enabled);
+  EXPECT_TRUE(s.rig.ahc.params.enabled);
+  EXPECT_EQ(s.rig.ahc.bandwidth_hz, 0.3);
+  EXPECT_EQ(s.integrator.method, Method::RK4);
+  EXPECT_EQ(s.integrator.dt, 0.002);
+  EXPECT_EQ(s.duration, 30.0);
+}
+
+TEST(Scenario, SetOverridesReplaceOrAddKeys) {
+  const Scenario s = loadScenario(nullptr, {"waves.amplitude=2", "dsc.apv_factor=1.6", "friction.enabled=true"});
+  EXPECT_EQ(s.rig.platform.amplitude, 2.0);
+  EXPECT_EQ(s.rig.gas.apv_factor, 1.6);
+  EXPECT_TRUE(s.rig.friction_enabled);
+  EXPECT_EQ(s.rig.platform.period, 10.0);  // untouched
+  try {
+    loadScenario(nullptr, {"waves.amplitude=-3"});
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("waves.amplitude: expected an amplitude >= 0 m, got -3"), std::string::npos)
+        << e.what();
+  }
+  try {
+    loadScenario(nullptr, {"wave.amplitude=3"});
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("wave: unknown key"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(loadScenario(nullptr, {"noequals"}), InputError);
+}
+
+TEST(Scenario, ErrorsNameFileLineColumnAndKey) {
+  // unknown keys, at every level
+  EXPECT_NE(errorOf("wavez: {}\n").find("s.yaml:1:1: wavez: unknown key (expected one of: platform"), std::string::npos);
+  EXPECT_NE(errorOf("waves:\n  amplitud: 3\n").find("s.yaml:2:3: waves.amplitud: unknown key"), std::string::npos);
+  EXPECT_NE(errorOf("drill_string:\n  drill_pipe: {length: 1, lenght: 2}\n").find("drill_string.drill_pipe.lenght: unknown key"),
+            std::string::npos);
+  // wrong types
+  EXPECT_NE(errorOf("waves:\n  amplitude: big\n").find("s.yaml:2:14: waves.amplitude: expected a finite number, got 'big'"),
+            std::string::npos)
+      << errorOf("waves:\n  amplitude: big\n");
+  EXPECT_NE(errorOf("friction: {enabled: maybe}\n").find("friction.enabled: expected true or false, got 'maybe'"),
+            std::string::npos);
+  EXPECT_NE(errorOf("integrator: {method: euler}\n").find("integrator.method: expected one of"), std::string::npos);
+  EXPECT_NE(errorOf("waves: 3\n").find("s.yaml:1:8: waves: expected a map, got '3'"), std::string::npos)
+      << errorOf("waves: 3\n");
+  // physically impossible values, at the key
+  EXPECT_NE(errorOf("masses:\n  crown_block: -5\n").find("s.yaml:2:16: masses.crown_block: expected a mass > 0 kg, got -5"),
+            std::string::npos)
+      << errorOf("masses:\n  crown_block: -5\n");
+  EXPECT_NE(errorOf("dsc: {piston_area: 0}\n").find("dsc.piston_area: expected an area > 0 m^2, got 0"), std::string::npos);
+  EXPECT_NE(errorOf("dsc: {vessel_volumes: [3, 0]}\n").find("dsc.vessel_volumes: expected volumes > 0 m^3, got 0"),
+            std::string::npos);
+  EXPECT_NE(errorOf("dsc: {reference_pressure: -1}\n").find("dsc.reference_pressure: expected an absolute pressure"),
+            std::string::npos);
+  EXPECT_NE(errorOf("waves: {period: 0}\n").find("waves.period: expected a period > 0 s, got 0"), std::string::npos);
+  EXPECT_NE(errorOf("drill_string: {mud_density: 9000}\n").find("drill_string.mud_density: expected a density below"),
+            std::string::npos);
+  EXPECT_NE(errorOf("simulation: {duration: -1}\n").find("simulation.duration: expected a positive number, got '-1'"),
+            std::string::npos);
+  EXPECT_NE(errorOf("simulation: {duration: 100, analysis_start: 200}\n").find("expected analysis_start (200 s) before"),
+            std::string::npos);
+  // stroke starting outside the end stops
+  EXPECT_NE(errorOf("dsc:\n  initial_stroke: 4\n")
+                .find("s.yaml:2:19: dsc.initial_stroke: expected a stroke inside the end stops [-3.81, 3.81] m, got 4"),
+            std::string::npos)
+      << errorOf("dsc:\n  initial_stroke: 4\n");
+  // unassemblable mechanism: the rocker links cannot reach the crown block
+  EXPECT_NE(errorOf("geometry:\n  rocker_lower_length: 1\n")
+                .find("s.yaml:2:24: geometry.rocker_lower_length: expected rocker links that reach the crown-block pin"),
+            std::string::npos)
+      << errorOf("geometry:\n  rocker_lower_length: 1\n");
+  // cross-field problem at a key left at its default: reported at the enclosing key
+  EXPECT_NE(errorOf("end_stops: {lower_limit: -20, upper_limit: 3}\n")
+                .find("s.yaml:1:1: (top level): geometry.cylinder_height (default or derived value): expected the "
+                      "derrick pin below the crown-block pin over the whole stroke (a height > 20 m, the lower end "
+                      "stop), got 12"),
+            std::string::npos)
+      << errorOf("end_stops: {lower_limit: -20, upper_limit: 3}\n");
+  EXPECT_NE(errorOf("platform: {mode: hydrodynamic}\n").find("platform.mode: expected prescribed"), std::string::npos);
+  EXPECT_NE(errorOf("waves: [\n").find("s.yaml:"), std::string::npos);  // YAML syntax error
+}
