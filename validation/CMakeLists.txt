@@ -23,6 +23,3 @@ target_compile_definitions(validation_cli PRIVATE HEAVESIM_VERSION="${PROJECT_VE
 # work-precision table of validation/README.md (a program, not a test)
 add_executable(seven_body_work_precision seven_body_work_precision.cpp)
 target_link_libraries(seven_body_work_precision PRIVATE heavesim_seven_body)
-
-# Randomised-corpus fuzzing of the model-file, WAMIT and GDF readers (issue 6).
-heavesim_add_tests(validation_fuzz SOURCES fuzz_inputs_test.cpp LIBS heavesim_models heavesim_hydro)

@@ -1,0 +1,115 @@
+// `heavesim hydro fit` and `heavesim hydro rao` (app/cmd_hydro.cpp) called in-process.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+#include "app/common.hpp"
+#include "hydro/io/rao_table.hpp"
+#include "hydro/io/wamit.hpp"
+
+namespace heavesim::app {
+int cmdHydro(int argc, char** argv);
+}
+
+using namespace heavesim;
+
+namespace {
+
+std::string database() {
+  const char* s = std::getenv("HEAVESIM_SOURCE_DIR");
+  return std::string(s ? s : ".") + "/hydro/data/volturnus_s/IEA-15-240-RWT-UMaineSemi.1";
+}
+
+std::filesystem::path outDir(const std::string& name) {
+  auto d = std::filesystem::temp_directory_path() / ("heavesim_hydro_cli_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(d);
+  return d;
+}
+
+int hydro(std::vector<std::string> args) {
+  args.insert(args.begin(), "hydro");
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  return app::cmdHydro(static_cast<int>(argv.size()), argv.data());
+}
+
+std::vector<std::string> lines(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::vector<std::string> out;
+  for (std::string l; std::getline(in, l);) out.push_back(l);
+  return out;
+}
+
+}  // namespace
+
+TEST(HydroCli, FitWritesJsonAndCsvOfEverySignificantPair) {
+  const auto dir = outDir("fit");
+  ASSERT_EQ(hydro({"fit", database(), "--out", dir.string()}), app::kOk);
+  std::ifstream in(dir / "fit.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  ASSERT_EQ(j["pairs"].size(), 10u);
+  bool heave = false;
+  int states = 0;
+  for (const auto& p : j["pairs"]) {
+    states += p["order"].get<int>();
+    EXPECT_GE(p["r2_damping"].get<double>(), 0.99);
+    EXPECT_GE(p["r2_added_mass"].get<double>(), 0.99);
+    EXPECT_EQ(p["poles"].size(), p["order"].get<std::size_t>());
+    for (const auto& pole : p["poles"]) EXPECT_LT(pole[0].get<double>(), 0.0);
+    if (p["i"] == 3 && p["j"] == 3) {
+      heave = true;
+      EXPECT_TRUE(p["passive"].get<bool>());
+    }
+  }
+  EXPECT_TRUE(heave);
+  EXPECT_EQ(j["total_states"].get<int>(), states);
+  const auto k = lines(dir / "kernel.csv");
+  ASSERT_EQ(k.size(), 1u + 1201u);  // 60 s at 0.05 s
+  EXPECT_EQ(k[0].rfind("t_s,K11_data_N_per_m,K11_fit_N_per_m,K15_data_N,", 0), 0u) << k[0];
+  const auto b = lines(dir / "damping.csv");
+  EXPECT_EQ(b.size(), 101u);
+  EXPECT_NE(b[0].find("B55_fit_N_m_s"), std::string::npos);
+  EXPECT_NE(lines(dir / "added_mass.csv")[0].find("A33_ogilvie_kg"), std::string::npos);
+}
+
+TEST(HydroCli, RaoWritesTableThatReadsBackAndTendsToOneInLongWaves) {
+  const auto dir = outDir("rao");
+  ASSERT_EQ(hydro({"rao", database(), "--out", dir.string()}), app::kOk);
+  const RaoTable t = readRaoTable((dir / "rao.csv").string());
+  ASSERT_EQ(t.period.size(), 100u);
+  // 125.7 s waves: the platform follows the surface (heave RAO -> 1) and barely pitches
+  EXPECT_NEAR(t.amplitude.back()(2), 1.0, 0.03);
+  EXPECT_NEAR(t.phase.back()(2), 0.0, 0.05);
+  // the same numbers as the library's frequency-domain solve
+  const HydroDatabase db = loadWamitDatabase(database());
+  const PlatformParams p = volturnusDrillingPlatform(db);
+  const double w = db.omega[50];
+  const Vec6c xi = solveRao(db, rigidBodyMassMatrix(p), totalRestoring(db, p), additionalDamping(p), w, 0.0);
+  const Vec6c h = t.at(w);
+  EXPECT_NEAR(std::abs(h(2)), std::abs(xi(2)), 1e-8);
+  EXPECT_NEAR(std::abs(h(0)), std::abs(xi(0)), 1e-8);
+}
+
+TEST(HydroCli, BadInputIsReportedWithExitCodeOrUsageError) {
+  const auto dir = outDir("bad");
+  EXPECT_THROW(hydro({"fit"}), app::UsageError);
+  EXPECT_THROW(hydro({"fit", database()}), app::UsageError);  // no --out
+  EXPECT_THROW(hydro({"fit", database(), "--out", dir.string(), "--r2", "1.5"}), app::UsageError);
+  EXPECT_THROW(hydro({"plot", database()}), app::UsageError);
+  testing::internal::CaptureStderr();
+  EXPECT_EQ(hydro({"rao", "/nonexistent/x.1", "--out", dir.string()}), app::kBadInput);
+  const std::string err = testing::internal::GetCapturedStderr();
+  EXPECT_NE(err.find("/nonexistent/x.1: file: cannot open"), std::string::npos) << err;
+  testing::internal::CaptureStderr();
+  EXPECT_EQ(hydro({"rao", database(), "--out", dir.string(), "--mass", "-5"}), app::kBadInput);
+  EXPECT_NE(testing::internal::GetCapturedStderr().find("platform: mass: must be positive"), std::string::npos);
+}
