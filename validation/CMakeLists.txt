@@ -10,16 +10,24 @@ heavesim_add_tests(validation_seven_body_oracle
 heavesim_add_tests(validation_seven_body
   SOURCES seven_body_test.cpp
   LIBS heavesim_seven_body heavesim_seven_body_oracle)
-
-# Floating platform hydrodynamics (issue 4).
-heavesim_add_tests(validation_hydro
-  SOURCES hydro_platform_validation.cpp
-  LIBS heavesim_hydro)
 # `heavesim validate` (app/cmd_validate.cpp) called in-process
 heavesim_add_tests(validation_cli
   SOURCES seven_body_cli_test.cpp ${PROJECT_SOURCE_DIR}/app/cmd_validate.cpp ${PROJECT_SOURCE_DIR}/app/common.cpp
   LIBS heavesim_seven_body Boost::program_options nlohmann_json::nlohmann_json)
 target_compile_definitions(validation_cli PRIVATE HEAVESIM_VERSION="${PROJECT_VERSION}")
+
+# Floating platform hydrodynamics (issue 4).
+heavesim_add_tests(validation_hydro
+  SOURCES hydro_platform_validation.cpp
+  LIBS heavesim_hydro)
+# `heavesim hydro fit|rao` (app/cmd_hydro.cpp) called in-process
+heavesim_add_tests(validation_hydro_cli
+  SOURCES hydro_cli_test.cpp ${PROJECT_SOURCE_DIR}/app/cmd_hydro.cpp ${PROJECT_SOURCE_DIR}/app/common.cpp
+  LIBS heavesim_hydro Boost::program_options nlohmann_json::nlohmann_json)
+target_compile_definitions(validation_hydro_cli PRIVATE HEAVESIM_VERSION="${PROJECT_VERSION}")
 # work-precision table of validation/README.md (a program, not a test)
 add_executable(seven_body_work_precision seven_body_work_precision.cpp)
 target_link_libraries(seven_body_work_precision PRIVATE heavesim_seven_body)
+
+# Randomised-corpus fuzzing of the model-file, WAMIT and GDF readers (issue 6).
+heavesim_add_tests(validation_fuzz SOURCES fuzz_inputs_test.cpp LIBS heavesim_models heavesim_hydro)
