@@ -1,3 +1,8 @@
 # bench/: Google Benchmark programs (not part of the test suite). See bench/README.md.
 add_executable(bench_kernel bench_kernel.cpp ${PROJECT_SOURCE_DIR}/solver/tests/random_models.cpp)
 target_link_libraries(bench_kernel PRIVATE heavesim_solver benchmark::benchmark)
+
+# Hydrodynamics (issue 4): radiation state space vs convolution, nonlinear hydrostatics.
+add_executable(bench_hydro bench_hydro.cpp)
+target_link_libraries(bench_hydro PRIVATE heavesim_hydro benchmark::benchmark)
+target_compile_definitions(bench_hydro PRIVATE HEAVESIM_DEFAULT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

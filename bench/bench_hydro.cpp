@@ -1,0 +1,104 @@
+// Hydrodynamics benchmarks (issue 4): per right-hand-side cost of the radiation force, state
+// space vs direct convolution over a 60 s memory (same fitted pairs), and of the nonlinear
+// hydrostatics per panel count. See bench/README.md.
+#include <benchmark/benchmark.h>
+
+#include <cstdlib>
+#include <string>
+
+#include "hydro/hydrostatics.hpp"
+#include "hydro/io/wamit.hpp"
+#include "hydro/platform.hpp"
+#include "hydro/radiation.hpp"
+
+using namespace heavesim;
+
+namespace {
+
+std::string dataDir() {
+  const char* s = std::getenv("HEAVESIM_SOURCE_DIR");
+  return std::string(s ? s : HEAVESIM_DEFAULT_SOURCE_DIR) + "/hydro/data/volturnus_s/";
+}
+
+struct Setup {
+  HydroDatabase db = loadWamitDatabase(dataDir() + "IEA-15-240-RWT-UMaineSemi.1");
+  RadiationFit fit = fitRadiation(db);  // 60 s kernels at 0.05 s
+  TriMesh hull = closeAboveWaterline(readGdf(dataDir() + "IEA-15-240-RWT.gdf"), 15.0);
+};
+const Setup& setup() {
+  static const Setup s;
+  return s;
+}
+
+Vec6 velocity(double t) {
+  Vec6 v;
+  for (int i = 0; i < 6; ++i) v(i) = 0.1 * std::sin(0.6 * t + i);
+  return v;
+}
+
+void BM_RadiationStateSpace(benchmark::State& state) {
+  const RadiationStateSpace ss = makeRadiationStateSpace(setup().fit);
+  std::vector<double> x(ss.nstates, 0.01), xd(ss.nstates);
+  Vec6 v = velocity(1.0), F;
+  for (auto _ : state) {
+    radiationStateDerivative(ss, x.data(), v, xd.data(), F);
+    benchmark::DoNotOptimize(F);
+    benchmark::DoNotOptimize(xd.data());
+    v(2) += 1e-12;
+  }
+  state.counters["states"] = ss.nstates;
+}
+BENCHMARK(BM_RadiationStateSpace);
+
+void BM_RadiationConvolution60s(benchmark::State& state) {
+  ConvolutionRadiation conv(kernelsFromFit(setup().fit));
+  conv.reset(100.0, velocity);
+  Vec6 v = velocity(100.02);
+  for (auto _ : state) {
+    Vec6 F = conv.force(100.02, v);
+    benchmark::DoNotOptimize(F);
+    v(2) += 1e-12;
+  }
+  state.counters["pairs"] = static_cast<double>(setup().fit.pairs.size());
+  state.counters["samples"] = conv.memorySamples();
+}
+BENCHMARK(BM_RadiationConvolution60s);
+
+// Nonlinear hydrostatics of the closed VolturnUS-S hull, refined 0..2 times (x4 panels each),
+// at a heeled, heaved pose (many panels cut by the waterline).
+void BM_NonlinearHydrostatics(benchmark::State& state) {
+  const TriMesh mesh = refine(setup().hull, static_cast<int>(state.range(0)));
+  const SE3 X(axisAngle(Vec3(1, 1, 0).normalized(), 0.05), Vec3(0.3, -0.2, 0.8));
+  for (auto _ : state) {
+    const HydrostaticLoad h = nonlinearHydrostatics(mesh, X, 1025.0, 9.80665);
+    benchmark::DoNotOptimize(h);
+  }
+  state.counters["triangles"] = mesh.size();
+  state.counters["ns_per_triangle"] =
+      benchmark::Counter(static_cast<double>(mesh.size()), benchmark::Counter::kIsIterationInvariantRate |
+                                                               benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_NonlinearHydrostatics)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
+
+// Whole platform right-hand side (kinematics, all force elements, ABA) for reference.
+void BM_PlatformRhs(benchmark::State& state) {
+  PlatformOptions o;
+  o.radiation = state.range(0) == 0 ? RadiationModel::StateSpace : RadiationModel::Convolution;
+  o.hydrostatics = state.range(1) == 0 ? HydrostaticsModel::Linear : HydrostaticsModel::Nonlinear;
+  o.hull = setup().hull;
+  o.waves = regularWave(1.0, 10.0, 0.0);
+  FloatingPlatform sys(setup().db, volturnusDrillingPlatform(setup().db), setup().fit, o);
+  Vec6 eta = Vec6::Zero();
+  eta(2) = 0.2;
+  eta(4) = 0.01;
+  Eigen::VectorXd x = sys.initialState(eta, velocity(0.0)), xd(sys.size());
+  for (auto _ : state) {
+    sys.rhs(0.01, x.data(), xd.data());
+    benchmark::DoNotOptimize(xd.data());
+  }
+}
+BENCHMARK(BM_PlatformRhs)->Args({0, 0})->Args({1, 0})->Args({0, 1})->ArgNames({"conv", "nonlin"});
+
+}  // namespace
+
+BENCHMARK_MAIN();
