@@ -16,3 +16,6 @@ target_link_libraries(heavesim_hydro PUBLIC heavesim_solver Eigen3::Eigen)
 heavesim_add_tests(hydro_tests
   SOURCES tests/test_wamit_io.cpp tests/test_mesh_hydrostatics.cpp tests/test_waves.cpp tests/test_radiation.cpp tests/test_platform.cpp
   LIBS heavesim_hydro)
+
+# counts heap allocations on the right-hand-side path (own executable: replaces operator new)
+heavesim_add_tests(hydro_no_alloc_tests SOURCES tests/test_no_alloc.cpp LIBS heavesim_hydro)

@@ -193,3 +193,29 @@ TEST(HydroPlatform, StateSpaceRadiationMatchesDirectConvolutionInRegularWaves) {
     }
   }
 }
+
+TEST(HydroPlatform, NonlinearHydrostaticsAgreesWithLinearForSmallMotion) {
+  // the pressure-integrated hull (closed gdf mesh) against the .hst matrix: heave decay from
+  // 0.2 m and a 0.2 m regular wave at 10 s; differences must stay at the level of the 2 %
+  // stiffness agreement and the mesh's 0.005 % volume difference
+  const Fixture& f = fixture();
+  const std::string gdf = database().substr(0, database().rfind('/')) + "/IEA-15-240-RWT.gdf";
+  const TriMesh hull = closeAboveWaterline(readGdf(gdf), 15.0);
+  std::vector<double> z[2];
+  for (int m = 0; m < 2; ++m) {
+    PlatformOptions o;
+    o.hydrostatics = m == 0 ? HydrostaticsModel::Linear : HydrostaticsModel::Nonlinear;
+    o.hull = hull;
+    FloatingPlatform sys(f.db, f.params, f.fit, o);
+    Vec6 eta0 = Vec6::Zero();
+    eta0(2) = 0.2;
+    IntegratorOptions opt = cvode();
+    opt.method = Method::CvodeAdams;  // non-stiff: no finite-difference Jacobians of the costly RHS
+    integrate(sys, sys.initialState(eta0, Vec6::Zero()), outputTimes(0.0, 60.0, 0.5), opt,
+              [&](double, const Eigen::VectorXd& x) { z[m].push_back(sys.displacement(x)(2)); });
+  }
+  double err = 0.0;
+  for (std::size_t k = 0; k < z[0].size(); ++k) err = std::max(err, std::abs(z[0][k] - z[1][k]));
+  std::printf("heave decay from 0.2 m: max |linear - nonlinear hydrostatics| = %.5f m\n", err);
+  EXPECT_LT(err, 0.02 * 0.2);
+}
