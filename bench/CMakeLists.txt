@@ -6,3 +6,7 @@ target_link_libraries(bench_kernel PRIVATE heavesim_solver benchmark::benchmark)
 add_executable(bench_hydro bench_hydro.cpp)
 target_link_libraries(bench_hydro PRIVATE heavesim_hydro benchmark::benchmark)
 target_compile_definitions(bench_hydro PRIVATE HEAVESIM_DEFAULT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Closed loops (issue 3): seven-body RHS, DAE residual, constraint evaluation, whole runs.
+add_executable(bench_constraints bench_constraints.cpp)
+target_link_libraries(bench_constraints PRIVATE heavesim_seven_body benchmark::benchmark)
