@@ -219,3 +219,37 @@ TEST(HydroPlatform, NonlinearHydrostaticsAgreesWithLinearForSmallMotion) {
   std::printf("heave decay from 0.2 m: max |linear - nonlinear hydrostatics| = %.5f m\n", err);
   EXPECT_LT(err, 0.02 * 0.2);
 }
+
+TEST(HydroPlatform, IrregularSeaResponseEqualsSuperposedRaos) {
+  // JONSWAP sea (Hs 1 m, Tp 10 s, gamma 3.3), 60 seeded components; after a 240 s ramp (twice the
+  // 120 s surge period, so the start-up hardly excites the slow surge mode) and the
+  // decay of the start-up transient, the time-domain motion equals the superposition of the
+  // frequency-domain responses of the components
+  const Fixture& f = fixture();
+  const WaveField sea = irregularWave(makeSpectrum(1.0, 10.0, 3.3), 60, 0.3, 1.5, 2024, 0.0, 0.0, 240.0);
+  PlatformOptions o;
+  o.waves = sea;
+  FloatingPlatform sys(f.db, f.params, f.fit, o);
+  const Mat6 M = rigidBodyMassMatrix(f.params), C = totalRestoring(f.db, f.params), B = additionalDamping(f.params);
+  std::vector<Vec6c> xi;
+  for (const WaveComponent& c : sea.components)
+    xi.push_back(c.amplitude * std::polar(1.0, c.phase) * solveRao(f.db, M, C, B, c.omega, c.heading));
+  double se[3] = {0, 0, 0}, sr[3] = {0, 0, 0};
+  integrate(sys, sys.initialState(Vec6::Zero(), Vec6::Zero()), outputTimes(0.0, 900.0, 0.5), cvode(),
+            [&](double t, const Eigen::VectorXd& x) {
+              if (t < 500.0) return;
+              const Vec6 eta = sys.displacement(x);
+              Vec6 ref = Vec6::Zero();
+              for (std::size_t k = 0; k < xi.size(); ++k) ref += (xi[k] * std::polar(1.0, sea.components[k].omega * t)).real();
+              const int dof[3] = {0, 2, 4};
+              for (int d = 0; d < 3; ++d) {
+                se[d] += (eta(dof[d]) - ref(dof[d])) * (eta(dof[d]) - ref(dof[d]));
+                sr[d] += ref(dof[d]) * ref(dof[d]);
+              }
+            });
+  for (int d = 0; d < 3; ++d) {
+    const double rel = std::sqrt(se[d] / sr[d]);
+    std::printf("irregular sea, dof %d: rms(time domain - superposed RAOs) / rms = %.4f\n", 2 * d + 1, rel);
+    EXPECT_LT(rel, 0.02);
+  }
+}
