@@ -11,9 +11,9 @@ target_compile_definitions(cli_tests PRIVATE HEAVESIM_EXE="$<TARGET_FILE:heavesi
 add_dependencies(cli_tests heavesim)
 
 heavesim_add_tests(sweep_tests SOURCES tests/test_sweep.cpp sweep.cpp common.cpp
-  LIBS yaml-cpp nlohmann_json::nlohmann_json Eigen3::Eigen)
+  LIBS yaml-cpp nlohmann_json::nlohmann_json Eigen3::Eigen Boost::program_options)
 target_compile_definitions(sweep_tests PRIVATE HEAVESIM_VERSION="${PROJECT_VERSION}")
 target_include_directories(sweep_tests PRIVATE ${PROJECT_SOURCE_DIR})
 
-heavesim_add_tests(vtk_tests SOURCES tests/test_vtk.cpp vtk.cpp common.cpp LIBS heavesim_solver)
+heavesim_add_tests(vtk_tests SOURCES tests/test_vtk.cpp vtk.cpp common.cpp LIBS heavesim_solver Boost::program_options)
 target_compile_definitions(vtk_tests PRIVATE HEAVESIM_VERSION="${PROJECT_VERSION}")

@@ -46,19 +46,8 @@ int cmdDynamics(int argc, char** argv) {
       ("tau", po::value<std::string>(), "applied joint forces, nv values, N m or N (default: zero)")
       ("qdd", po::value<std::string>(), "accelerations for inverse dynamics, nv values (default: the ABA result)")
       ("passive", "add the model's joint springs and dampers to tau");
-  po::options_description hidden;
-  hidden.add_options()("model", po::value<std::string>());
-  po::positional_options_description pos;
-  pos.add("model", 1);
-  po::options_description all;
-  all.add(opts).add(hidden);
   po::variables_map vm;
-  po::store(po::command_line_parser(argc, argv).options(all).positional(pos).run(), vm);
-  po::notify(vm);
-  if (vm.count("help")) {
-    std::cout << opts << "\n";
-    return kOk;
-  }
+  if (!parseCommandLine(argc, argv, opts, "model", 1, vm)) return kOk;
   if (!vm.count("model")) throw UsageError("dynamics: missing MODEL.yaml");
   const Model model = loadModelFile(vm["model"].as<std::string>());
   Eigen::VectorXd q = vectorOption(vm, "q", model.neutralConfiguration(), "nq");

@@ -41,19 +41,8 @@ int cmdSweepMerge(int argc, char** argv) {
       "Merges the sweep.csv of the shards of one sweep (heavesim sweep --shard K/N) into DIR/sweep.csv.\n"
       "Options");
   opts.add_options()("help,h", "show this help")("out,o", po::value<std::string>(), "merged output directory");
-  po::options_description hidden;
-  hidden.add_options()("dirs", po::value<std::vector<std::string>>());
-  po::positional_options_description pos;
-  pos.add("dirs", -1);
-  po::options_description all;
-  all.add(opts).add(hidden);
   po::variables_map vm;
-  po::store(po::command_line_parser(argc, argv).options(all).positional(pos).run(), vm);
-  po::notify(vm);
-  if (vm.count("help")) {
-    std::cout << opts << "\n";
-    return kOk;
-  }
+  if (!parseCommandLine(argc, argv, opts, "dirs", -1, vm)) return kOk;
   if (!vm.count("out")) throw UsageError("sweep merge: --out DIR is required");
   if (!vm.count("dirs")) throw UsageError("sweep merge: no shard directories given");
   std::vector<fs::path> dirs;
@@ -85,19 +74,8 @@ int cmdSweep(int argc, char** argv) {
       ("shard", po::value<std::string>(), "run only shard K of N (K/N): cases with index % N == K - 1")
       ("no-plots", "do not render the efficiency plots")
       ("quiet,q", "no progress output");
-  po::options_description hidden;
-  hidden.add_options()("scenario", po::value<std::string>());
-  po::positional_options_description pos;
-  pos.add("scenario", 1);
-  po::options_description all;
-  all.add(opts).add(hidden);
   po::variables_map vm;
-  po::store(po::command_line_parser(argc, argv).options(all).positional(pos).run(), vm);
-  po::notify(vm);
-  if (vm.count("help")) {
-    std::cout << opts << "\n";
-    return kOk;
-  }
+  if (!parseCommandLine(argc, argv, opts, "scenario", 1, vm)) return kOk;
   if (!vm.count("out")) throw UsageError("sweep: --out DIR is required");
   if (!vm.count("param")) throw UsageError("sweep: at least one --param PATH=VALUES is required");
   SweepOptions o;

@@ -1,6 +1,7 @@
 #include "app/common.hpp"
 
 #include <cerrno>
+#include <iostream>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -60,5 +61,26 @@ void makeOutputDirectory(const std::filesystem::path& dir) {
 }
 
 std::string versionString() { return HEAVESIM_VERSION; }
+
+bool parseCommandLine(int argc, char** argv, const boost::program_options::options_description& visible,
+                      const char* positional_name, int max_positional, boost::program_options::variables_map& vm) {
+  namespace po = boost::program_options;
+  po::options_description hidden;
+  if (max_positional == 1)
+    hidden.add_options()(positional_name, po::value<std::string>());
+  else
+    hidden.add_options()(positional_name, po::value<std::vector<std::string>>());
+  po::positional_options_description pos;
+  pos.add(positional_name, max_positional);
+  po::options_description all;
+  all.add(visible).add(hidden);
+  po::store(po::command_line_parser(argc, argv).options(all).positional(pos).run(), vm);
+  po::notify(vm);
+  if (vm.count("help")) {
+    std::cout << visible << "\n";
+    return false;
+  }
+  return true;
+}
 
 }  // namespace heavesim::app

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <boost/program_options.hpp>
 
 namespace heavesim::app {
 
@@ -49,5 +50,11 @@ class AtomicFile {
 void makeOutputDirectory(const std::filesystem::path& dir);
 
 std::string versionString();
+
+/// Parses a subcommand's options plus up to `max_positional` positional arguments stored as
+/// `positional_name` (a string, or a vector of strings when max_positional < 0 or > 1). Prints
+/// `visible` and returns false for --help (the caller returns kOk).
+bool parseCommandLine(int argc, char** argv, const boost::program_options::options_description& visible,
+                      const char* positional_name, int max_positional, boost::program_options::variables_map& vm);
 
 }  // namespace heavesim::app
