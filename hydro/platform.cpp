@@ -123,33 +123,96 @@ Vec6 platformVelocity(const SE3& X, const Motion& v_body) {
   return u;
 }
 
-namespace {
-Model platformModel(const HydroDatabase& db, const PlatformParams& p) {
-  validatePlatformParams(p);
-  Model m;
-  m.gravity = Vec3(0.0, 0.0, -db.g);
-  const int b = m.addBody(0, Joint::free(), rigidInertia(p.mass, p.com, p.inertia_com), "platform");
-  Mat6 A = 0.5 * (db.A_inf + db.A_inf.transpose());
-  m.addAddedInertia(b, wamitToSpatial(A));
-  return m;
-}
-}  // namespace
-
-FloatingPlatform::FloatingPlatform(const HydroDatabase& db, const PlatformParams& params, const RadiationFit& fit,
-                                   PlatformOptions options)
-    : MultibodySystem(platformModel(db, params)),
-      p_(params),
-      opt_(std::move(options)),
-      rho_(db.rho),
-      g_(db.g),
-      C_buoyancy_(db.C_buoyancy) {
+PlatformHydrodynamics::PlatformHydrodynamics(const HydroDatabase& db, const PlatformParams& params,
+                                             const RadiationFit& fit, PlatformOptions options)
+    : p_(params), opt_(std::move(options)), rho_(db.rho), g_(db.g), C_buoyancy_(db.C_buoyancy) {
+  validatePlatformParams(p_);
+  A_inf_ = 0.5 * (db.A_inf + db.A_inf.transpose());
   if (opt_.radiation == RadiationModel::StateSpace) ss_ = makeRadiationStateSpace(fit);
   if (opt_.radiation == RadiationModel::Convolution)
     conv_ = std::make_unique<ConvolutionRadiation>(kernelsFromFit(fit));
   if (opt_.waves) excitation_ = makeExcitation(db, *opt_.waves);
   if (opt_.hydrostatics == HydrostaticsModel::Nonlinear && opt_.hull.tri.empty())
     throw HydroInputError("platform", 0, "hull", "nonlinear hydrostatics needs a closed hull mesh");
-  scratch_.assign(ss_.nstates + 1, 0.0);
+}
+
+Mat6 PlatformHydrodynamics::addedInertia() const {
+  // spatial inertia about the reference point (reference axes) moved to the body origin
+  return inertiaToParent(opt_.X_body_ref, wamitToSpatial(A_inf_));
+}
+
+Vec6 PlatformHydrodynamics::referenceVelocity(const SE3& X_world_body, const Motion& v_body) const {
+  const SE3& X_b_r = opt_.X_body_ref;
+  return platformVelocity(X_world_body * X_b_r, X_b_r.actInvMotion(v_body));
+}
+
+void PlatformHydrodynamics::setSteadyRadiation(double* x_rad, double w, const Vec6c& u_hat, double t0) {
+  if (ss_.nstates > 0 && x_rad) radiationSteadyState(ss_, w, u_hat, t0, x_rad);
+  if (conv_) conv_->reset(t0, [&](double t) { return Vec6((u_hat * std::polar(1.0, w * t)).real()); });
+}
+
+void PlatformHydrodynamics::recordAccepted(double t, const Vec6& u_ref) {
+  if (conv_) conv_->record(t, u_ref);
+}
+
+Vec6 PlatformHydrodynamics::wrench(double t, const SE3& X_world_body, const Motion& v_body, const double* x_rad,
+                                   double* xdot_rad) const {
+  const SE3 X = referencePose(X_world_body);
+  const Vec6 eta = platformDisplacement(X);
+  const Vec6 u = referenceVelocity(X_world_body, v_body);
+  Vec6 F = Vec6::Zero();
+  if (opt_.hydrostatics == HydrostaticsModel::Linear) {
+    F += linearHydrostatics(C_buoyancy_, p_.displaced_volume, rho_, g_, eta);
+  } else {
+    const WaveField* w = (opt_.hydrostatics_in_waves && opt_.waves) ? &*opt_.waves : nullptr;
+    const HydrostaticLoad h = nonlinearHydrostatics(opt_.hull, X, rho_, g_, w, t);
+    F.head<3>() += h.force;
+    F.tail<3>() += h.moment;
+  }
+  if (opt_.waves) F += excitation_.force(t);
+  if (ss_.nstates > 0) {
+    Vec6 Fr;
+    radiationStateDerivative(ss_, x_rad, u, xdot_rad, Fr);
+    F += Fr;
+  } else if (conv_) {
+    F += conv_->force(t, u);
+  }
+  F.noalias() -= p_.B_linear * u;
+  F -= p_.B_quadratic.cwiseProduct(u.cwiseAbs().cwiseProduct(u));
+  F(0) -= p_.k_surge * eta(0) + p_.c_surge * u(0);
+  F(1) -= p_.k_sway * eta(1) + p_.c_sway * u(1);
+  F(5) -= p_.k_yaw * eta(5) + p_.c_yaw * u(5);
+  return F;
+}
+
+Force PlatformHydrodynamics::bodyForce(double t, const SE3& X_world_body, const Motion& v_body, const double* x_rad,
+                                       double* xdot_rad) const {
+  const Vec6 F = wrench(t, X_world_body, v_body, x_rad, xdot_rad);
+  // world axes about the reference point -> reference frame -> body frame about its origin
+  const Mat3 R = referencePose(X_world_body).R;
+  Force f_ref;
+  f_ref.head<3>().noalias() = R.transpose() * F.tail<3>();
+  f_ref.tail<3>().noalias() = R.transpose() * F.head<3>();
+  return opt_.X_body_ref.actForce(f_ref);
+}
+
+namespace {
+Model platformModel(const HydroDatabase& db, const PlatformParams& p, const PlatformHydrodynamics& h) {
+  Model m;
+  m.gravity = Vec3(0.0, 0.0, -db.g);
+  const int b = m.addBody(0, Joint::free(), rigidInertia(p.mass, p.com, p.inertia_com), "platform");
+  m.addAddedInertia(b, h.addedInertia());
+  return m;
+}
+}  // namespace
+
+FloatingPlatform::FloatingPlatform(const HydroDatabase& db, const PlatformParams& params, const RadiationFit& fit,
+                                   PlatformOptions options)
+    : MultibodySystem(platformModel(db, params, PlatformHydrodynamics(db, params, fit, options))),
+      hydro_(db, params, fit, std::move(options)) {
+  if (!hydro_.options().X_body_ref.p.isZero() || !hydro_.options().X_body_ref.R.isIdentity())
+    throw HydroInputError("platform", 0, "X_body_ref", "FloatingPlatform puts its body origin at the reference point");
+  scratch_.assign(hydro_.radiationStates() + 1, 0.0);
 }
 
 Eigen::VectorXd FloatingPlatform::initialState(const Vec6& eta, const Vec6& u) const {
@@ -167,8 +230,7 @@ Eigen::VectorXd FloatingPlatform::initialState(const Vec6& eta, const Vec6& u) c
 }
 
 void FloatingPlatform::setSteadyRadiation(Eigen::VectorXd& x, double w, const Vec6c& u_hat, double t0) {
-  if (ss_.nstates > 0) radiationSteadyState(ss_, w, u_hat, t0, x.data() + model_.nq + model_.nv);
-  if (conv_) conv_->reset(t0, [&](double t) { return Vec6((u_hat * std::polar(1.0, w * t)).real()); });
+  hydro_.setSteadyRadiation(x.data() + model_.nq + model_.nv, w, u_hat, t0);
 }
 
 Vec6 FloatingPlatform::displacement(const Eigen::VectorXd& x) const {
@@ -182,54 +244,18 @@ Vec6 FloatingPlatform::velocity(const Eigen::VectorXd& x) const {
   return platformVelocity(X, x.segment<6>(model_.nq));
 }
 
-void FloatingPlatform::recordAccepted(double t, const Eigen::VectorXd& x) {
-  if (conv_) conv_->record(t, velocity(x));
-}
-
-double FloatingPlatform::historyStep() const { return conv_ ? conv_->dt() : 0.0; }
+void FloatingPlatform::recordAccepted(double t, const Eigen::VectorXd& x) { hydro_.recordAccepted(t, velocity(x)); }
 
 Vec6 FloatingPlatform::hydroForce(double t, const Eigen::VectorXd& x) {
   const Eigen::Map<const Eigen::VectorXd> q(x.data(), model_.nq), v(x.data() + model_.nq, model_.nv);
   forwardKinematics(model_, data_, q, v);
-  return wrench(t, data_.X_world_body[kBody], data_.v[kBody], x.data() + model_.nq + model_.nv, scratch_.data());
-}
-
-Vec6 FloatingPlatform::wrench(double t, const SE3& X, const Motion& v_body, const double* extra, double* extra_dot) {
-  const Vec6 eta = platformDisplacement(X);
-  const Vec6 u = platformVelocity(X, v_body);
-  Vec6 F = Vec6::Zero();
-  if (opt_.hydrostatics == HydrostaticsModel::Linear) {
-    F += linearHydrostatics(C_buoyancy_, p_.displaced_volume, rho_, g_, eta);
-  } else {
-    const WaveField* w = (opt_.hydrostatics_in_waves && opt_.waves) ? &*opt_.waves : nullptr;
-    const HydrostaticLoad h = nonlinearHydrostatics(opt_.hull, X, rho_, g_, w, t);
-    F.head<3>() += h.force;
-    F.tail<3>() += h.moment;
-  }
-  if (opt_.waves) F += excitation_.force(t);
-  if (ss_.nstates > 0) {
-    Vec6 Fr;
-    radiationStateDerivative(ss_, extra, u, extra_dot, Fr);
-    F += Fr;
-  } else if (conv_) {
-    F += conv_->force(t, u);
-  }
-  F.noalias() -= p_.B_linear * u;
-  F -= p_.B_quadratic.cwiseProduct(u.cwiseAbs().cwiseProduct(u));
-  F(0) -= p_.k_surge * eta(0) + p_.c_surge * u(0);
-  F(1) -= p_.k_sway * eta(1) + p_.c_sway * u(1);
-  F(5) -= p_.k_yaw * eta(5) + p_.c_yaw * u(5);
-  return F;
+  return hydro_.wrench(t, data_.X_world_body[kBody], data_.v[kBody], x.data() + model_.nq + model_.nv,
+                       scratch_.data());
 }
 
 void FloatingPlatform::appliedForces(double t, const ConstVecRef&, const ConstVecRef&, const double* extra, VecRef,
                                      Force* f_ext, double* extra_dot) {
-  const SE3& X = data_.X_world_body[kBody];
-  const Vec6 F = wrench(t, X, data_.v[kBody], extra, extra_dot);
-  Force f;
-  f.head<3>().noalias() = X.R.transpose() * F.tail<3>();  // moment about the body origin
-  f.tail<3>().noalias() = X.R.transpose() * F.head<3>();
-  f_ext[kBody] += f;
+  f_ext[kBody] += hydro_.bodyForce(t, data_.X_world_body[kBody], data_.v[kBody], extra, extra_dot);
 }
 
 Vec6c solveRao(const HydroDatabase& db, const Mat6& M, const Mat6& C, const Mat6& B_add, double w, double beta) {

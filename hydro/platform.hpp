@@ -62,6 +62,7 @@ struct PlatformOptions {
   TriMesh hull;                    ///< closed hull (body frame) for Nonlinear hydrostatics
   bool hydrostatics_in_waves = false;  ///< nonlinear: integrate pressure up to the incident wave
   std::optional<WaveField> waves;  ///< excitation (and wave elevation) source; none = calm water
+  SE3 X_body_ref = SE3::Identity();  ///< WAMIT reference point in the body frame (axes parallel at rest)
 };
 
 /// WAMIT-ordered displacement [x y z roll pitch yaw] of the reference point (Z-Y-X angles, rad).
@@ -69,6 +70,54 @@ Vec6 platformDisplacement(const SE3& X_world_body);
 /// WAMIT-ordered world velocity [v; omega] of the reference point from the body twist.
 Vec6 platformVelocity(const SE3& X_world_body, const Motion& v_body);
 
+/// The platform's hydrodynamic force element, reusable in any multibody model (models/ attaches
+/// it to the platform body of the full rig): constant data built once, evaluation allocation-
+/// free. Its radiation states (state-space model) are extra states of the owning system.
+/// `X_body_ref` (in PlatformOptions) places the WAMIT reference point in the body frame.
+class PlatformHydrodynamics {
+ public:
+  PlatformHydrodynamics(const HydroDatabase& db, const PlatformParams& params, const RadiationFit& fit,
+                        PlatformOptions options);
+
+  int radiationStates() const { return ss_.nstates; }
+  /// A_inf (symmetrised) as a spatial inertia about the body origin, body frame, for
+  /// Model::addAddedInertia (non-gravitating).
+  Mat6 addedInertia() const;
+
+  /// Hydrodynamic wrench, WAMIT order, world axes, about the reference point, for the body pose
+  /// X_world_body and body twist v_body (body frame). Writes xdot_rad (radiation states).
+  Vec6 wrench(double t, const SE3& X_world_body, const Motion& v_body, const double* x_rad, double* xdot_rad) const;
+  /// The same wrench as a body-frame spatial force [moment; force] about the body origin (f_ext).
+  Force bodyForce(double t, const SE3& X_world_body, const Motion& v_body, const double* x_rad,
+                  double* xdot_rad) const;
+
+  /// Reference-point pose and WAMIT velocity from the body pose and twist.
+  SE3 referencePose(const SE3& X_world_body) const { return X_world_body * opt_.X_body_ref; }
+  Vec6 referenceVelocity(const SE3& X_world_body, const Motion& v_body) const;
+
+  /// Periodic steady state of the radiation for the reference-point velocity Re(u_hat e^{iwt}) at
+  /// t0: state-space states into x_rad (may be null for the convolution model), convolution
+  /// history filled analytically.
+  void setSteadyRadiation(double* x_rad, double w, const Vec6c& u_hat, double t0);
+  /// Convolution model: record the accepted reference-point velocity at t (outputs spaced
+  /// exactly historyStep()). No effect for the state-space model.
+  void recordAccepted(double t, const Vec6& u_ref);
+  double historyStep() const { return conv_ ? conv_->dt() : 0.0; }
+  const RadiationStateSpace& stateSpace() const { return ss_; }
+  const PlatformOptions& options() const { return opt_; }
+
+ private:
+  PlatformParams p_;
+  PlatformOptions opt_;
+  double rho_, g_;
+  Mat6 C_buoyancy_, A_inf_;
+  RadiationStateSpace ss_;
+  std::unique_ptr<ConvolutionRadiation> conv_;
+  WaveExcitation excitation_;
+};
+
+/// A floating platform on its own: one free-joint body (rigid inertia from PlatformParams plus
+/// A_inf) with a PlatformHydrodynamics force element. State x = (q (7), v (6), radiation states).
 class FloatingPlatform : public MultibodySystem {
  public:
   FloatingPlatform(const HydroDatabase& db, const PlatformParams& params, const RadiationFit& fit,
@@ -77,7 +126,7 @@ class FloatingPlatform : public MultibodySystem {
   static constexpr int kBody = 1;  ///< the platform's body index
 
   /// State for a platform displaced by eta (WAMIT order, rad for angles) moving with the WAMIT
-  /// velocity u; radiation states zero (or set by setSteadyRadiationStates).
+  /// velocity u; radiation states zero (or set by setSteadyRadiation).
   Eigen::VectorXd initialState(const Vec6& eta, const Vec6& u) const;
   /// Periodic steady state of the radiation states (state-space model) and history
   /// (convolution) for the platform velocity Re(u_hat e^{i w t}), at time t0.
@@ -89,29 +138,22 @@ class FloatingPlatform : public MultibodySystem {
   /// Convolution model: record an accepted output point (call from the integrator observer;
   /// outputs must be spaced exactly historyStep()). No effect for the state-space model.
   void recordAccepted(double t, const Eigen::VectorXd& x);
-  double historyStep() const;
-  const RadiationStateSpace& stateSpace() const { return ss_; }
+  double historyStep() const { return hydro_.historyStep(); }
+  const RadiationStateSpace& stateSpace() const { return hydro_.stateSpace(); }
+  const PlatformHydrodynamics& hydrodynamics() const { return hydro_; }
 
   /// Hydrodynamic wrench (WAMIT order, world axes, about the reference point) at the given
   /// state, for output and tests (not for the RHS path: it computes kinematics itself).
   Vec6 hydroForce(double t, const Eigen::VectorXd& x);
 
  protected:
-  int extraStates() const override { return ss_.nstates; }
+  int extraStates() const override { return hydro_.radiationStates(); }
   bool needsKinematics() const override { return true; }
   void appliedForces(double t, const ConstVecRef& q, const ConstVecRef& v, const double* extra, VecRef tau,
                      Force* f_ext, double* extra_dot) override;
 
  private:
-  Vec6 wrench(double t, const SE3& X, const Motion& v_body, const double* extra, double* extra_dot);
-
-  PlatformParams p_;
-  PlatformOptions opt_;
-  double rho_, g_;
-  Mat6 C_buoyancy_;
-  RadiationStateSpace ss_;
-  std::unique_ptr<ConvolutionRadiation> conv_;
-  WaveExcitation excitation_;
+  PlatformHydrodynamics hydro_;
   std::vector<double> scratch_;  // dummy derivative storage for hydroForce()
 };
 

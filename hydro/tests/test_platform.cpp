@@ -152,3 +152,32 @@ TEST(Platform, RaoCsvRoundTripAndErrors) {
   expectErr("nan.csv", bad, ":3: ");
   expectErr("dup.csv", csv + csv.substr(csv.find('\n') + 1), ":4: period_s: period 6 s appears twice");
 }
+
+TEST(Platform, HydrodynamicsElementWithOffsetReferencePoint) {
+  // the same reference-point motion seen from a body whose origin is elsewhere gives the same
+  // WAMIT wrench, and a body-frame force that is that wrench moved to the body origin
+  const HydroDatabase db = loadWamitDatabase(test::volturnus1());
+  const RadiationFit fit = fitRadiation(db);
+  const PlatformParams p = volturnusDrillingPlatform(db);
+  PlatformOptions o;
+  o.waves = regularWave(1.0, 9.0, 0.4);
+  PlatformHydrodynamics at_ref(db, p, fit, o);
+  const SE3 X_b_r(SE3::Identity().R, Vec3(2.0, -1.0, 30.0));  // reference point 30 m above the body origin
+  o.X_body_ref = X_b_r;
+  PlatformHydrodynamics offset(db, p, fit, o);
+  const SE3 X_w_r(axisAngle(Vec3(0.3, 1, 0.1).normalized(), 0.03), Vec3(0.5, 0.2, -0.4));
+  const Motion v_r = motion(Vec3(0.01, -0.02, 0.005), Vec3(0.3, 0.1, -0.2));
+  const SE3 X_w_b = X_w_r * X_b_r.inverse();
+  const Motion v_b = X_b_r.actMotion(v_r);  // same rigid motion, body coordinates
+  std::vector<double> x(at_ref.radiationStates(), 0.01), d1(x.size()), d2(x.size());
+  const Vec6 F1 = at_ref.wrench(5.0, X_w_r, v_r, x.data(), d1.data());
+  const Vec6 F2 = offset.wrench(5.0, X_w_b, v_b, x.data(), d2.data());
+  EXPECT_LT((F1 - F2).norm(), 1e-9 * F1.norm());
+  for (std::size_t k = 0; k < x.size(); ++k) EXPECT_NEAR(d1[k], d2[k], 1e-12 * (1 + std::abs(d1[k])));
+  const Force f_r = at_ref.bodyForce(5.0, X_w_r, v_r, x.data(), d1.data());
+  const Force f_b = offset.bodyForce(5.0, X_w_b, v_b, x.data(), d2.data());
+  EXPECT_LT((f_b - X_b_r.actForce(f_r)).norm(), 1e-9 * f_r.norm());
+  // added inertia moved with the reference point: same kinetic energy for the same motion
+  EXPECT_NEAR(v_b.dot(offset.addedInertia() * v_b), v_r.dot(at_ref.addedInertia() * v_r),
+              1e-9 * v_r.dot(at_ref.addedInertia() * v_r));
+}
