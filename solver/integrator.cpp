@@ -271,6 +271,12 @@ IntegratorStats integrateCvode(OdeSystem& sys, const Eigen::VectorXd& x0, const 
   check(CVodeSStolerances(mem.get(), opt.rtol, opt.atol), "CVodeSStolerances");
   check(CVodeSetMaxNumSteps(mem.get(), opt.max_steps), "CVodeSetMaxNumSteps");
   if (opt.max_step > 0.0) check(CVodeSetMaxStep(mem.get(), opt.max_step), "CVodeSetMaxStep");
+  if (opt.max_order < 0) throw std::invalid_argument("max_order must be >= 0");
+  if (opt.max_order > 0) check(CVodeSetMaxOrd(mem.get(), opt.max_order), "CVodeSetMaxOrd");
+  if (opt.stability_limit_detection) {
+    if (!bdf) throw std::invalid_argument("stability_limit_detection applies to CVODE BDF only");
+    check(CVodeSetStabLimDet(mem.get(), SUNTRUE), "CVodeSetStabLimDet");
+  }
   sundials::Matrix A;
   sundials::LinearSolver LS;
   sundials::NonlinearSolver NLS;

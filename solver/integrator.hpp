@@ -62,6 +62,10 @@ struct IntegratorOptions {
   bool adams_newton = false;    ///< Adams with Newton + dense solver instead of fixed-point
   LinearSolver linear_solver = LinearSolver::Dense;
   JacobianSource jacobian = JacobianSource::Auto;
+  int max_order = 0;              ///< CVODE maximum order (0 = CVODE's default: 5 BDF, 12 Adams)
+  /// CVODE BDF stability limit detection: lowers the order when BDF 3-5 go unstable on weakly
+  /// damped oscillatory modes (eigenvalues near the imaginary axis).
+  bool stability_limit_detection = false;
   /// RK4: estimate the spectral radius at the initial state by this many power iterations
   /// (2 RHS evaluations each, counted in rhs_evaluations) and report the stable step; 0 = off.
   int rk4_stability_iterations = 0;

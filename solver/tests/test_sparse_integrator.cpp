@@ -251,3 +251,33 @@ TEST(Rk4, StableStepEstimateFromThePowerIteration) {
   EXPECT_LT(final_max(0.9 * st.rk4_stable_step), 1.0);
   EXPECT_GT(final_max(1.1 * st.rk4_stable_step), 1e3);
 }
+
+TEST(SparseCvode, OrderLimitAndStabilityLimitDetection) {
+  Heat s(100, 1.0);
+  const double T = 0.05;
+  const Eigen::VectorXd exact = modes(s, T);
+  for (int variant = 0; variant < 2; ++variant) {
+    IntegratorOptions o;
+    o.linear_solver = LinearSolver::Klu;
+    o.rtol = 1e-9;
+    o.atol = 1e-12;
+    if (variant == 0) o.max_order = 2;
+    else o.stability_limit_detection = true;
+    Eigen::VectorXd xe;
+    const IntegratorStats st = integrate(s, modes(s, 0.0), {0.0, T}, o, [&](double, const Eigen::VectorXd& x) { xe = x; });
+    EXPECT_LT((xe - exact).cwiseAbs().maxCoeff(), 2e-7 * exact.cwiseAbs().maxCoeff()) << variant;
+    EXPECT_GT(st.steps, 0);
+  }
+  IntegratorOptions o;
+  o.max_order = -1;
+  EXPECT_THROW(integrate(s, modes(s, 0.0), {0.0, T}, o, [](double, const Eigen::VectorXd&) {}), std::invalid_argument);
+  o = IntegratorOptions{};
+  o.method = Method::CvodeAdams;
+  o.stability_limit_detection = true;
+  try {
+    integrate(s, modes(s, 0.0), {0.0, T}, o, [](double, const Eigen::VectorXd&) {});
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("stability_limit_detection applies to CVODE BDF only"), std::string::npos);
+  }
+}
