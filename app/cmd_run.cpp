@@ -1,7 +1,8 @@
-// heavesim run [MODEL.yaml] --out DIR
-// Until the drilling rig model lands, `run` simulates a multibody model file (default: the
-// built-in triple pendulum demo) and writes its time series and a summary.
-#include <chrono>
+// heavesim run [SCENARIO.yaml] --out DIR [--set key=value ...]
+// Runs the heave compensation rig (models/rig.hpp) for a scenario (default: the built-in note's
+// case) and writes DIR/timeseries.csv and DIR/summary.json.
+#include <cmath>
+#include <iomanip>
 #include <iostream>
 
 #include <boost/program_options.hpp>
@@ -9,42 +10,36 @@
 
 #include "app/commands.hpp"
 #include "app/common.hpp"
-#include "models/model_file.hpp"
-#include "solver/multibody_system.hpp"
+#include "models/rig_run.hpp"
+#include "models/scenario.hpp"
 
 namespace po = boost::program_options;
 
 namespace heavesim::app {
 
 namespace {
-const char* kDemoModel = R"(# built-in demo: a triple pendulum (3 revolute joints about y)
-gravity: [0, 0, -9.80665]
-bodies:
-  - {name: link1, parent: world, joint: {type: revolute, axis: [0, 1, 0]}, mass: 1.0, com: [0, 0, -0.5], inertia: [0.02, 0.02, 0.001, 0, 0, 0]}
-  - {name: link2, parent: link1, joint: {type: revolute, axis: [0, 1, 0], position: [0, 0, -1]}, mass: 1.0, com: [0, 0, -0.5], inertia: [0.02, 0.02, 0.001, 0, 0, 0]}
-  - {name: link3, parent: link2, joint: {type: revolute, axis: [0, 1, 0], position: [0, 0, -1]}, mass: 1.0, com: [0, 0, -0.5], inertia: [0.02, 0.02, 0.001, 0, 0, 0]}
-)";
+
+nlohmann::json numberOrNull(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
 }  // namespace
 
 int cmdRun(int argc, char** argv) {
   po::options_description opts(
-      "Usage: heavesim run [MODEL.yaml] --out DIR [options]\n"
-      "Simulates a multibody model (default: the built-in triple-pendulum demo, released from rest at\n"
-      "q0 = 1.2 rad for every joint) and writes DIR/timeseries.csv and DIR/summary.json.\n"
+      "Usage: heavesim run [SCENARIO.yaml] --out DIR [options]\n"
+      "Simulates the heave compensation rig for a scenario (docs/scenario.md; default: the built-in note's\n"
+      "case, regular wave 4 m / 10 s, platform heave RAO 0.1491 m/m) and writes DIR/timeseries.csv (SI\n"
+      "units in the column names) and DIR/summary.json (amplitudes, efficiency, stroke and pressure ranges,\n"
+      "integrator statistics, end-stop hits).\n"
       "Options");
   opts.add_options()("help,h", "show this help")
       ("out,o", po::value<std::string>(), "output directory (created if missing)")
-      ("duration", po::value<double>()->default_value(10.0), "simulated time, s")
-      ("output-step", po::value<double>()->default_value(0.01), "output interval, s")
-      ("q0", po::value<std::string>(), "initial configuration, nq values (rad, m)")
-      ("integrator", po::value<std::string>()->default_value("cvode-bdf"), "rk4 | cvode-adams | cvode-bdf")
-      ("rtol", po::value<double>()->default_value(1e-10), "CVODE relative tolerance (-)")
-      ("atol", po::value<double>()->default_value(1e-10), "CVODE absolute tolerance (state units)")
-      ("dt", po::value<double>()->default_value(1e-3), "RK4 step, s");
+      ("set", po::value<std::vector<std::string>>()->composing(),
+       "override a scenario key, e.g. --set waves.amplitude=8 (m) --set dsc.apv_factor=1.4 (repeatable)")
+      ("quiet,q", "no report on stdout");
   po::options_description hidden;
-  hidden.add_options()("model", po::value<std::string>());
+  hidden.add_options()("scenario", po::value<std::string>());
   po::positional_options_description pos;
-  pos.add("model", 1);
+  pos.add("scenario", 1);
   po::options_description all;
   all.add(opts).add(hidden);
   po::variables_map vm;
@@ -55,90 +50,102 @@ int cmdRun(int argc, char** argv) {
     return kOk;
   }
   if (!vm.count("out")) throw UsageError("run: --out DIR is required");
-  const double duration = vm["duration"].as<double>(), dt_out = vm["output-step"].as<double>();
-  if (!(duration > 0.0)) throw UsageError("--duration: expected a positive time in s");
-  if (!(dt_out > 0.0)) throw UsageError("--output-step: expected a positive time in s");
-  IntegratorOptions opt;
-  try {
-    opt.method = parseMethod(vm["integrator"].as<std::string>());
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(std::string("--integrator: ") + e.what());
-  }
-  opt.rtol = vm["rtol"].as<double>();
-  opt.atol = vm["atol"].as<double>();
-  opt.dt = vm["dt"].as<double>();
-  if (!(opt.rtol > 0.0) || !(opt.atol > 0.0)) throw UsageError("--rtol/--atol: expected positive tolerances");
-  if (!(opt.dt > 0.0)) throw UsageError("--dt: expected a positive step in s");
-
-  const bool demo = !vm.count("model");
-  const std::string model_name = demo ? "built-in triple pendulum" : vm["model"].as<std::string>();
-  Model model = demo ? loadModelString(kDemoModel, "<built-in demo>") : loadModelFile(model_name);
-  Eigen::VectorXd q0 = model.neutralConfiguration();
-  if (demo) q0.setConstant(1.2);
-  if (vm.count("q0")) {
-    q0 = parseNumberList(vm["q0"].as<std::string>(), "--q0");
-    if (q0.size() != model.nq) throw UsageError("--q0: expected " + std::to_string(model.nq) + " values");
-  }
+  const std::vector<std::string> sets = vm.count("set") ? vm["set"].as<std::vector<std::string>>() : std::vector<std::string>{};
+  const std::string path = vm.count("scenario") ? vm["scenario"].as<std::string>() : std::string();
+  const Scenario sc = loadScenario(vm.count("scenario") ? &path : nullptr, sets);
+  Rig rig(sc.rig);
+  const bool quiet = vm.count("quiet") > 0;
   const std::filesystem::path out = vm["out"].as<std::string>();
   makeOutputDirectory(out);
 
-  MultibodySystem sys(std::move(model));
-  const Model& m = sys.model();
-  Data data(m);
-  AtomicFile csv(out / "timeseries.csv");
-  csv.stream() << "t_s";
-  for (int i = 1; i < m.nbodies(); ++i)
-    for (int k = 0; k < m.joint[i].nq(); ++k)
-      csv.stream() << ",q_" << m.name[i] << (m.joint[i].nq() > 1 ? "_" + std::to_string(k) : "")
-                   << (m.joint[i].type == JointType::Prismatic ? "_m" : m.joint[i].type == JointType::Revolute ? "_rad" : "");
-  csv.stream() << ",kinetic_energy_J,potential_energy_J,total_energy_J\n";
-  double E0 = 0.0, max_drift = 0.0;
-  bool first = true;
-  const auto start = std::chrono::steady_clock::now();
-  IntegratorStats stats;
-  std::string failure;
-  try {
-    stats = integrate(sys, sys.state(q0, Eigen::VectorXd::Zero(m.nv)), outputTimes(0.0, duration, dt_out), opt,
-                      [&](double t, const Eigen::VectorXd& x) {
-                        Eigen::VectorXd q = x.head(m.nq);
-                        normalizeConfiguration(m, q);
-                        forwardKinematics(m, data, q, x.segment(m.nq, m.nv));
-                        const double T = kineticEnergy(m, data), V = potentialEnergy(m, data);
-                        if (first) E0 = T + V, first = false;
-                        max_drift = std::max(max_drift, std::abs(T + V - E0));
-                        csv.stream() << t;
-                        for (int k = 0; k < m.nq; ++k) csv.stream() << "," << q[k];
-                        csv.stream() << "," << T << "," << V << "," << T + V << "\n";
-                      });
-  } catch (const IntegrationError& e) {
-    failure = e.what();
-    stats = e.stats;
+  std::unique_ptr<AtomicFile> csv;
+  if (sc.write_timeseries) {
+    csv = std::make_unique<AtomicFile>(out / "timeseries.csv");
+    csv->stream() << "t_s,platform_heave_m,platform_heave_rate_m_s,crown_block_heave_m,crown_block_heave_rate_m_s,"
+                     "stroke_m,stroke_rate_m_s,cylinder_extension_m,gas_volume_m3,gas_pressure_Pa,cylinder_force_N,"
+                     "friction_force_N,end_stop_force_N,ahc_force_N,hook_load_N,constraint_residual_m,"
+                     "kinetic_energy_J,potential_energy_J,gas_energy_J\n"
+                  << std::setprecision(10);
   }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  csv.commit();
+  const RigRunSummary r = runRig(rig, sc.integrator, sc.duration, sc.output_step, sc.analysis_start,
+                                 [&](double t, const RigOutputs& o) {
+                                   if (!csv) return;
+                                   csv->stream() << t << ',' << o.platform.z << ',' << o.platform.zd << ','
+                                                 << o.crown_heave << ',' << o.crown_heave_rate << ',' << o.stroke << ','
+                                                 << o.stroke_rate << ',' << o.extension[0] << ',' << o.gas_volume << ','
+                                                 << o.gas_pressure << ',' << o.cylinder_force << ','
+                                                 << o.friction_force << ',' << o.end_stop_force << ',' << o.ahc_force
+                                                 << ',' << o.hook_load << ',' << o.constraint_residual << ','
+                                                 << o.kinetic_energy << ',' << o.potential_energy << ','
+                                                 << o.gas_energy << '\n';
+                                 });
+  if (csv) csv->commit();
+
+  const RigLinearResponse lin = linearResponse(sc.rig, sc.rig.platform.period);
   nlohmann::json s;
-  s["model"] = model_name;
-  s["integrator"] = methodName(opt.method);
-  s["rtol"] = opt.rtol;
-  s["atol"] = opt.atol;
-  if (opt.method == Method::RK4) s["dt_s"] = opt.dt;
-  s["duration_s"] = duration;
-  s["steps"] = stats.steps;
-  s["rhs_evaluations"] = stats.rhs_evaluations;
-  s["jacobian_evaluations"] = stats.jacobian_evaluations;
-  s["wall_time_s"] = wall;
-  s["initial_energy_J"] = E0;
-  s["max_energy_drift_J"] = max_drift;
-  if (!failure.empty()) s["error"] = failure;
+  s["scenario"] = sc.name;
+  s["platform_mode"] = sc.platform_mode;
+  s["wave_amplitude_m"] = sc.rig.platform.waves ? sc.rig.platform.amplitude : 0.0;
+  s["wave_period_s"] = sc.rig.platform.period;
+  s["apv_factor"] = sc.rig.gas.apv_factor;
+  s["friction"] = sc.rig.friction_enabled;
+  s["ahc"] = rig.ahc().enabled;
+  s["reference_pressure_pa"] = rig.referencePressure();
+  s["moving_mass_kg"] = rig.movingMass();
+  s["static_load_n"] = rig.gas().piston_area * rig.referencePressure() * 2.0;
+  s["stiffness_mid_stroke_n_per_m"] = lin.stiffness;
+  s["natural_period_s"] = numberOrNull(lin.natural_period);
+  s["linear_efficiency"] = lin.efficiency;
+  s["platform_heave_amplitude_m"] = numberOrNull(r.platform.amplitude);
+  s["crown_block_heave_amplitude_m"] = numberOrNull(r.crown.amplitude);
+  s["efficiency"] = numberOrNull(r.efficiency);
+  s["analysis_window_s"] = {r.platform.window_start, r.platform.window_end};
+  s["stroke_min_m"] = r.stroke_min;
+  s["stroke_max_m"] = r.stroke_max;
+  s["stroke_range_m"] = r.stroke_max - r.stroke_min;
+  s["min_gas_pressure_pa"] = r.min_gas_pressure;
+  s["max_gas_pressure_pa"] = r.max_gas_pressure;
+  s["min_hook_load_n"] = r.min_hook_load;
+  s["max_hook_load_n"] = r.max_hook_load;
+  s["max_constraint_residual"] = r.max_constraint_residual;
+  s["end_stop_hits"] = r.end_stop_hits.size();
+  nlohmann::json hits = nlohmann::json::array();
+  for (const EndStopHit& h : r.end_stop_hits) hits.push_back({{"t_s", h.time}, {"stop", h.upper ? "upper" : "lower"}});
+  s["end_stop_hit_list"] = hits;
+  nlohmann::json dropped = nlohmann::json::array();
+  for (const std::string& m : rig.redundancy().messages) dropped.push_back(m);
+  s["redundant_constraint_rows"] = dropped;
+  s["integrator"] = methodName(sc.integrator.method);
+  s["rtol"] = sc.integrator.rtol;
+  s["atol"] = sc.integrator.atol;
+  if (sc.integrator.method == Method::RK4) s["rk4_step_s"] = sc.integrator.dt;
+  s["duration_s"] = sc.duration;
+  s["t_end_s"] = r.t_end;
+  s["steps"] = r.stats.steps;
+  s["rhs_evaluations"] = r.stats.rhs_evaluations;
+  s["jacobian_evaluations"] = r.stats.jacobian_evaluations;
+  s["wall_time_s"] = r.wall_time;
+  if (!r.error.empty()) s["error"] = r.error;
   AtomicFile js(out / "summary.json");
   js.stream() << s.dump(2) << "\n";
   js.commit();
-  std::cout << "heavesim run: " << model_name << ", " << duration << " s with " << methodName(opt.method) << " in "
-            << wall << " s wall (" << stats.steps << " steps, " << stats.rhs_evaluations << " RHS evaluations)\n"
-            << "  energy drift max |E - E0| = " << max_drift << " J of |E0| = " << std::abs(E0) << " J\n"
-            << "  wrote " << (out / "timeseries.csv").string() << " and " << (out / "summary.json").string() << "\n";
-  if (!failure.empty()) {
-    std::cerr << "heavesim run: " << failure << "\n";
+  if (!quiet) {
+    std::cout << "heavesim run: " << sc.name << ": " << r.t_end << " s with " << methodName(sc.integrator.method)
+              << " in " << r.wall_time << " s wall (" << r.stats.steps << " steps, " << r.stats.rhs_evaluations
+              << " RHS evaluations)\n";
+    std::cout << "  " << rig.redundancy().dropped.size() << " redundant planar constraint rows removed, "
+              << rig.system().nc() << " active\n";
+    if (std::isfinite(r.efficiency))
+      std::cout << "  platform heave " << r.platform.amplitude << " m, crown block " << r.crown.amplitude
+                << " m (first harmonic over " << r.platform.window_start << ".." << r.platform.window_end
+                << " s): efficiency " << 100.0 * r.efficiency << " %\n";
+    std::cout << "  stroke " << r.stroke_min << " .. " << r.stroke_max << " m, gas pressure " << r.min_gas_pressure
+              << " .. " << r.max_gas_pressure << " Pa, end-stop hits " << r.end_stop_hits.size() << "\n"
+              << "  wrote " << (csv ? (out / "timeseries.csv").string() + " and " : std::string())
+              << (out / "summary.json").string() << "\n";
+  }
+  if (!r.error.empty()) {
+    std::cerr << "heavesim run: " << r.error << "\n";
     return kSolverFailure;
   }
   return kOk;

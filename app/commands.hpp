@@ -5,6 +5,8 @@ namespace heavesim::app {
 
 int cmdDynamics(int argc, char** argv);
 int cmdRun(int argc, char** argv);
+int cmdRig(int argc, char** argv);
+int cmdSimulate(int argc, char** argv);
 int cmdSweep(int argc, char** argv);
 int cmdValidate(int argc, char** argv);
 

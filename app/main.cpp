@@ -20,7 +20,9 @@ struct Command {
 };
 
 const Command kCommands[] = {
-    {"run", heavesim::app::cmdRun, "simulate (default: the built-in demo) and write time series + summary"},
+    {"run", heavesim::app::cmdRun, "run the heave compensation rig for a scenario (default: the note's case)"},
+    {"rig", heavesim::app::cmdRig, "static analysis of the rig: stiffness along the stroke, geometry calibration"},
+    {"simulate", heavesim::app::cmdSimulate, "simulate a multibody model file (default: a demo pendulum)"},
     {"sweep", heavesim::app::cmdSweep, "design study: a grid of scenario values, in parallel, resumable, shardable"},
     {"validate", heavesim::app::cmdValidate, "validation cases against closed forms and the literature"},
     {"dynamics", heavesim::app::cmdDynamics, "evaluate ABA / CRBA / RNEA of a model file at one state (JSON)"},

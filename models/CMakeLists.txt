@@ -17,7 +17,7 @@ target_include_directories(heavesim_seven_body PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(heavesim_seven_body PUBLIC heavesim_constraints)
 
 # The heave compensation rig (issue 5): mechanism, forces, scenario.
-add_library(heavesim_rig STATIC rig.cpp scenario.cpp)
+add_library(heavesim_rig STATIC rig.cpp scenario.cpp rig_run.cpp)
 target_include_directories(heavesim_rig PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(heavesim_rig PUBLIC heavesim_constraints heavesim_pneumatics heavesim_drillstring heavesim_models)
 heavesim_add_tests(rig_tests SOURCES tests/test_rig.cpp tests/test_scenario.cpp LIBS heavesim_rig)

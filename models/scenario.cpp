@@ -191,6 +191,7 @@ Scenario parseScenario(const InputNode& root) {
   }
   try {
     validate(s.rig);
+    Rig rig(s.rig);  // assembly and static balance (cheap)
   } catch (const RigParameterError& e) {
     reportAt(root, e);
   }

@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <cmath>
+#include <sstream>
 #include <string>
 #include <sys/wait.h>
 
@@ -77,9 +79,9 @@ TEST(Cli, DynamicsErrors) {
   EXPECT_NE(r.output.find("unrecognised option '--bogus'"), std::string::npos) << r.output;
 }
 
-TEST(Cli, RunDemoWritesTimeSeriesAndSummary) {
-  const auto dir = tempDir("run");
-  const Result r = run("run --duration 2 --out " + dir.string());
+TEST(Cli, SimulateDemoWritesTimeSeriesAndSummary) {
+  const auto dir = tempDir("simulate");
+  const Result r = run("simulate --duration 2 --out " + dir.string());
   ASSERT_EQ(r.code, 0) << r.output;
   std::ifstream csv(dir / "timeseries.csv");
   std::string header, line;
@@ -98,21 +100,21 @@ TEST(Cli, RunDemoWritesTimeSeriesAndSummary) {
   std::filesystem::remove_all(dir);
 }
 
-TEST(Cli, RunRejectsBadOptionsBeforeWritingAnything) {
+TEST(Cli, SimulateRejectsBadOptionsBeforeWritingAnything) {
   const auto dir = tempDir("bad");
-  Result r = run("run --integrator euler --out " + dir.string());
+  Result r = run("simulate --integrator euler --out " + dir.string());
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("unknown integrator 'euler'"), std::string::npos) << r.output;
-  r = run("run --rtol -1 --out " + dir.string());
+  r = run("simulate --rtol -1 --out " + dir.string());
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("--rtol/--atol: expected positive tolerances"), std::string::npos) << r.output;
-  r = run("run");
+  r = run("simulate");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("--out DIR is required"), std::string::npos) << r.output;
   EXPECT_FALSE(std::filesystem::exists(dir));
 }
 
-TEST(Cli, RunReportsSolverFailureWithExitCode3AndKeepsResults) {
+TEST(Cli, SimulateReportsSolverFailureWithExitCode3AndKeepsResults) {
   // RK4 with a step far beyond the stability limit of a stiff joint spring blows up
   const auto dir = tempDir("fail");
   std::filesystem::create_directories(dir);
@@ -121,7 +123,7 @@ TEST(Cli, RunReportsSolverFailureWithExitCode3AndKeepsResults) {
     m << "gravity: [0, 0, 0]\nbodies:\n  - {name: s, parent: world, joint: {type: prismatic, axis: [1, 0, 0], "
          "stiffness: 1.0e8}, mass: 1.0}\n";
   }
-  const Result r = run("run " + (dir / "stiff.yaml").string() + " --q0 0.01 --integrator rk4 --dt 0.01 --duration 50 --out " +
+  const Result r = run("simulate " + (dir / "stiff.yaml").string() + " --q0 0.01 --integrator rk4 --dt 0.01 --duration 50 --out " +
                        (dir / "out").string());
   EXPECT_EQ(r.code, 3) << r.output;
   EXPECT_NE(r.output.find("non-finite"), std::string::npos) << r.output;
@@ -130,4 +132,90 @@ TEST(Cli, RunReportsSolverFailureWithExitCode3AndKeepsResults) {
   EXPECT_TRUE(s.contains("error"));
   EXPECT_TRUE(std::filesystem::exists(dir / "out" / "timeseries.csv"));
   std::filesystem::remove_all(dir);
+}
+
+// ---- the rig: heavesim run, rig stiffness, scenario
+
+TEST(Cli, RunRigWritesTimeSeriesAndSummary) {
+  const auto dir = tempDir("rig");
+  const Result r = run("run --set simulation.duration=40 --set simulation.analysis_start=20 --set platform.ramp_duration=10 "
+                       "--set simulation.output_step=0.1 --quiet --out " + dir.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::ifstream csv(dir / "timeseries.csv");
+  std::string header, line;
+  std::getline(csv, header);
+  for (const char* c : {"t_s,", "platform_heave_m,", "crown_block_heave_m,", "stroke_m,", "gas_pressure_Pa,",
+                        "cylinder_force_N,", "friction_force_N,", "ahc_force_N,", "hook_load_N,"})
+    EXPECT_NE(header.find(c), std::string::npos) << c;
+  int rows = 0;
+  while (std::getline(csv, line)) ++rows;
+  EXPECT_EQ(rows, 401);
+  std::ifstream js(dir / "summary.json");
+  const auto s = nlohmann::json::parse(js);
+  for (const char* k : {"platform_heave_amplitude_m", "crown_block_heave_amplitude_m", "efficiency", "stroke_range_m",
+                        "min_gas_pressure_pa", "max_gas_pressure_pa", "integrator", "steps", "rhs_evaluations",
+                        "wall_time_s", "end_stop_hits"})
+    EXPECT_TRUE(s.contains(k)) << k;
+  // the prescribed platform: RAO x amplitude, first harmonic
+  EXPECT_NEAR(s["platform_heave_amplitude_m"].get<double>(), 0.1491 * 4.0, 1e-6);
+  EXPECT_EQ(s["redundant_constraint_rows"].size(), 12u);
+  EXPECT_EQ(s["end_stop_hits"], 0);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Cli, RunRigRejectsBadScenariosBeforeWritingAnything) {
+  const auto dir = tempDir("rigbad");
+  std::filesystem::create_directories(dir);
+  {
+    std::ofstream f(dir / "bad.yaml");
+    f << "waves:\n  amplitude: 4\nmasses:\n  crown_block: -3\n";
+  }
+  Result r = run("run " + (dir / "bad.yaml").string() + " --out " + (dir / "out").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("bad.yaml:4:16: masses.crown_block: expected a mass > 0 kg, got -3"), std::string::npos)
+      << r.output;
+  r = run("run --set dsc.initial_stroke=5 --out " + (dir / "out").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("dsc.initial_stroke: expected a stroke inside the end stops"), std::string::npos) << r.output;
+  r = run("run /nonexistent.yaml --out " + (dir / "out").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("/nonexistent.yaml: cannot open file"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Cli, RunRigSolverFailureExitCode3WritesPartialResultsAndError) {
+  // a gas pressure far below static balance drops the crown block onto the lower end stop, whose
+  // contact (1e9 N/m on ~190 t: omega = 73 rad/s) RK4 with 0.1 s steps cannot follow
+  const auto dir = tempDir("rigfail");
+  const Result r = run("run --set dsc.reference_pressure=1e6 --set integrator.method=rk4 --set integrator.rk4_step=0.1 "
+                       "--set simulation.output_step=0.1 --set simulation.duration=60 --set simulation.analysis_start=10 "
+                       "--quiet --out " + dir.string());
+  EXPECT_EQ(r.code, 3) << r.output;
+  EXPECT_NE(r.output.find("integration failed at t = "), std::string::npos) << r.output;
+  std::ifstream js(dir / "summary.json");
+  const auto s = nlohmann::json::parse(js);
+  EXPECT_TRUE(s.contains("error"));
+  EXPECT_LT(s["t_end_s"].get<double>(), 60.0);
+  EXPECT_TRUE(std::filesystem::exists(dir / "timeseries.csv"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Cli, RigStiffnessTable) {
+  const Result r = run("rig stiffness --points 5");
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::istringstream in(r.output);
+  std::string header, line;
+  std::getline(in, header);
+  EXPECT_EQ(header.rfind("stroke_m,force_N,stiffness_N_m,effective_mass_kg", 0), 0u) << header;
+  int rows = 0;
+  double mid_k = 0.0;
+  while (std::getline(in, line)) {
+    if (rows == 2) mid_k = std::stod(line.substr(line.find(',', line.find(',') + 1) + 1));
+    ++rows;
+  }
+  EXPECT_EQ(rows, 5);
+  // the calibrated mechanism at mid-stroke: m (2 pi / T)^2 * 0.033 / 1.033 with m = 188.5 t, T = 10 s
+  EXPECT_NEAR(mid_k, 188481.8 * std::pow(2 * M_PI / 10.0, 2) * 0.033 / 1.033, 5.0);
+  EXPECT_EQ(run("rig frobnicate").code, 2);
 }
