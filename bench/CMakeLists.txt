@@ -10,3 +10,7 @@ target_compile_definitions(bench_hydro PRIVATE HEAVESIM_DEFAULT_SOURCE_DIR="${PR
 # Closed loops (issue 3): seven-body RHS, DAE residual, constraint evaluation, whole runs.
 add_executable(bench_constraints bench_constraints.cpp)
 target_link_libraries(bench_constraints PRIVATE heavesim_seven_body benchmark::benchmark)
+
+# Heave compensation rig (issue 5): RHS cost by part, default 600 s run per integrator.
+add_executable(bench_rig bench_rig.cpp)
+target_link_libraries(bench_rig PRIVATE heavesim_rig benchmark::benchmark)

@@ -1,0 +1,110 @@
+// The heave compensation rig (issue 5): cost of one right-hand side split by part, and wall time
+// of the default 600 s run per integrator. See bench/README.md ("Heave compensation rig").
+#include <benchmark/benchmark.h>
+
+#include "models/rig_run.hpp"
+#include "pneumatics/active_compensator.hpp"
+#include "pneumatics/end_stop.hpp"
+#include "pneumatics/gas_spring.hpp"
+#include "pneumatics/seal_friction.hpp"
+
+using namespace heavesim;
+
+namespace {
+
+RigParams withParts(bool friction, bool ahc) {
+  RigParams p;
+  p.friction_enabled = friction;
+  p.ahc.params.enabled = ahc;
+  return p;
+}
+
+/// A state in the steady state of the default run.
+Eigen::VectorXd midRunState(Rig& rig) {
+  Eigen::VectorXd x;
+  IntegratorOptions o;
+  RigOde ode(rig);
+  integrate(ode, rig.initialState(), {0.0, 100.0}, o, [&](double, const Eigen::VectorXd& xx) { x = xx; });
+  return x;
+}
+
+}  // namespace
+
+/// Full right-hand side: platform motion, AHC law, kernel (M, f via CRBA/RNEA), constraints
+/// (g, G, Gdot v), force element, KKT solve.
+static void BM_RigRhs(benchmark::State& st) {
+  Rig rig(withParts(st.range(0) != 0, st.range(0) != 0));
+  RigOde ode(rig);
+  const Eigen::VectorXd x = midRunState(rig);
+  Eigen::VectorXd xd(x.size());
+  double t = 100.0;
+  for (auto _ : st) {
+    ode.rhs(t, x.data(), xd.data());
+    benchmark::DoNotOptimize(xd.data());
+    t += 1e-6;
+  }
+}
+BENCHMARK(BM_RigRhs)->Arg(0)->Arg(1)->ArgName("friction_and_ahc");
+
+/// Kernel only: M (CRBA) and f (RNEA bias + force element) — dynamicsTerms.
+static void BM_RigKernelTerms(benchmark::State& st) {
+  Rig rig{RigParams{}};
+  const Eigen::VectorXd x = midRunState(rig);
+  const int nq = rig.system().model().nq, nv = rig.system().model().nv;
+  for (auto _ : st) {
+    rig.system().dynamicsTerms(100.0, x.head(nq), x.segment(nq, nv));
+    benchmark::DoNotOptimize(rig.system().forces().data());
+  }
+}
+BENCHMARK(BM_RigKernelTerms);
+
+/// Pneumatics and hydraulics alone: gas spring, two seal frictions, end stop, AHC law.
+static void BM_RigPneumatics(benchmark::State& st) {
+  Rig rig(withParts(true, true));
+  const GasSpringParams gas = rig.gas();
+  const SealFrictionParams fr = rig.friction();
+  const EndStopParams stops = rig.params().end_stops;
+  const AhcParams ahc = rig.ahc();
+  const double states[kAhcStates] = {0.01, 1e3};
+  double s = 0.3, v = 0.05, sink = 0.0;
+  for (auto _ : st) {
+    sink += gasSpring(gas, 2.0 * s).force;
+    sink += sealFriction(fr, v) + sealFriction(fr, -v);
+    sink += endStop(stops, s, v).force;
+    AhcInput in;
+    in.crown_heave = 0.01 * s;
+    in.platform_heave = s;
+    sink += activeHeaveCompensator(ahc, in, states).force;
+    s += 1e-9;
+    benchmark::DoNotOptimize(sink);
+  }
+}
+BENCHMARK(BM_RigPneumatics);
+
+/// The default 600 s run (4 m, 10 s waves; outputs every 0.05 s evaluated as by `heavesim run`, no files).
+static void BM_RigDefaultRun(benchmark::State& st) {
+  const Method methods[] = {Method::CvodeAdams, Method::CvodeBdf, Method::RK4};
+  IntegratorOptions o;
+  o.method = methods[st.range(0)];
+  o.rtol = 1e-8;
+  o.atol = 1e-9;
+  o.dt = 0.01;
+  const double output_step = st.range(1) ? 0.05 : 1.0;
+  long rhs = 0, steps = 0;
+  for (auto _ : st) {
+    Rig rig{RigParams{}};
+    const RigRunSummary s = runRig(rig, o, 600.0, output_step, 120.0);
+    rhs = s.stats.rhs_evaluations, steps = s.stats.steps;
+    benchmark::DoNotOptimize(s.efficiency);
+  }
+  st.counters["rhs_evaluations"] = static_cast<double>(rhs);
+  st.counters["steps"] = static_cast<double>(steps);
+  st.SetLabel(methodName(o.method));
+}
+BENCHMARK(BM_RigDefaultRun)
+    ->ArgsProduct({{0, 1, 2}, {0, 1}})
+    ->ArgNames({"method", "outputs_50ms"})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(2);
+
+BENCHMARK_MAIN();
