@@ -167,4 +167,17 @@ TriMesh buildHull(const HullShape& hull) {
   return m;
 }
 
+HullShape volturnusPrimitiveHull() {
+  HullShape h;
+  const double draft = 20.0, freeboard = 15.0, R = 51.75, r_out = 6.25, r_c = 5.0;
+  h.columns.push_back({0.0, 0.0, r_c, -draft, freeboard});
+  for (int k = 0; k < 3; ++k) {
+    const double a = std::numbers::pi + k * 2.0 * std::numbers::pi / 3.0;
+    h.columns.push_back({R * std::cos(a), R * std::sin(a), r_out, -draft, freeboard});
+    const double r0 = r_c, r1 = R - r_out, rc = 0.5 * (r0 + r1);
+    h.pontoons.push_back({Vec3(rc * std::cos(a), rc * std::sin(a), -draft + 3.5), r1 - r0, 12.5, 7.0, a});
+  }
+  return h;
+}
+
 }  // namespace heavesim

@@ -60,4 +60,12 @@ struct HullShape {
 /// non-positive sizes or z_top <= z_bottom.
 TriMesh buildHull(const HullShape& hull);
 
+/// The VolturnUS-S hull from primitives (public design figures): central column r = 5 m, three
+/// outer columns r = 6.25 m on a 51.75 m radius (the first at -x, as in the .gdf), draft 20 m,
+/// freeboard 15 m, three pontoons 12.5 m wide and 7 m high on the keel running between the
+/// column surfaces. Struts and the pontoon/column junctions are simplified, so it displaces
+/// 19565 m^3 (WAMIT 20132) with C33 +0.8 % and C44/C55 +6 % against the .hst: an approximate hull
+/// for scenarios without a panel file (hydro/README.md).
+HullShape volturnusPrimitiveHull();
+
 }  // namespace heavesim

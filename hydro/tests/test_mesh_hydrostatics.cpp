@@ -141,3 +141,32 @@ TEST(Hydrostatics, LinearModelIsBuoyancyMinusC) {
   EXPECT_DOUBLE_EQ(f(2), kRho * kG * 100.0 - 1.5);
   EXPECT_DOUBLE_EQ(f(3), -1.5);
 }
+
+TEST(Hydrostatics, PrimitiveVolturnusHullMatchesItsOwnClosedForms) {
+  // four columns piercing the surface and three submerged pontoons: C33 = rho g A_wp and
+  // C44 = rho g (sum (pi r^4 / 4 + A y^2) + V z_B) from the primitives' exact dimensions
+  const HullShape shape = volturnusPrimitiveHull();
+  const TriMesh mesh = buildHull(shape);
+  double Awp = 0.0, S22 = 0.0, S11 = 0.0, V = 0.0, Vz = 0.0;
+  for (const ColumnShape& c : shape.columns) {
+    const double A = kPi * c.radius * c.radius;
+    Awp += A;
+    S22 += kPi * std::pow(c.radius, 4) / 4 + A * c.y * c.y;
+    S11 += kPi * std::pow(c.radius, 4) / 4 + A * c.x * c.x;
+    V += A * -c.z_bottom;
+    Vz += A * -c.z_bottom * c.z_bottom / 2;
+  }
+  for (const PontoonShape& p : shape.pontoons) {
+    V += p.length * p.width * p.height;
+    Vz += p.length * p.width * p.height * p.centre.z();
+  }
+  const double zB = Vz / V;
+  const HydrostaticLoad h0 = nonlinearHydrostatics(mesh, SE3::Identity(), kRho, kG);
+  EXPECT_NEAR(h0.force.z() / (kRho * kG * V), 1.0, 1e-9);
+  const Mat6 C = stiffness(mesh, 0.0, Vec3::Zero(), 1e-5);
+  EXPECT_NEAR(C(2, 2) / (kRho * kG * Awp), 1.0, 1e-6);
+  EXPECT_NEAR(C(3, 3) / (kRho * kG * (S22 + V * zB)), 1.0, 1e-4);
+  EXPECT_NEAR(C(4, 4) / (kRho * kG * (S11 + V * zB)), 1.0, 1e-4);
+  // the three-fold symmetric layout: C44 = C55
+  EXPECT_NEAR(C(3, 3) / C(4, 4), 1.0, 1e-6);
+}
