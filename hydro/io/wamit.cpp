@@ -136,6 +136,7 @@ WamitRadiation readWamit1(const std::string& path, const WamitUnits& u) {
 WamitExcitation readWamit3(const std::string& path, const WamitUnits& u) {
   LineReader r(path);
   std::map<double, std::map<double, Vec6c>> grid;  // period -> heading (deg) -> X
+  std::map<std::pair<double, double>, int> first_line;  // (period, heading) -> line of its first row
   std::set<std::array<double, 3>> seen;
   while (r.next()) {
     r.expectCount(7, 7, "PER BETA I Mod Pha Re Im");
@@ -153,6 +154,7 @@ WamitExcitation readWamit3(const std::string& path, const WamitUnits& u) {
       r.fail("Mod", "modulus differs from |Re + i Im|");
     if (!seen.insert({per, beta, double(i)}).second) r.fail("I", "duplicate row for this PER, BETA and I");
     const double scale = u.rho * u.g * std::pow(u.ulen, 2 + (i > 3 ? 1 : 0));
+    first_line.try_emplace({per, beta}, r.line());
     auto& x = grid[per].try_emplace(beta, Vec6c::Zero()).first->second;
     x(i - 1) = scale * Complex(re, im);
   }
@@ -161,14 +163,14 @@ WamitExcitation readWamit3(const std::string& path, const WamitUnits& u) {
   for (const auto& [beta, x] : grid.begin()->second) out.heading.push_back(beta * kPi / 180.0);
   for (auto it = grid.rbegin(); it != grid.rend(); ++it) {
     if (it->second.size() != out.heading.size())
-      throw HydroInputError(path, r.line(), "BETA",
+      throw HydroInputError(path, first_line.at({it->first, it->second.begin()->first}), "BETA",
                             "period " + std::to_string(it->first) + " s has " + std::to_string(it->second.size()) +
                                 " headings, period " + std::to_string(grid.begin()->first) + " s has " +
                                 std::to_string(out.heading.size()));
     std::size_t b = 0;
     for (const auto& [beta, x] : it->second) {
       if (std::abs(beta * kPi / 180.0 - out.heading[b]) > 1e-12)
-        throw HydroInputError(path, r.line(), "BETA",
+        throw HydroInputError(path, first_line.at({it->first, beta}), "BETA",
                               "period " + std::to_string(it->first) + " s has heading " + std::to_string(beta) +
                                   " deg that other periods lack");
       out.X.push_back(x);

@@ -181,3 +181,69 @@ TEST(Platform, HydrodynamicsElementWithOffsetReferencePoint) {
   EXPECT_NEAR(v_b.dot(offset.addedInertia() * v_b), v_r.dot(at_ref.addedInertia() * v_r),
               1e-9 * v_r.dot(at_ref.addedInertia() * v_r));
 }
+
+TEST(Platform, RemainingInputMessages) {
+  RaoTable t;
+  t.period = {6.0};
+  t.amplitude = {Vec6::Constant(0.5)};
+  t.phase = {Vec6::Zero()};
+  const std::string csv = raoTableCsv(t);
+  const std::string header = csv.substr(0, csv.find('\n') + 1);
+  auto expectErr = [](const std::string& name, const std::string& text, const std::string& frag) {
+    const std::string p = test::writeTemp(name, text);
+    try {
+      readRaoTable(p);
+      FAIL() << frag;
+    } catch (const HydroInputError& e) {
+      EXPECT_NE(std::string(e.what()).find(p + frag), std::string::npos) << e.what();
+    }
+  };
+  expectErr("empty.csv", "", ":1: header: file is empty");
+  expectErr("nodata.csv", header, ":1: period_s: no data rows");
+  expectErr("cells.csv", header + "6,1,2\n", ":2: columns: expected 14 cells, found 3");
+  std::string row = csv.substr(csv.find('\n') + 1);
+  expectErr("period.csv", header + "-" + row, ":2: period_s: must be positive");
+  std::string neg = row;
+  neg.replace(neg.find(",0.5,"), 5, ",-0.5,");
+  expectErr("amp.csv", header + neg, ":2: surge_amp_m_per_m: amplitude must be >= 0");
+  // waves and spectra
+  auto msg = [](auto&& f) {
+    try {
+      f();
+    } catch (const HydroInputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(msg([] { makeSpectrum(2.0, -1.0, 1.0); }), "waves: Tp: peak period must be positive (s)");
+  EXPECT_EQ(msg([] { regularWave(1.0, 10.0, 0.0, 0.0, 0.0, -1.0); }), "waves: ramp_time: must be >= 0 (s)");
+  EXPECT_EQ(msg([] { irregularWave(makeSpectrum(2.0, 10.0, 1.0), 0, 0.1, 1.0, 1); }),
+            "waves: components: need at least one component");
+  EXPECT_EQ(msg([] { irregularWave(makeSpectrum(2.0, 10.0, 1.0), 10, 1.0, 0.5, 1); }),
+            "waves: omega_max: need 0 < omega_min < omega_max (rad/s)");
+  // hull primitives
+  HullShape h;
+  h.columns.push_back({0, 0, 1.0, 1.0, 0.0});
+  EXPECT_EQ(msg([&] { buildHull(h); }), "hull: columns[0].z_top: must be above z_bottom");
+  h.columns.clear();
+  h.segments = 2;
+  EXPECT_EQ(msg([&] { buildHull(h); }), "hull: segments: need at least 3 facets");
+  h.segments = 8;
+  h.layers = 0;
+  EXPECT_EQ(msg([&] { buildHull(h); }), "hull: layers: need at least 1 layer");
+  h.layers = 1;
+  h.pontoons.push_back({Vec3::Zero(), 0.0, 1.0, 1.0, 0.0});
+  EXPECT_EQ(msg([&] { buildHull(h); }), "hull: pontoons[0].length: must be positive, got 0.000000");
+  // platform: nonlinear hydrostatics without a hull; FloatingPlatform with an offset reference
+  const HydroDatabase db = loadWamitDatabase(test::volturnus1());
+  RadiationFit none;
+  PlatformOptions o;
+  o.radiation = RadiationModel::None;
+  o.hydrostatics = HydrostaticsModel::Nonlinear;
+  EXPECT_EQ(msg([&] { PlatformHydrodynamics(db, simple(), none, o); }),
+            "platform: hull: nonlinear hydrostatics needs a closed hull mesh");
+  o.hydrostatics = HydrostaticsModel::Linear;
+  o.X_body_ref = SE3(Mat3::Identity(), Vec3(0, 0, 1));
+  EXPECT_EQ(msg([&] { FloatingPlatform(db, simple(), none, o); }),
+            "platform: X_body_ref: FloatingPlatform puts its body origin at the reference point");
+}

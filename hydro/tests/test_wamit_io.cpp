@@ -111,7 +111,7 @@ TEST(WamitIo, MalformedExcitationRestoringAndDatabase) {
   const std::string q = writeTemp("grid.3",
                                   "10.0 0.0 3 1.0 0.0 1.0 0.0\n10.0 90.0 3 1.0 0.0 1.0 0.0\n"
                                   "5.0 0.0 3 1.0 0.0 1.0 0.0\n");
-  expectError([&] { readWamit3(q); }, {q, "BETA", "has 2 headings", "has 1"});
+  expectError([&] { readWamit3(q); }, {q + ":1:", "BETA", "has 2 headings", "has 1"});
   const std::string h = writeTemp("c.hst", "3 3\n");
   expectError([&] { readWamitHst(h); }, {h + ":1:", "columns"});
   expectError([&] { readWamit1("/nonexistent/x.1"); }, {"/nonexistent/x.1", "cannot open"});
@@ -206,4 +206,53 @@ TEST(VolturnusData, GdfMeshVolumeBuoyancyCentreAndWaterplane) {
   double nz = 0.0;
   for (const Triangle& t : m.tri) nz += t.areaNormal().z();
   EXPECT_NEAR(-nz, 443.05, 0.5);  // waterplane area = Cbar33 (m^2 with ULEN = 1)
+}
+
+TEST(WamitIo, EveryRemainingReaderMessage) {
+  struct Case {
+    const char* name;
+    const char* text;
+    int kind;  // 1 = .1, 3 = .3, 4 = .hst, 5 = .gdf
+    std::vector<std::string> frags;
+  };
+  const std::vector<Case> cases = {
+      {"neg.3", "-1.0 0.0 3 1.0 0.0 1.0 0.0\n", 3, {":1:", "PER", "excitation needs a positive period"}},
+      {"beta.3", "10.0 400.0 3 1.0 0.0 1.0 0.0\n", 3, {":1:", "BETA", "-360..360"}},
+      {"mod.3", "10.0 0.0 3 -1.0 0.0 -1.0 0.0\n", 3, {":1:", "Mod", "negative"}},
+      {"dupi.3", "10.0 0.0 3 1.0 0.0 1.0 0.0\n10.0 0.0 3 1.0 0.0 1.0 0.0\n", 3, {":2:", "I", "duplicate"}},
+      {"empty.3", "\n\n", 3, {"PER", "no excitation rows"}},
+      {"head.3",
+       "10.0 0.0 3 1.0 0.0 1.0 0.0\n10.0 90.0 3 1.0 0.0 1.0 0.0\n5.0 0.0 3 1.0 0.0 1.0 0.0\n5.0 45.0 3 1.0 0.0 1.0 0.0\n",
+       3, {":2:", "BETA", "period 10.000000 s has heading 90", "other periods lack"}},
+      {"dup.hst", "3 3 1.0\n3 3 2.0\n", 4, {":2:", "I J", "duplicate"}},
+      {"empty.hst", "", 4, {"I J Cbar", "no restoring rows"}},
+      {"j.hst", "3 0 1.0\n", 4, {":1:", "J", "not an integer in 1..6"}},
+      {"empty.gdf", "", 5, {":1:", "header", "file is empty"}},
+      {"ulen.gdf", "hdr\n-1.0 9.81\n0 0\n1\n", 5, {":2:", "ULEN", "must be positive"}},
+      {"grav.gdf", "hdr\n1.0\n0 0\n1\n", 5, {":2:", "ULEN GRAV", "expected ULEN and GRAV"}},
+      {"xyz.gdf", "hdr\n1.0 9.81\n0 0\n1\n0 0\n", 5, {":5:", "vertex", "panel 1 vertex 1: expected x y z"}},
+      {"nox.gdf", "hdr\n1.0 9.81\n0 0\n1\n0 a 0\n", 5, {":5:", "y", "'a' is not a number"}},
+  };
+  for (const Case& c : cases) {
+    const std::string p = test::writeTemp(c.name, c.text);
+    std::vector<std::string> frags = c.frags;
+    frags.push_back(p);
+    expectError(
+        [&] {
+          if (c.kind == 3) readWamit3(p);
+          if (c.kind == 4) readWamitHst(p);
+          if (c.kind == 5) readGdf(p);
+        },
+        frags);
+  }
+  // database-level: the path must name a .1 file, and A_inf (PER = 0) is required
+  expectError([&] { loadWamitDatabase(test::writeTemp("db.txt", kOne)); }, {"db.txt", "DATABASE", ".1 file"});
+  test::writeTemp("noinf.3", "10.0 0.0 3 1.0 0.0 1.0 0.0\n");
+  test::writeTemp("noinf.hst", "3 3 1.0\n");
+  const std::string ni = test::writeTemp("noinf.1", "10.0 3 3 1.0 0.1\n");
+  expectError([&] { loadWamitDatabase(ni); }, {"noinf.1", "PER", "no infinite-frequency rows"});
+  test::writeTemp("count.3", "10.0 0.0 3 1.0 0.0 1.0 0.0\n");
+  test::writeTemp("count.hst", "3 3 1.0\n");
+  const std::string cn = test::writeTemp("count.1", kOne);
+  expectError([&] { loadWamitDatabase(cn); }, {"count.3", "PER", "1 periods, the .1 file has 2"});
 }
