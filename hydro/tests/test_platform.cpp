@@ -23,6 +23,17 @@ PlatformParams simple() {
   return p;
 }
 
+// readRaoTable on `text` must fail with a message containing "<path><frag>".
+void expectErr(const std::string& name, const std::string& text, const std::string& frag) {
+  const std::string p = test::writeTemp(name, text);
+  try {
+    readRaoTable(p);
+    FAIL() << frag;
+  } catch (const HydroInputError& e) {
+    EXPECT_NE(std::string(e.what()).find(p + frag), std::string::npos) << e.what();
+  }
+}
+
 void expectMessage(const PlatformParams& p, const std::string& text) {
   try {
     validatePlatformParams(p);
@@ -135,15 +146,6 @@ TEST(Platform, RaoCsvRoundTripAndErrors) {
   EXPECT_DOUBLE_EQ(r.amplitude[1](4), 0.25);
   EXPECT_DOUBLE_EQ(r.phase[0](5), -1.0);
   std::string csv = raoTableCsv(t);
-  auto expectErr = [](const std::string& name, const std::string& text, const std::string& frag) {
-    const std::string p = test::writeTemp(name, text);
-    try {
-      readRaoTable(p);
-      FAIL() << frag;
-    } catch (const HydroInputError& e) {
-      EXPECT_NE(std::string(e.what()).find(p + frag), std::string::npos) << e.what();
-    }
-  };
   std::string bad = csv;
   bad.replace(bad.find("heave_phase_rad"), 15, "heave_phase_deg");
   expectErr("nocol.csv", bad, ":1: heave_phase_rad: column missing");
@@ -189,15 +191,6 @@ TEST(Platform, RemainingInputMessages) {
   t.phase = {Vec6::Zero()};
   const std::string csv = raoTableCsv(t);
   const std::string header = csv.substr(0, csv.find('\n') + 1);
-  auto expectErr = [](const std::string& name, const std::string& text, const std::string& frag) {
-    const std::string p = test::writeTemp(name, text);
-    try {
-      readRaoTable(p);
-      FAIL() << frag;
-    } catch (const HydroInputError& e) {
-      EXPECT_NE(std::string(e.what()).find(p + frag), std::string::npos) << e.what();
-    }
-  };
   expectErr("empty.csv", "", ":1: header: file is empty");
   expectErr("nodata.csv", header, ":1: period_s: no data rows");
   expectErr("cells.csv", header + "6,1,2\n", ":2: columns: expected 14 cells, found 3");
