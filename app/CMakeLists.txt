@@ -1,5 +1,5 @@
 # app/: the heavesim command line. One file per subcommand (cmd_*.cpp), dispatched in main.cpp.
-add_executable(heavesim main.cpp common.cpp plot.cpp sweep.cpp cmd_run.cpp cmd_simulate.cpp cmd_rig.cpp cmd_dynamics.cpp cmd_sweep.cpp cmd_validate.cpp)
+add_executable(heavesim main.cpp common.cpp plot.cpp sweep.cpp cmd_run.cpp cmd_simulate.cpp cmd_rig.cpp cmd_dynamics.cpp cmd_sweep.cpp cmd_validate.cpp cmd_compare.cpp cmd_scenario.cpp)
 target_compile_definitions(heavesim PRIVATE HEAVESIM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(heavesim PRIVATE heavesim_models heavesim_solver Boost::program_options nlohmann_json::nlohmann_json)
 target_link_libraries(heavesim PRIVATE heavesim_seven_body)  # cmd_validate.cpp
@@ -18,3 +18,8 @@ target_include_directories(sweep_tests PRIVATE ${PROJECT_SOURCE_DIR})
 
 heavesim_add_tests(vtk_tests SOURCES tests/test_vtk.cpp vtk.cpp common.cpp LIBS heavesim_solver Boost::program_options)
 target_compile_definitions(vtk_tests PRIVATE HEAVESIM_VERSION="${PROJECT_VERSION}")
+
+heavesim_add_tests(cli_studies_tests SOURCES tests/test_cli_studies.cpp LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(cli_studies_tests PRIVATE HEAVESIM_EXE="$<TARGET_FILE:heavesim>")
+target_include_directories(cli_studies_tests PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(cli_studies_tests heavesim)

@@ -9,5 +9,8 @@ int cmdRig(int argc, char** argv);
 int cmdSimulate(int argc, char** argv);
 int cmdSweep(int argc, char** argv);
 int cmdValidate(int argc, char** argv);
+int cmdCompare(int argc, char** argv);
+int cmdScenario(int argc, char** argv);
+int cmdHydro(int argc, char** argv);
 
 }  // namespace heavesim::app

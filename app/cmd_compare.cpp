@@ -1,0 +1,197 @@
+// heavesim compare [SCENARIO.yaml] --integrators rk4,cvode-adams,cvode-bdf --tolerances 1e-4,1e-6,1e-8
+//                  [--rk4-steps 0.02,0.01,0.005] [--reference-rtol 1e-11] [--out DIR]
+// The integrator comparison: every integrator at every tolerance (RK4 at every step) on the same
+// rig scenario, error of the crown-block heave and the hook load against a tight reference run,
+// steps, RHS and Jacobian evaluations, wall time; a table on the terminal and in
+// DIR/compare.csv, and a work-precision plot (DIR/work_precision.png/.svg).
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include <boost/program_options.hpp>
+
+#include "app/commands.hpp"
+#include "app/common.hpp"
+#include "app/plot.hpp"
+#include "models/rig_run.hpp"
+#include "models/scenario.hpp"
+
+namespace po = boost::program_options;
+namespace fs = std::filesystem;
+
+namespace heavesim::app {
+
+namespace {
+
+struct Trace {
+  std::vector<double> crown, hook;
+  RigRunSummary summary;
+};
+
+Trace runOnce(const Scenario& sc, const IntegratorOptions& opt) {
+  Rig rig(sc.rig);
+  Trace tr;
+  tr.summary = runRig(rig, opt, sc.duration, sc.output_step, sc.analysis_start, [&](double, const RigOutputs& o) {
+    tr.crown.push_back(o.crown_heave);
+    tr.hook.push_back(o.hook_load);
+  });
+  return tr;
+}
+
+double maxAbsDiff(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.size() != b.size()) return NAN;  // a failed run stops early
+  double m = 0.0;
+  for (size_t k = 0; k < a.size(); ++k) m = std::max(m, std::abs(a[k] - b[k]));
+  return m;
+}
+
+double maxAbs(const std::vector<double>& a) {
+  double m = 0.0;
+  for (double x : a) m = std::max(m, std::abs(x));
+  return m;
+}
+
+std::vector<std::string> splitList(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  for (std::string t; std::getline(ss, t, ',');)
+    if (!t.empty()) out.push_back(t);
+  return out;
+}
+
+}  // namespace
+
+int cmdCompare(int argc, char** argv) {
+  po::options_description opts(
+      "Usage: heavesim compare [SCENARIO.yaml] [options]\n"
+      "Runs the scenario (default: the built-in one) with every integrator at every tolerance and compares\n"
+      "the crown-block heave (m) and the hook load (N) at the output times with a tight CVODE BDF reference.\n"
+      "Options");
+  opts.add_options()("help,h", "show this help")
+      ("integrators", po::value<std::string>()->default_value("rk4,cvode-adams,cvode-bdf"),
+       "comma-separated: rk4, cvode-adams, cvode-bdf")
+      ("tolerances", po::value<std::string>()->default_value("1e-4,1e-6,1e-8"),
+       "CVODE tolerances (rtol = atol), comma-separated")
+      ("rk4-steps", po::value<std::string>()->default_value("0.02,0.01,0.005"), "RK4 steps, s, comma-separated")
+      ("reference-rtol", po::value<double>()->default_value(1e-11), "tolerance of the CVODE BDF reference run")
+      ("set", po::value<std::vector<std::string>>()->composing(), "override a scenario key (repeatable)")
+      ("out,o", po::value<std::string>(), "write compare.csv and the work-precision plot here")
+      ("no-plots", "skip the plot")
+      ("quiet,q", "no table on stdout");
+  po::variables_map vm;
+  if (!parseCommandLine(argc, argv, opts, "scenario", 1, vm)) return kOk;
+  const std::vector<std::string> sets =
+      vm.count("set") ? vm["set"].as<std::vector<std::string>>() : std::vector<std::string>{};
+  const std::string path = vm.count("scenario") ? vm["scenario"].as<std::string>() : std::string();
+  const Scenario sc = loadScenario(vm.count("scenario") ? &path : nullptr, sets);
+
+  std::vector<Method> methods;
+  for (const auto& m : splitList(vm["integrators"].as<std::string>())) {
+    if (m == "ida")
+      throw UsageError("--integrators: ida is not available for the rig yet (the rig runs as an ODE with "
+                       "constraint stabilisation; IDA is used for the seven-body DAE)");
+    try {
+      methods.push_back(parseMethod(m));
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("--integrators: ") + e.what());
+    }
+  }
+  const Eigen::VectorXd tols = parseNumberList(vm["tolerances"].as<std::string>(), "--tolerances");
+  const Eigen::VectorXd steps = parseNumberList(vm["rk4-steps"].as<std::string>(), "--rk4-steps");
+  for (double t : tols)
+    if (!(t > 0.0)) throw UsageError("--tolerances: expected positive numbers");
+  for (double h : steps)
+    if (!(h > 0.0)) throw UsageError("--rk4-steps: expected positive steps in s");
+  const double ref_tol = vm["reference-rtol"].as<double>();
+  if (!(ref_tol > 0.0)) throw UsageError("--reference-rtol: expected a positive tolerance");
+  fs::path out;
+  if (vm.count("out")) {
+    out = vm["out"].as<std::string>();
+    makeOutputDirectory(out);
+  }
+
+  IntegratorOptions ref_opt = sc.integrator;
+  ref_opt.method = Method::CvodeBdf;
+  ref_opt.rtol = ref_opt.atol = ref_tol;
+  const Trace ref = runOnce(sc, ref_opt);
+  if (!ref.summary.error.empty()) throw std::runtime_error("the reference run failed: " + ref.summary.error);
+  const double crown_scale = std::max(maxAbs(ref.crown), 1e-12), hook_scale = std::max(maxAbs(ref.hook), 1e-12);
+
+  std::ostringstream csv;
+  csv << "integrator,tolerance,rk4_step_s,crown_heave_error_m,crown_heave_relative_error,hook_load_error_N,"
+         "hook_load_relative_error,efficiency,steps,rhs_evaluations,jacobian_evaluations,wall_time_s,error\n";
+  const bool quiet = vm.count("quiet") > 0;
+  if (!quiet)
+    std::cout << "reference: cvode-bdf rtol = atol = " << ref_tol << ", " << ref.summary.stats.steps << " steps, "
+              << ref.summary.wall_time << " s wall, efficiency " << ref.summary.efficiency << "\n"
+              << std::left << std::setw(13) << "integrator" << std::setw(10) << "tol/step" << std::right << std::setw(12)
+              << "crown err" << std::setw(12) << "hook err" << std::setw(10) << "steps" << std::setw(10) << "RHS"
+              << std::setw(8) << "Jac" << std::setw(11) << "wall s" << "\n";
+  for (Method m : methods) {
+    const bool rk4 = m == Method::RK4;
+    const Eigen::VectorXd& values = rk4 ? steps : tols;
+    for (double value : values) {
+      IntegratorOptions o = sc.integrator;
+      o.method = m;
+      if (rk4)
+        o.dt = value;
+      else
+        o.rtol = o.atol = value;
+      const Trace tr = runOnce(sc, o);
+      const double ec = maxAbsDiff(tr.crown, ref.crown), eh = maxAbsDiff(tr.hook, ref.hook);
+      const auto& st = tr.summary.stats;
+      csv << methodName(m) << "," << (rk4 ? "" : std::to_string(value)) << "," << (rk4 ? std::to_string(value) : "")
+          << "," << ec << "," << ec / crown_scale << "," << eh << "," << eh / hook_scale << "," << tr.summary.efficiency
+          << "," << st.steps << "," << st.rhs_evaluations << "," << st.jacobian_evaluations << ","
+          << tr.summary.wall_time << ",\"" << tr.summary.error << "\"\n";
+      if (!quiet) {
+        char tag[32];
+        std::snprintf(tag, sizeof tag, "%.3g%s", value, rk4 ? " s" : "");
+        std::cout << std::left << std::setw(13) << methodName(m) << std::setw(10) << tag << std::right
+                  << std::setprecision(3) << std::scientific << std::setw(12) << ec << std::setw(12) << eh
+                  << std::defaultfloat << std::setw(10) << st.steps << std::setw(10) << st.rhs_evaluations
+                  << std::setw(8) << st.jacobian_evaluations << std::setw(11) << std::setprecision(4)
+                  << tr.summary.wall_time << (tr.summary.error.empty() ? "" : "  FAILED: " + tr.summary.error) << "\n";
+      }
+    }
+  }
+  if (!out.empty()) {
+    AtomicFile f(out / "compare.csv");
+    f.stream() << csv.str();
+    f.commit();
+    if (!vm.count("no-plots")) {
+      // work-precision: one series per integrator, error against wall time (log-log)
+      if (!gnuplotAvailable()) {
+        std::cerr << "heavesim compare: gnuplot not found: plot skipped (install gnuplot-nox, or --no-plots)\n";
+      } else {
+        const fs::path gp = out / "work_precision.gp";
+        for (const char* ext : {"png", "svg"}) {
+          std::ofstream s(gp);
+          s << "set datafile separator ','\nset logscale xy\nset format y '%.0e'\nset grid\nset key below noenhanced\n"
+            << (std::string(ext) == "png" ? "set terminal pngcairo size 900,600\n" : "set terminal svg size 900,600\n")
+            << "set output '" << (out / "work_precision.").string() << ext << "'\n"
+            << "set title 'work-precision: crown-block heave' noenhanced\nset xlabel 'wall time (s)'\n"
+            << "set ylabel 'max |crown-block heave error| (m)'\nplot ";
+          for (size_t k = 0; k < methods.size(); ++k)
+            s << (k ? ", " : "") << "'" << (out / "compare.csv").string() << "' every ::1 using "
+              << "(strcol(1) eq '" << methodName(methods[k]) << "' ? $12 : 1/0):4 with linespoints pt 7 title '"
+              << methodName(methods[k]) << "'";
+          s << "\n";
+          s.close();
+          if (std::system(("gnuplot '" + gp.string() + "' > /dev/null 2>&1").c_str()) != 0)
+            std::cerr << "heavesim compare: gnuplot failed on " << gp << "\n";
+        }
+        std::error_code ec;
+        fs::remove(gp, ec);
+      }
+    }
+    if (!quiet) std::cout << "wrote " << (out / "compare.csv").string() << "\n";
+  }
+  return kOk;
+}
+
+}  // namespace heavesim::app
