@@ -2,6 +2,10 @@
 add_executable(bench_kernel bench_kernel.cpp ${PROJECT_SOURCE_DIR}/solver/tests/random_models.cpp)
 target_link_libraries(bench_kernel PRIVATE heavesim_solver benchmark::benchmark)
 
+# Elastic drill string integrator comparison (issue 7): a plain program printing markdown tables.
+add_executable(bench_string bench_string.cpp)
+target_link_libraries(bench_string PRIVATE heavesim_elastic_string)
+
 # Hydrodynamics (issue 4): radiation state space vs convolution, nonlinear hydrostatics.
 add_executable(bench_hydro bench_hydro.cpp)
 target_link_libraries(bench_hydro PRIVATE heavesim_hydro benchmark::benchmark)
