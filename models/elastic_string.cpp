@@ -278,6 +278,21 @@ double ElasticString::topForce(const TopPoint& top, const double* x) const {
   return t_top_s_ + k_top_ * (top.z - x[0]) + c_top_ * (top.v - x[1]);
 }
 
+ElasticString::TopForceDerivatives ElasticString::topForceDerivatives(const TopPoint& top, const double*) const {
+  TopForceDerivatives d;
+  d.dz = k_top_;
+  d.dv = c_top_;
+  d.du0 = -k_top_;
+  d.dv0 = -c_top_;
+  if (first_ == 1) {  // hook load: + m_0 a + D_0(v)
+    double dD = 0.0;
+    drag(0, top.v, &dD);
+    d.dv += dD;
+    d.da = m_[0];
+  }
+  return d;
+}
+
 double ElasticString::weightOnBit(const double* x) const {
   const int s = n_ - first_;
   return contact(x[2 * s], x[2 * s + 1], nullptr, nullptr);

@@ -128,6 +128,12 @@ class ElasticString {
   /// Force the top point carries, N (positive = load pulling the top down): Prescribed: hook load;
   /// DrillLine: drill-line tension.
   double topForce(const TopPoint& top, const double* x) const;
+  /// Partial derivatives of topForce: it depends on the top point and on (u, v) of state node 0 only.
+  struct TopForceDerivatives {
+    double dz = 0.0, dv = 0.0, da = 0.0;  ///< w.r.t. top.z (N/m), top.v (N s/m), top.a (kg)
+    double du0 = 0.0, dv0 = 0.0;          ///< w.r.t. x[0] (N/m) and x[1] (N s/m)
+  };
+  TopForceDerivatives topForceDerivatives(const TopPoint& top, const double* x) const;
   /// Tension of segment 1 (static + dynamic), N.
   double topSegmentTension(const TopPoint& top, const double* x) const;
   double weightOnBit(const double* x) const;  ///< N (0 off bottom)

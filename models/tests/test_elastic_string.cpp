@@ -318,6 +318,20 @@ TEST(ElasticStringJacobian, AnalyticMatchesDifferencesInEveryConfiguration) {
     EXPECT_NEAR(d[1], dz, 1e-6 * dz);
     d[1] = 0.0;
     EXPECT_EQ(d.cwiseAbs().maxCoeff(), 0.0);
+    // top-force derivatives (for a host's Jacobian) against central differences
+    const ElasticString::TopForceDerivatives tf = s.topForceDerivatives(a, x.data());
+    auto dF = [&](double TopPoint::*field, int k, double h) {
+      TopPoint ap = a, am = a;
+      Eigen::VectorXd xp = x, xm = x;
+      if (field) ap.*field += h, am.*field -= h;
+      else xp[k] += h, xm[k] -= h;
+      return (s.topForce(ap, xp.data()) - s.topForce(am, xm.data())) / (2 * h);
+    };
+    EXPECT_NEAR(tf.dz, dF(&TopPoint::z, 0, 1e-5), 1e-6 * tf.dz) << config;
+    EXPECT_NEAR(tf.dv, dF(&TopPoint::v, 0, 1e-5), 1e-6 * std::abs(tf.dv) + 1e-3) << config;
+    EXPECT_NEAR(tf.da, dF(&TopPoint::a, 0, 1e-3), 1e-6 * std::abs(tf.da) + 1e-6) << config;
+    EXPECT_NEAR(tf.du0, dF(nullptr, 0, 1e-5), 1e-6 * std::abs(tf.du0)) << config;
+    EXPECT_NEAR(tf.dv0, dF(nullptr, 1, 1e-5), 1e-6 * std::abs(tf.dv0) + 1e-3) << config;
   }
 }
 
