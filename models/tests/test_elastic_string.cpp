@@ -475,3 +475,24 @@ TEST(ElasticStringMotion, HeaveDerivativesAreConsistent) {
   EXPECT_EQ(m.at(0.0).v, 0.0);
   EXPECT_NEAR(m.at(12.5).z, 1.5, 1e-12);  // after the ramp: the full sine
 }
+
+TEST(ElasticStringIntegration, Rk4StableStepFromTheHighestAxialMode) {
+  // undamped string: the spectral radius is the highest natural frequency, the RK4 limit on the
+  // imaginary axis 2 sqrt(2) / omega_max; the power-iteration estimate must be close and below it
+  ElasticStringParams p;
+  p.segments = 100;
+  p.linear_drag = p.quadratic_drag = 0.0;
+  ElasticStringSystem sys(p, HeaveMotion{0.0, 10.0, 0.0});
+  const std::vector<double> f = sys.string().naturalFrequencies(sys.string().stateNodes());
+  const double w_max = 2.0 * kPi * f.back();
+  IntegratorOptions o;
+  o.method = Method::RK4;
+  o.rk4_stability_iterations = 300;
+  o.dt = 1e-3;
+  const IntegratorStats st =
+      integrate(sys, Eigen::VectorXd::Zero(sys.size()), {0.0, 1e-3}, o, [](double, const Eigen::VectorXd&) {});
+  std::printf("RK4: omega_max %.2f 1/s, power-iteration estimate %.2f 1/s, stable step %.4e s\n", w_max,
+              st.spectral_radius, st.rk4_stable_step);
+  EXPECT_LE(st.spectral_radius, w_max * (1.0 + 1e-6));
+  EXPECT_GT(st.spectral_radius, 0.97 * w_max);
+}
