@@ -22,6 +22,7 @@ namespace fs = std::filesystem;
 namespace heavesim::app {
 
 int cmdValidate(int argc, char** argv);
+int validateAll(const fs::path& out);  // validate_all.cpp
 
 namespace {
 
@@ -119,9 +120,13 @@ int cmdValidate(int argc, char** argv) {
   std::string cases;
   for (const ValidationCase& c : kCases) cases += std::string("\n  ") + c.name + "  " + c.summary;
   po::options_description opts(
-      "Usage: heavesim validate CASE --out DIR [--integrator ida|cvode-bdf|cvode-adams|rk4]\n"
+      "Usage: heavesim validate [--out DIR]\n"
+      "       heavesim validate CASE --out DIR [--integrator ida|cvode-bdf|cvode-adams|rk4]\n"
       "                         [--rtol R --atol A | --dt H] [--linear-solver dense|klu] [--project]\n"
-      "Runs a physics validation case and writes its results to DIR.\nCases:" +
+      "Without CASE: runs every validation check of the project (seven-body mechanism, floating platform,\n"
+      "rig) and prints case, quantity, reference, measured, error, tolerance, pass/fail; --out DIR writes\n"
+      "DIR/validation.csv and DIR/validation.json. Exit code 4 when a check fails.\n"
+      "With CASE: runs that case and writes its results to DIR.\nCases:" +
       cases + "\nOptions");
   opts.add_options()("help,h", "show this help")
       ("out", po::value<std::string>(), "output directory (created if missing)")
@@ -145,7 +150,7 @@ int cmdValidate(int argc, char** argv) {
     std::cout << opts << "\n";
     return kOk;
   }
-  if (!vm.count("case")) throw UsageError("validate: missing CASE (one of:" + cases + ")");
+  if (!vm.count("case")) return validateAll(vm.count("out") ? fs::path(vm["out"].as<std::string>()) : fs::path());
   const std::string name = vm["case"].as<std::string>();
   const ValidationCase* vc = nullptr;
   for (const ValidationCase& c : kCases)

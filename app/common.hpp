@@ -18,6 +18,7 @@ enum ExitCode : int {
   kInternalError = 1,  ///< a bug or an unexpected system error
   kBadInput = 2,       ///< bad command line, scenario or data file: nothing was run
   kSolverFailure = 3,  ///< the integrator failed; results up to the failure were written
+  kValidationFailed = 4,  ///< `heavesim validate`: a check is outside its tolerance
 };
 
 /// Usage error: printed with the command's help hint, exit code 2.

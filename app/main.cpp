@@ -8,6 +8,7 @@
 
 #include "app/commands.hpp"
 #include "app/common.hpp"
+#include "hydro/errors.hpp"
 #include "models/yaml_input.hpp"
 #include "solver/integrator.hpp"
 
@@ -69,6 +70,9 @@ int main(int argc, char** argv) {
       std::cerr << "heavesim " << cmd << ": " << e.what() << "\n(see heavesim " << cmd << " --help)\n";
       return kBadInput;
     } catch (const heavesim::InputError& e) {
+      std::cerr << e.what() << "\n";
+      return kBadInput;
+    } catch (const heavesim::HydroInputError& e) {
       std::cerr << e.what() << "\n";
       return kBadInput;
     } catch (const heavesim::IntegrationError& e) {

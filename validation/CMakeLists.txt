@@ -12,9 +12,10 @@ heavesim_add_tests(validation_seven_body
   LIBS heavesim_seven_body heavesim_seven_body_oracle)
 # `heavesim validate` (app/cmd_validate.cpp) called in-process
 heavesim_add_tests(validation_cli
-  SOURCES seven_body_cli_test.cpp ${PROJECT_SOURCE_DIR}/app/cmd_validate.cpp ${PROJECT_SOURCE_DIR}/app/common.cpp
-  LIBS heavesim_seven_body Boost::program_options nlohmann_json::nlohmann_json)
-target_compile_definitions(validation_cli PRIVATE HEAVESIM_VERSION="${PROJECT_VERSION}")
+  SOURCES seven_body_cli_test.cpp ${PROJECT_SOURCE_DIR}/app/cmd_validate.cpp ${PROJECT_SOURCE_DIR}/app/validate_all.cpp
+          ${PROJECT_SOURCE_DIR}/app/common.cpp
+  LIBS heavesim_seven_body heavesim_rig heavesim_hydro Boost::program_options nlohmann_json::nlohmann_json)
+target_compile_definitions(validation_cli PRIVATE HEAVESIM_VERSION="${PROJECT_VERSION}" HEAVESIM_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
 
 # Floating platform hydrodynamics (issue 4).
 heavesim_add_tests(validation_hydro

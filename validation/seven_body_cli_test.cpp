@@ -133,7 +133,6 @@ TEST(ValidateCli, UsageErrorsNameTheProblem) {
       EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
     }
   };
-  expectError({}, "missing CASE");
   expectError({"nine-body", "--out", out}, "unknown case 'nine-body'");
   expectError({"seven-body"}, "--out DIR is required");
   expectError({"seven-body", "--out", out, "--integrator", "euler"}, "unknown integrator 'euler'");
@@ -147,4 +146,31 @@ TEST(ValidateCli, UsageErrorsNameTheProblem) {
               "--linear-solver applies to --integrator ida only");
   expectError({"seven-body", "--out", out, "--project"}, "--project applies to the ODE integrators");
   EXPECT_FALSE(fs::exists(out));  // nothing written on bad input
+}
+
+TEST(ValidateCli, AllCasesTableIsWrittenAndSelfConsistent) {
+  // no case named: every check, as a table; each row's verdict follows from its error and tolerance
+  const fs::path out = freshDir("all");
+  const int code = call({"--out", out.string()});
+  EXPECT_TRUE(code == heavesim::app::kOk || code == heavesim::app::kValidationFailed) << code;
+  std::ifstream in(out / "validation.json");
+  const auto j = nlohmann::json::parse(in);
+  ASSERT_GE(j["checks"].size(), 10u);
+  int failed = 0;
+  for (const auto& c : j["checks"]) {
+    const bool pass = c["pass"].get<bool>();
+    failed += !pass;
+    if (!c["measured"].is_null()) {
+      EXPECT_EQ(pass, c["error"].get<double>() <= c["tolerance"].get<double>()) << c.dump();
+    }
+  }
+  EXPECT_EQ(j["failed"].get<int>(), failed);
+  EXPECT_EQ(code == heavesim::app::kOk, failed == 0);
+  // the seven-body and platform checks are covered by their own validation tests: they pass here too
+  for (const auto& c : j["checks"])
+    if (c["case"] != "rig") {
+      EXPECT_TRUE(c["pass"].get<bool>()) << c.dump();
+    }
+  EXPECT_TRUE(fs::exists(out / "validation.csv"));
+  fs::remove_all(out);
 }
