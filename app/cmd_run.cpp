@@ -10,10 +10,13 @@
 
 #include "app/commands.hpp"
 #include "app/common.hpp"
+#include "app/plot.hpp"
+#include "app/vtk.hpp"
 #include "models/rig_run.hpp"
 #include "models/scenario.hpp"
 
 namespace po = boost::program_options;
+namespace fs = std::filesystem;
 
 namespace heavesim::app {
 
@@ -35,6 +38,9 @@ int cmdRun(int argc, char** argv) {
       ("out,o", po::value<std::string>(), "output directory (created if missing)")
       ("set", po::value<std::vector<std::string>>()->composing(),
        "override a scenario key, e.g. --set waves.amplitude=8 (m) --set dsc.apv_factor=1.4 (repeatable)")
+      ("no-plots", "do not render the PNG/SVG plots (gnuplot) of the time series")
+      ("vtk", "write a VTK time series of the mechanism (DIR/vtk/animation.pvd + .vtp frames, earth frame) for ParaView")
+      ("vtk-step", po::value<double>()->default_value(0.25), "interval of the VTK frames, s")
       ("quiet,q", "no report on stdout");
   po::options_description hidden;
   hidden.add_options()("scenario", po::value<std::string>());
@@ -67,8 +73,24 @@ int cmdRun(int argc, char** argv) {
                      "kinetic_energy_J,potential_energy_J,gas_energy_J\n"
                   << std::setprecision(10);
   }
+  std::unique_ptr<VtkSeries> vtk;
+  const double vtk_step = vm["vtk-step"].as<double>();
+  if (vm.count("vtk")) {
+    if (!(vtk_step > 0.0)) throw UsageError("--vtk-step: expected a positive interval in s");
+    vtk = std::make_unique<VtkSeries>(out / "vtk", rig.system().model());
+  }
+  double next_frame = 0.0;
+  std::vector<SE3> poses;
   const RigRunSummary r = runRig(rig, sc.integrator, sc.duration, sc.output_step, sc.analysis_start,
                                  [&](double t, const RigOutputs& o) {
+                                   if (vtk && t >= next_frame - 1e-9) {
+                                     // the output evaluation left this state's kinematics in the
+                                     // system's Data; lift the platform frame by its heave
+                                     poses = rig.system().data().X_world_body;
+                                     for (SE3& X : poses) X.p.z() += o.platform.z;
+                                     vtk->frame(t, poses);
+                                     next_frame += vtk_step;
+                                   }
                                    if (!csv) return;
                                    csv->stream() << t << ',' << o.platform.z << ',' << o.platform.zd << ','
                                                  << o.crown_heave << ',' << o.crown_heave_rate << ',' << o.stroke << ','
@@ -80,6 +102,24 @@ int cmdRun(int argc, char** argv) {
                                                  << o.gas_energy << '\n';
                                  });
   if (csv) csv->commit();
+  if (vtk) vtk->finish();
+  if (csv && !vm.count("no-plots")) {
+    const fs::path ts = out / "timeseries.csv";
+    const PlotSpec plots[] = {
+        {"platform and crown-block heave (earth frame)", "t (s)", "heave (m)", "t_s",
+         {"platform_heave_m", "crown_block_heave_m"}},
+        {"compensator stroke", "t (s)", "stroke (m)", "t_s", {"stroke_m"}},
+        {"gas pressure", "t (s)", "pressure (Pa)", "t_s", {"gas_pressure_Pa"}},
+        {"forces", "t (s)", "force (N)", "t_s", {"cylinder_force_N", "friction_force_N", "ahc_force_N", "hook_load_N"}},
+    };
+    const char* names[] = {"heave", "stroke", "gas_pressure", "forces"};
+    std::string msg;
+    for (int k = 0; k < 4; ++k)
+      if (!renderPlot(ts, plots[k], out / names[k], msg)) {
+        std::cerr << "heavesim run: " << msg << "\n";
+        break;
+      }
+  }
 
   const RigLinearResponse lin = linearResponse(sc.rig, sc.rig.platform.period);
   nlohmann::json s;

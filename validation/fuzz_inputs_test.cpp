@@ -14,6 +14,7 @@
 #include "hydro/errors.hpp"
 #include "hydro/io/wamit.hpp"
 #include "models/model_file.hpp"
+#include "models/scenario.hpp"
 
 namespace fs = std::filesystem;
 using namespace heavesim;
@@ -129,4 +130,10 @@ TEST(Fuzz, GdfMesh) {
   for (int k = 0; std::getline(full, line); ++k) seed += (k == 3 ? std::string("60") : line) + "\n";
   fuzzFile<HydroInputError>(seed, "fuzz.gdf", 600, 5,
                                                 [](const std::string& p) { return readGdf(p); });
+}
+
+TEST(Fuzz, ScenarioFiles) {
+  // the complete default scenario (every key), mutated; loading must accept or raise InputError
+  fuzzFile<InputError>(scenarioYaml(Scenario{}), "scenario.yaml", 1500, 6,
+                       [](const std::string& p) { return loadScenarioFile(p); });
 }

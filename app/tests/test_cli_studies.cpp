@@ -145,3 +145,22 @@ TEST(CliSweep, BadParametersAreUsageErrors) {
   EXPECT_EQ(r.code, 2);
   EXPECT_FALSE(fs::exists("/tmp/never_created_heavesim"));
 }
+
+TEST(CliRun, PlotsAndVtkAnimation) {
+  const auto dir = tempDir("vtk");
+  const auto r = run(std::string("run ") + kShort + " --vtk --vtk-step 1 --out " + dir.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* f : {"heave.png", "heave.svg", "stroke.png", "gas_pressure.png", "forces.svg"})
+    EXPECT_TRUE(fs::exists(dir / f)) << f;
+  std::ifstream pvd(dir / "vtk" / "animation.pvd");
+  std::string text((std::istreambuf_iterator<char>(pvd)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("timestep=\"40\" group=\"\" part=\"0\" file=\"frame_00040.vtp\""), std::string::npos);
+  EXPECT_TRUE(fs::exists(dir / "vtk" / "frame_00000.vtp"));
+  // --no-plots skips them
+  const auto d2 = tempDir("noplots");
+  ASSERT_EQ(run(std::string("run ") + kShort + " --no-plots --out " + d2.string()).code, 0);
+  EXPECT_FALSE(fs::exists(d2 / "heave.png"));
+  EXPECT_EQ(run(std::string("run ") + kShort + " --vtk --vtk-step 0 --out " + d2.string()).code, 2);
+  fs::remove_all(dir);
+  fs::remove_all(d2);
+}
