@@ -42,19 +42,8 @@ int cmdRun(int argc, char** argv) {
       ("vtk", "write a VTK time series of the mechanism (DIR/vtk/animation.pvd + .vtp frames, earth frame) for ParaView")
       ("vtk-step", po::value<double>()->default_value(0.25), "interval of the VTK frames, s")
       ("quiet,q", "no report on stdout");
-  po::options_description hidden;
-  hidden.add_options()("scenario", po::value<std::string>());
-  po::positional_options_description pos;
-  pos.add("scenario", 1);
-  po::options_description all;
-  all.add(opts).add(hidden);
   po::variables_map vm;
-  po::store(po::command_line_parser(argc, argv).options(all).positional(pos).run(), vm);
-  po::notify(vm);
-  if (vm.count("help")) {
-    std::cout << opts << "\n";
-    return kOk;
-  }
+  if (!parseCommandLine(argc, argv, opts, "scenario", 1, vm)) return kOk;
   if (!vm.count("out")) throw UsageError("run: --out DIR is required");
   const std::vector<std::string> sets = vm.count("set") ? vm["set"].as<std::vector<std::string>>() : std::vector<std::string>{};
   const std::string path = vm.count("scenario") ? vm["scenario"].as<std::string>() : std::string();

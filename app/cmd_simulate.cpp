@@ -41,19 +41,8 @@ int cmdSimulate(int argc, char** argv) {
       ("rtol", po::value<double>()->default_value(1e-10), "CVODE relative tolerance (-)")
       ("atol", po::value<double>()->default_value(1e-10), "CVODE absolute tolerance (state units)")
       ("dt", po::value<double>()->default_value(1e-3), "RK4 step, s");
-  po::options_description hidden;
-  hidden.add_options()("model", po::value<std::string>());
-  po::positional_options_description pos;
-  pos.add("model", 1);
-  po::options_description all;
-  all.add(opts).add(hidden);
   po::variables_map vm;
-  po::store(po::command_line_parser(argc, argv).options(all).positional(pos).run(), vm);
-  po::notify(vm);
-  if (vm.count("help")) {
-    std::cout << opts << "\n";
-    return kOk;
-  }
+  if (!parseCommandLine(argc, argv, opts, "model", 1, vm)) return kOk;
   if (!vm.count("out")) throw UsageError("simulate: --out DIR is required");
   const double duration = vm["duration"].as<double>(), dt_out = vm["output-step"].as<double>();
   if (!(duration > 0.0)) throw UsageError("--duration: expected a positive time in s");

@@ -137,19 +137,8 @@ int cmdValidate(int argc, char** argv) {
       ("dt", po::value<double>(), "fixed step, s (rk4 only; default 1e-5)")
       ("linear-solver", po::value<std::string>()->default_value("dense"), "dense or klu (ida only)")
       ("project", "coordinate projection onto g = 0, G v = 0 at every output time (cvode-*, rk4)");
-  po::options_description hidden;
-  hidden.add_options()("case", po::value<std::string>());
-  po::positional_options_description pos;
-  pos.add("case", 1);
-  po::options_description all;
-  all.add(opts).add(hidden);
   po::variables_map vm;
-  po::store(po::command_line_parser(argc, argv).options(all).positional(pos).run(), vm);
-  po::notify(vm);
-  if (vm.count("help")) {
-    std::cout << opts << "\n";
-    return kOk;
-  }
+  if (!parseCommandLine(argc, argv, opts, "case", 1, vm)) return kOk;
   if (!vm.count("case")) return validateAll(vm.count("out") ? fs::path(vm["out"].as<std::string>()) : fs::path());
   const std::string name = vm["case"].as<std::string>();
   const ValidationCase* vc = nullptr;
