@@ -18,4 +18,4 @@ heavesim_add_tests(hydro_tests
   LIBS heavesim_hydro)
 
 # counts heap allocations on the right-hand-side path (own executable: replaces operator new)
-heavesim_add_tests(hydro_no_alloc_tests SOURCES tests/test_no_alloc.cpp LIBS heavesim_hydro)
+heavesim_add_tests(hydro_no_alloc_tests SOURCES tests/test_no_alloc.cpp ${PROJECT_SOURCE_DIR}/solver/tests/alloc_counter.cpp LIBS heavesim_hydro)

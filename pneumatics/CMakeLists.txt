@@ -13,7 +13,7 @@ target_include_directories(heavesim_pneumatics PUBLIC ${PROJECT_SOURCE_DIR})
 
 heavesim_add_tests(pneumatics_tests
   SOURCES tests/test_gas_spring.cpp tests/test_gas_thermal.cpp tests/test_seal_friction.cpp tests/test_end_stop.cpp
-          tests/test_active_compensator.cpp tests/test_inclined_cylinder.cpp tests/test_no_allocation.cpp
+          tests/test_active_compensator.cpp tests/test_inclined_cylinder.cpp tests/test_no_allocation.cpp ${PROJECT_SOURCE_DIR}/solver/tests/alloc_counter.cpp
   LIBS heavesim_pneumatics)
 
 # the force models in time integrations (needs the kernel's integrators)

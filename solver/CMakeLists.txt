@@ -10,7 +10,7 @@ target_include_directories(heavesim_solver PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(heavesim_solver PUBLIC Eigen3::Eigen heavesim_sundials)
 
 heavesim_add_tests(solver_tests
-  SOURCES tests/test_spatial.cpp tests/test_dynamics.cpp tests/test_integrator.cpp tests/test_no_alloc.cpp tests/random_models.cpp
+  SOURCES tests/test_spatial.cpp tests/test_dynamics.cpp tests/test_integrator.cpp tests/test_no_alloc.cpp tests/alloc_counter.cpp tests/random_models.cpp
   LIBS heavesim_solver)
 
 # Closed kinematic loops and DAE integration (issue 3): loop-closure constraints, the IDA driver,
@@ -18,7 +18,7 @@ heavesim_add_tests(solver_tests
 add_library(heavesim_constraints STATIC dae.cpp constraints.cpp constrained_system.cpp)
 target_link_libraries(heavesim_constraints PUBLIC heavesim_solver)
 heavesim_add_tests(constraint_tests
-  SOURCES tests/test_constraints_dae.cpp tests/test_constraints.cpp tests/random_models.cpp
+  SOURCES tests/test_constraints_dae.cpp tests/test_constraints.cpp tests/alloc_counter.cpp tests/random_models.cpp
   LIBS heavesim_constraints)
 
 # Sparse stiff integration (issue 7): CSC patterns, CPR coloring, CVODE BDF + KLU, RK4 stability estimate.

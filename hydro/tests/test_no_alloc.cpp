@@ -11,30 +11,12 @@
 #include "hydro/platform.hpp"
 #include "hydro/tests/test_support.hpp"
 
-namespace {
-std::atomic<long> g_allocations{0};
-std::atomic<bool> g_counting{false};
-}  // namespace
-
-void* operator new(std::size_t n) {
-  if (g_counting) ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "solver/tests/alloc_counter.hpp"
 
 using namespace heavesim;
 
 namespace {
-struct Counting {
-  Counting() {
-    g_allocations = 0;
-    g_counting = true;
-  }
-  ~Counting() { g_counting = false; }
-  long count() const { return g_allocations; }
-};
+using Counting = heavesim::testutil::AllocationWindow;
 }  // namespace
 
 TEST(HydroNoAllocation, RadiationExcitationHydrostaticsAndPlatformRhs) {

@@ -13,20 +13,7 @@
 
 #include "models/elastic_string.hpp"
 
-namespace {
-std::atomic<long> g_allocations{0};
-std::atomic<bool> g_counting{false};
-}  // namespace
-
-// GCC 12 flags free() in the replaced sized delete as mismatched with the replaced new (it is not)
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void* operator new(std::size_t n) {
-  if (g_counting) ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "solver/tests/alloc_counter.hpp"
 
 using namespace heavesim;
 
@@ -384,40 +371,38 @@ TEST(ElasticStringNoAllocation, RhsJacobianAndKluIntegration) {
   ElasticStringSystem sys(p, HeaveMotion{});
   const int n = sys.size();
   Eigen::VectorXd x = Eigen::VectorXd::Constant(n, 1e-3), f(n), vals(sys.string().jacobianEntries());
-  g_allocations = 0;
-  g_counting = true;
-  sys.rhs(0.5, x.data(), f.data());
-  sys.jacobian(0.5, x.data(), f.data(), vals.data());
-  volatile double F = sys.topForce(0.5, x.data()) + sys.string().weightOnBit(x.data());
-  (void)F;
-  g_counting = false;
-  EXPECT_EQ(g_allocations.load(), 0);
+  long n_alloc = 0;
+  {
+    const heavesim::testutil::AllocationWindow w;
+    sys.rhs(0.5, x.data(), f.data());
+    sys.jacobian(0.5, x.data(), f.data(), vals.data());
+    volatile double F = sys.topForce(0.5, x.data()) + sys.string().weightOnBit(x.data());
+    (void)F;
+    n_alloc = w.count();
+  }
+  EXPECT_EQ(n_alloc, 0);
   // between the first and the last output, CVODE BDF + KLU (analytic and colored) allocates nothing
   for (JacobianSource js : {JacobianSource::Analytic, JacobianSource::ColoredDifferences}) {
     IntegratorOptions o;
     o.linear_solver = LinearSolver::Klu;
     o.jacobian = js;
     const std::vector<double> times = outputTimes(0.0, 10.0, 1.0);
-    long during = -1;
+    long during = -1, start = 0;
     IntegratorStats st = integrate(sys, Eigen::VectorXd::Zero(n), times, o, [&](double t, const Eigen::VectorXd&) {
-      if (t == times.front()) {
-        g_allocations = 0;
-        g_counting = true;
-      } else if (t == times.back()) {
-        g_counting = false;
-        during = g_allocations;
-      }
+      if (t == times.front())
+        start = heavesim::testutil::allocationCount();
+      else if (t == times.back())
+        during = heavesim::testutil::allocationCount() - start;
     });
     EXPECT_EQ(during, 0) << jacobianSourceName(js);
     EXPECT_GT(st.jacobian_evaluations, 0);
   }
   // the counter works
-  g_allocations = 0;
-  g_counting = true;
+  const heavesim::testutil::AllocationWindow w;
   auto* leak = new Eigen::VectorXd(3);
-  g_counting = false;
+  const long seen = w.count();
   delete leak;
-  EXPECT_GE(g_allocations.load(), 1);
+  EXPECT_GE(seen, 1);
 }
 
 TEST(ElasticStringParams, ImpossibleValuesNameTheField) {

@@ -10,17 +10,11 @@
 #include "models/rig.hpp"
 #include "pneumatics/inclined_cylinder.hpp"
 
-namespace {
-long g_allocations = 0;
-}
+#include "solver/tests/alloc_counter.hpp"
 
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+namespace {
+long allocations() { return heavesim::testutil::allocationCount(); }
+}  // namespace
 
 using namespace heavesim;
 
@@ -110,9 +104,9 @@ TEST(Rig, RightHandSideDoesNotAllocate) {
   Eigen::VectorXd x = rig.initialState(), xd(x.size());
   x[ode.size() - 1] = 1e4;
   ode.rhs(0.0, x.data(), xd.data());  // warm-up
-  const long before = g_allocations;
+  const long before = allocations();
   for (int k = 0; k < 100; ++k) ode.rhs(70.0 + 0.01 * k, x.data(), xd.data());
-  EXPECT_EQ(g_allocations - before, 0);
+  EXPECT_EQ(allocations() - before, 0);
   EXPECT_TRUE(xd.allFinite());
 }
 

@@ -12,17 +12,11 @@
 #include "pneumatics/inclined_cylinder.hpp"
 #include "pneumatics/seal_friction.hpp"
 
-namespace {
-long g_allocations = 0;
-}
+#include "solver/tests/alloc_counter.hpp"
 
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+namespace {
+long allocations() { return heavesim::testutil::allocationCount(); }
+}  // namespace
 
 using namespace heavesim;
 
@@ -37,7 +31,7 @@ TEST(NoAllocation, ForceModelsOnTheRightHandSidePath) {
   const InclinedCylinderGeometry geo{1.0, 6.0};
   const double states[kAhcStates] = {0.01, 1e3};
   double sink = 0.0;
-  const long before = g_allocations;
+  const long before = allocations();
   for (int i = 0; i < 100; ++i) {
     const double s = -3.9 + 0.078 * i, v = -1.0 + 0.02 * i;
     sink += gasSpring(gas, s).force + gasSpringEnergy(gas, s) + gasSpringStiffness(gas, s);
@@ -52,10 +46,10 @@ TEST(NoAllocation, ForceModelsOnTheRightHandSidePath) {
     sink += o.force + o.state_rate[1];
     sink += inclinedCylinder(gas, geo, 0.5 * s).vertical_stiffness;
   }
-  EXPECT_EQ(g_allocations - before, 0);
+  EXPECT_EQ(allocations() - before, 0);
   EXPECT_TRUE(std::isfinite(sink));
   // the counter is live
   int* volatile p = new int(1);
   delete p;
-  EXPECT_EQ(g_allocations - before, 1);
+  EXPECT_EQ(allocations() - before, 1);
 }

@@ -13,18 +13,11 @@
 #include "solver/constrained_system.hpp"
 #include "solver/tests/random_models.hpp"
 
-// Counts heap allocations so the tests can check the right-hand side / residual paths.
+#include "solver/tests/alloc_counter.hpp"
+
 namespace {
-std::atomic<long> g_allocations{0};
-}
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"  // malloc/free pair by design
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+long allocations() { return heavesim::testutil::allocationCount(); }
+}  // namespace
 
 using namespace heavesim;
 
@@ -370,11 +363,11 @@ TEST(Constraints, RightHandSideAndResidualDoNotAllocate) {
   Eigen::VectorXd res(y.size());
   Eigen::VectorXd q = r.q, v = r.v;
   ode.rhs(0.0, x.data(), xdot.data());  // warm up
-  const long before = g_allocations.load();
+  const long before = allocations();
   ode.rhs(0.1, x.data(), xdot.data());
   dae.residual(0.1, y.data(), yp.data(), res.data());
   sys.project(q, v);
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(allocations() - before, 0);
   EXPECT_LT(res.cwiseAbs().maxCoeff(), 1e-9);  // consistent initial values satisfy the DAE
 }
 
