@@ -196,9 +196,13 @@ TEST(Dae, TightAlgebraicTolerancesOnIndex2MultipliersFailAtStartWithReport) {
     integrateDae(p, y0, yp0, {0.0, 1.0}, opt, [](double, const Eigen::VectorXd&, const Eigen::VectorXd&) {});
     FAIL() << "expected a convergence failure";
   } catch (const IntegrationError& e) {
-    EXPECT_EQ(e.t, 0.0);
+    // it never gets going: either the corrector fails at once (Release, FMA) or IDA shrinks the
+    // step to ~1e-16 s and runs out of steps within nanoseconds (other compilers' rounding)
+    EXPECT_LT(e.t, 1e-6);
     EXPECT_TRUE(e.component == "lambda" || e.component == "mu") << e.component;
-    EXPECT_NE(e.reason.find("IDA_CONV_FAIL"), std::string::npos) << e.reason;
+    EXPECT_TRUE(e.reason.find("IDA_CONV_FAIL") != std::string::npos ||
+                e.reason.find("IDA_TOO_MUCH_WORK") != std::string::npos)
+        << e.reason;
   }
 }
 
