@@ -9,6 +9,7 @@ target_link_libraries(heavesim PRIVATE heavesim_hydro)
 
 heavesim_add_tests(cli_tests SOURCES tests/test_cli.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_tests PRIVATE HEAVESIM_EXE="$<TARGET_FILE:heavesim>")
+target_include_directories(cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(cli_tests heavesim)
 
 heavesim_add_tests(sweep_tests SOURCES tests/test_sweep.cpp sweep.cpp common.cpp

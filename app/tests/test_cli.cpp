@@ -11,30 +11,11 @@
 #include <string>
 #include <sys/wait.h>
 
-namespace {
+#include "app/tests/cli_harness.hpp"
 
-struct Result {
-  int code;
-  std::string output;  // stdout and stderr
-};
-
-Result run(const std::string& args) {
-  const std::string cmd = std::string(HEAVESIM_EXE) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (p && fgets(buf.data(), buf.size(), p)) out += buf.data();
-  const int status = p ? pclose(p) : -1;
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
-
-std::filesystem::path tempDir(const std::string& name) {
-  auto d = std::filesystem::temp_directory_path() / ("heavesim_cli_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(d);
-  return d;
-}
-
-}  // namespace
+using heavesim::testcli::Result;
+using heavesim::testcli::run;
+using heavesim::testcli::tempDir;
 
 TEST(Cli, HelpVersionAndUnknownCommand) {
   EXPECT_EQ(run("--help").code, 0);
