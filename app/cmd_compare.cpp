@@ -80,10 +80,11 @@ int cmdCompare(int argc, char** argv) {
       ("reference-rtol", po::value<double>()->default_value(1e-11), "tolerance of the CVODE BDF reference run")
       ("set", po::value<std::vector<std::string>>()->composing(), "override a scenario key (repeatable)")
       ("out,o", po::value<std::string>(), "write compare.csv and the work-precision plot here")
-      ("no-plots", "skip the plot")
-      ("quiet,q", "no table on stdout");
+      ("no-plots", "skip the plot");
+  addVerbosityOptions(opts, "no table on stdout");
   po::variables_map vm;
   if (!parseCommandLine(argc, argv, opts, "scenario", 1, vm)) return kOk;
+  const Verbosity level = verbosity(vm);
   const std::vector<std::string> sets =
       vm.count("set") ? vm["set"].as<std::vector<std::string>>() : std::vector<std::string>{};
   const std::string path = vm.count("scenario") ? vm["scenario"].as<std::string>() : std::string();
@@ -124,7 +125,7 @@ int cmdCompare(int argc, char** argv) {
   std::ostringstream csv;
   csv << "integrator,tolerance,rk4_step_s,crown_heave_error_m,crown_heave_relative_error,hook_load_error_N,"
          "hook_load_relative_error,efficiency,steps,rhs_evaluations,jacobian_evaluations,wall_time_s,error\n";
-  const bool quiet = vm.count("quiet") > 0;
+  const bool quiet = level == Verbosity::Quiet;
   if (!quiet)
     std::cout << "reference: cvode-bdf rtol = atol = " << ref_tol << ", " << ref.summary.stats.steps << " steps, "
               << ref.summary.wall_time << " s wall, efficiency " << ref.summary.efficiency << "\n"
@@ -157,6 +158,7 @@ int cmdCompare(int argc, char** argv) {
                   << std::setw(8) << st.jacobian_evaluations << std::setw(11) << std::setprecision(4)
                   << tr.summary.wall_time << (tr.summary.error.empty() ? "" : "  FAILED: " + tr.summary.error) << "\n";
       }
+      if (level == Verbosity::Verbose) printStats(std::cerr, st, "    ");
     }
   }
   if (!out.empty()) {

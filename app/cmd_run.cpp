@@ -24,6 +24,31 @@ namespace {
 
 nlohmann::json numberOrNull(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
+/// --verbose: the rig's derived figures and the integrator settings, before the run.
+void printRigSettings(std::ostream& out, const Scenario& sc, Rig& rig) {
+  const RigLinearResponse lin = linearResponse(sc.rig, sc.rig.platform.period);
+  const GasSpringParams& gas = rig.gas();
+  double vessels = 0.0;
+  for (int k = 0; k < gas.vessels; ++k) vessels += gas.vessel_volume[k];
+  out << "scenario: " << sc.name << " (platform " << sc.platform_mode << ")\n"
+      << "  gas: p_G0 " << rig.referencePressure() << " Pa at mid-stroke, V_G0 "
+      << gas.apv_factor * vessels + gas.cylinders * gas.cylinder_gas_volume << " m^3 (" << gas.vessels
+      << " vessel(s) x APV factor " << gas.apv_factor << " + cylinder gas), n " << gas.polytropic_exponent << "\n"
+      << "  moving mass at mid-stroke " << rig.movingMass() << " kg, drill-string buoyancy " << rig.buoyancy()
+      << " N\n"
+      << "  linearised at mid-stroke: stiffness " << lin.stiffness << " N/m, natural period " << lin.natural_period
+      << " s, efficiency at " << sc.rig.platform.period << " s " << 100.0 * lin.efficiency << " %\n"
+      << "  constraints: " << rig.system().nc() << " active rows, " << rig.redundancy().dropped.size()
+      << " redundant rows removed\n"
+      << "  integrator: " << methodName(sc.integrator.method);
+  if (sc.integrator.method == Method::RK4)
+    out << ", step " << sc.integrator.dt << " s";
+  else
+    out << ", rtol " << sc.integrator.rtol << ", atol " << sc.integrator.atol << ", max step "
+        << sc.integrator.max_step << " s (0 = unlimited)";
+  out << "; " << sc.duration << " s simulated, outputs every " << sc.output_step << " s\n";
+}
+
 }  // namespace
 
 int cmdRun(int argc, char** argv) {
@@ -40,16 +65,18 @@ int cmdRun(int argc, char** argv) {
        "override a scenario key, e.g. --set waves.amplitude=8 (m) --set dsc.apv_factor=1.4 (repeatable)")
       ("no-plots", "do not render the PNG/SVG plots (gnuplot) of the time series")
       ("vtk", "write a VTK time series of the mechanism (DIR/vtk/animation.pvd + .vtp frames, earth frame) for ParaView")
-      ("vtk-step", po::value<double>()->default_value(0.25), "interval of the VTK frames, s")
-      ("quiet,q", "no report on stdout");
+      ("vtk-step", po::value<double>()->default_value(0.25), "interval of the VTK frames, s");
+  addVerbosityOptions(opts, "no report on stdout");
   po::variables_map vm;
   if (!parseCommandLine(argc, argv, opts, "scenario", 1, vm)) return kOk;
   if (!vm.count("out")) throw UsageError("run: --out DIR is required");
   const std::vector<std::string> sets = vm.count("set") ? vm["set"].as<std::vector<std::string>>() : std::vector<std::string>{};
   const std::string path = vm.count("scenario") ? vm["scenario"].as<std::string>() : std::string();
   const Scenario sc = loadScenario(vm.count("scenario") ? &path : nullptr, sets);
+  const Verbosity level = verbosity(vm);
   Rig rig(sc.rig);
-  const bool quiet = vm.count("quiet") > 0;
+  const bool quiet = level == Verbosity::Quiet;
+  if (level == Verbosity::Verbose) printRigSettings(std::cerr, sc, rig);
   const std::filesystem::path out = vm["out"].as<std::string>();
   makeOutputDirectory(out);
 
@@ -172,6 +199,11 @@ int cmdRun(int argc, char** argv) {
               << " .. " << r.max_gas_pressure << " Pa, end-stop hits " << r.end_stop_hits.size() << "\n"
               << "  wrote " << (csv ? (out / "timeseries.csv").string() + " and " : std::string())
               << (out / "summary.json").string() << "\n";
+  }
+  if (level == Verbosity::Verbose) {
+    std::cerr << "integrator statistics (" << methodName(sc.integrator.method) << "):\n";
+    printStats(std::cerr, r.stats);
+    std::cerr << "  max constraint residual: " << r.max_constraint_residual << " m\n";
   }
   if (!r.error.empty()) {
     std::cerr << "heavesim run: " << r.error << "\n";

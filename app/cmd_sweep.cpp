@@ -72,8 +72,8 @@ int cmdSweep(int argc, char** argv) {
       ("jobs,j", po::value<int>()->default_value(static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))),
        "cases run in parallel (default: all cores)")
       ("shard", po::value<std::string>(), "run only shard K of N (K/N): cases with index % N == K - 1")
-      ("no-plots", "do not render the efficiency plots")
-      ("quiet,q", "no progress output");
+      ("no-plots", "do not render the efficiency plots");
+  addVerbosityOptions(opts, "no progress output");
   po::variables_map vm;
   if (!parseCommandLine(argc, argv, opts, "scenario", 1, vm)) return kOk;
   if (!vm.count("out")) throw UsageError("sweep: --out DIR is required");
@@ -94,7 +94,9 @@ int cmdSweep(int argc, char** argv) {
   o.jobs = vm["jobs"].as<int>();
   if (o.jobs < 1) throw UsageError("--jobs: expected at least 1");
   if (vm.count("shard")) std::tie(o.shard, o.shards) = parseShard(vm["shard"].as<std::string>());
-  o.quiet = vm.count("quiet") > 0;
+  const Verbosity level = verbosity(vm);
+  o.quiet = level == Verbosity::Quiet;
+  o.verbose = level == Verbosity::Verbose;
   o.progress_bar = isatty(2) != 0;
   installInterruptHandlers();
   const SweepOutcome r = runSweep(o, processRunner(selfExecutable(), {}));

@@ -22,7 +22,7 @@ namespace fs = std::filesystem;
 namespace heavesim::app {
 
 int cmdValidate(int argc, char** argv);
-int validateAll(const fs::path& out);  // validate_all.cpp
+int validateAll(const fs::path& out, Verbosity level);  // validate_all.cpp
 
 namespace {
 
@@ -137,9 +137,12 @@ int cmdValidate(int argc, char** argv) {
       ("dt", po::value<double>(), "fixed step, s (rk4 only; default 1e-5)")
       ("linear-solver", po::value<std::string>()->default_value("dense"), "dense or klu (ida only)")
       ("project", "coordinate projection onto g = 0, G v = 0 at every output time (cvode-*, rk4)");
+  addVerbosityOptions(opts, "without CASE: no table, only the exit code (4 when a check fails)");
   po::variables_map vm;
   if (!parseCommandLine(argc, argv, opts, "case", 1, vm)) return kOk;
-  if (!vm.count("case")) return validateAll(vm.count("out") ? fs::path(vm["out"].as<std::string>()) : fs::path());
+  const Verbosity level = verbosity(vm);
+  if (!vm.count("case"))
+    return validateAll(vm.count("out") ? fs::path(vm["out"].as<std::string>()) : fs::path(), level);
   const std::string name = vm["case"].as<std::string>();
   const ValidationCase* vc = nullptr;
   for (const ValidationCase& c : kCases)

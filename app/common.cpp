@@ -83,4 +83,30 @@ bool parseCommandLine(int argc, char** argv, const boost::program_options::optio
   return true;
 }
 
+void addVerbosityOptions(boost::program_options::options_description& opts, const char* quiet_help) {
+  opts.add_options()("quiet,q", quiet_help)(
+      "verbose,v", "also print the derived model figures, integrator settings and full integrator statistics (stderr)");
+}
+
+Verbosity verbosity(const boost::program_options::variables_map& vm) {
+  const bool quiet = vm.count("quiet") > 0, verbose = vm.count("verbose") > 0;
+  if (quiet && verbose) throw UsageError("--quiet and --verbose exclude each other");
+  return quiet ? Verbosity::Quiet : verbose ? Verbosity::Verbose : Verbosity::Normal;
+}
+
+void printStats(std::ostream& out, const IntegratorStats& s, const std::string& indent) {
+  out << indent << "steps: " << s.steps << "\n"
+      << indent << "rhs_evaluations (incl. Jacobian differences): " << s.rhs_evaluations << "\n"
+      << indent << "jacobian_evaluations: " << s.jacobian_evaluations << " (" << s.jacobian_rhs_evaluations
+      << " RHS evaluations, " << s.jacobian_groups << " column groups)\n"
+      << indent << "linear_solver_setups: " << s.linear_solver_setups << ", linear_solves: " << s.linear_solves
+      << "\n"
+      << indent << "error_test_failures: " << s.error_test_failures << ", nonlinear_failures: "
+      << s.nonlinear_failures << "\n"
+      << indent << "last_step_s: " << s.last_step << "\n";
+  if (s.spectral_radius > 0.0)
+    out << indent << "rk4: spectral radius estimate " << s.spectral_radius << " 1/s, stable step "
+        << s.rk4_stable_step << " s\n";
+}
+
 }  // namespace heavesim::app

@@ -10,6 +10,8 @@
 #include <Eigen/Core>
 #include <boost/program_options.hpp>
 
+#include "solver/integrator.hpp"
+
 namespace heavesim::app {
 
 /// Exit codes (documented in the README).
@@ -51,6 +53,18 @@ class AtomicFile {
 void makeOutputDirectory(const std::filesystem::path& dir);
 
 std::string versionString();
+
+/// Output level of the commands that report (run, compare, sweep, validate): --quiet (-q) prints
+/// nothing on stdout or stderr except errors; the default prints a short report; --verbose (-v)
+/// adds the derived model figures, the integrator settings and the full integrator statistics
+/// (on stderr, so stdout stays the same report). Errors always go to stderr.
+enum class Verbosity { Quiet, Normal, Verbose };
+/// Adds --quiet,-q (with `quiet_help`) and --verbose,-v to `opts`.
+void addVerbosityOptions(boost::program_options::options_description& opts, const char* quiet_help);
+/// The level chosen on the command line; UsageError when both --quiet and --verbose are given.
+Verbosity verbosity(const boost::program_options::variables_map& vm);
+/// The integrator statistics as indented "name: value" lines (for --verbose).
+void printStats(std::ostream& out, const IntegratorStats& stats, const std::string& indent = "  ");
 
 /// Parses a subcommand's options plus up to `max_positional` positional arguments stored as
 /// `positional_name` (a string, or a vector of strings when max_positional < 0 or > 1). Prints

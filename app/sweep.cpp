@@ -357,6 +357,7 @@ SweepOutcome runSweep(const SweepOptions& o, const CaseRunner& runner) {
     s << finished << "/" << outcome.total << " done, " << running << " running, " << outcome.failed << " failed, ETA "
       << static_cast<long>(eta) << " s";
     if (o.progress_bar) {
+      if (o.verbose && !line.empty()) std::cerr << "\r\033[K" << "sweep: " << line << "\n";
       const int width = 30, filled = outcome.total ? width * finished / outcome.total : width;
       std::cerr << "\r[" << std::string(filled, '#') << std::string(width - filled, '.') << "] " << s.str()
                 << "   " << std::flush;
@@ -376,7 +377,7 @@ SweepOutcome runSweep(const SweepOptions& o, const CaseRunner& runner) {
       {
         std::lock_guard<std::mutex> lock(mutex);
         ++running;
-        report("");
+        report(o.verbose ? caseName(c.index) + " started in " + dir.string() : std::string());
       }
       CaseResult r = runner(dir);
       std::lock_guard<std::mutex> lock(mutex);

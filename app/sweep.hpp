@@ -65,6 +65,7 @@ struct SweepOptions {
   int shard = 1, shards = 1;
   bool progress_bar = false;       ///< terminal progress bar; plain lines otherwise
   bool quiet = false;
+  bool verbose = false;            ///< also a line per case started and finished, above the progress bar
 };
 
 struct SweepOutcome {

@@ -9,6 +9,7 @@
 #include <iomanip>
 #include <iostream>
 #include <numbers>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -172,21 +173,28 @@ const std::pair<const char*, Check> kChecks[] = {
 
 }  // namespace
 
-int validateAll(const fs::path& out) {
+int validateAll(const fs::path& out, Verbosity level) {
   std::vector<Row> rows;
   const auto start = std::chrono::steady_clock::now();
   for (const auto& [name, check] : kChecks) {
     const size_t before = rows.size();
+    const auto case_start = std::chrono::steady_clock::now();
     try {
       check(rows);
     } catch (const std::exception& e) {
       rows.resize(before);
       rows.push_back({name, std::string("case failed to run: ") + e.what(), "", 0.0, NAN, 0.0, false});
     }
+    if (level == Verbosity::Verbose)
+      std::cerr << "validate: " << name << ": " << rows.size() - before << " checks in "
+                << std::chrono::duration<double>(std::chrono::steady_clock::now() - case_start).count() << " s\n";
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   int failed = 0;
-  std::cout << std::left << std::setw(11) << "case" << std::setw(74) << "quantity" << std::right << std::setw(14)
+  // --quiet: the table and messages go to a discarded stream; the exit code carries the result
+  std::ostringstream discarded;
+  std::ostream& report = level == Verbosity::Quiet ? static_cast<std::ostream&>(discarded) : std::cout;
+  report << std::left << std::setw(11) << "case" << std::setw(74) << "quantity" << std::right << std::setw(14)
             << "reference" << std::setw(14) << "measured" << std::setw(11) << "error" << std::setw(10) << "tolerance"
             << "  result\n";
   nlohmann::json js = nlohmann::json::array();
@@ -195,7 +203,7 @@ int validateAll(const fs::path& out) {
   for (const Row& r : rows) {
     const bool ok = r.pass();
     failed += !ok;
-    std::cout << std::left << std::setw(11) << r.case_name << std::setw(74) << (r.quantity + " (" + r.unit + ")")
+    report << std::left << std::setw(11) << r.case_name << std::setw(74) << (r.quantity + " (" + r.unit + ")")
               << std::right << std::setprecision(6) << std::setw(14) << r.reference << std::setw(14) << r.measured
               << std::setprecision(2) << std::scientific << std::setw(11) << r.error() << std::setw(10) << r.tolerance
               << std::defaultfloat << "  " << (ok ? "pass" : "FAIL") << (r.relative ? "" : "  (absolute)") << "\n";
@@ -208,7 +216,7 @@ int validateAll(const fs::path& out) {
                   {"error", r.error()}, {"tolerance", r.tolerance},
                   {"tolerance_kind", r.relative ? "relative" : "absolute"}, {"pass", ok}});
   }
-  std::cout << rows.size() - failed << " passed, " << failed << " failed (" << std::setprecision(3) << wall
+  report << rows.size() - failed << " passed, " << failed << " failed (" << std::setprecision(3) << wall
             << " s)\n";
   if (!out.empty()) {
     makeOutputDirectory(out);
@@ -221,7 +229,7 @@ int validateAll(const fs::path& out) {
                       .dump(2)
                << "\n";
     j.commit();
-    std::cout << "wrote " << (out / "validation.csv").string() << " and " << (out / "validation.json").string() << "\n";
+    report << "wrote " << (out / "validation.csv").string() << " and " << (out / "validation.json").string() << "\n";
   }
   return failed ? kValidationFailed : kOk;
 }

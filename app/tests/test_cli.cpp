@@ -144,6 +144,32 @@ TEST(Cli, RunRigWritesTimeSeriesAndSummary) {
   std::filesystem::remove_all(dir);
 }
 
+// --quiet / --verbose convention: quiet prints nothing but errors, verbose adds the derived rig
+// figures and the integrator statistics, both together are a usage error (exit 2).
+TEST(Cli, QuietAndVerboseConvention) {
+  const auto dir = tempDir("verbosity");
+  const std::string short_run = "run --set simulation.duration=2 --set simulation.analysis_start=1 --set simulation.output_step=0.5 --no-plots --out " +
+                                dir.string();
+  const Result quiet = run(short_run + " --quiet");
+  ASSERT_EQ(quiet.code, 0) << quiet.output;
+  EXPECT_EQ(quiet.output, "");
+  const Result normal = run(short_run);
+  ASSERT_EQ(normal.code, 0) << normal.output;
+  EXPECT_NE(normal.output.find("heavesim run:"), std::string::npos) << normal.output;
+  EXPECT_EQ(normal.output.find("integrator statistics"), std::string::npos) << normal.output;
+  const Result verbose = run(short_run + " -v");
+  ASSERT_EQ(verbose.code, 0) << verbose.output;
+  for (const char* k : {"p_G0", "natural period", "integrator statistics", "error_test_failures", "linear_solves"})
+    EXPECT_NE(verbose.output.find(k), std::string::npos) << k << "\n" << verbose.output;
+  for (const char* cmd : {"run --out " , "compare --out ", "sweep --param waves.amplitude=1 --out ", "validate --out "}) {
+    const Result both = run(std::string(cmd) + dir.string() + "/both --quiet --verbose");
+    EXPECT_EQ(both.code, 2) << cmd << both.output;
+    EXPECT_NE(both.output.find("--quiet and --verbose exclude each other"), std::string::npos) << both.output;
+    EXPECT_FALSE(std::filesystem::exists(dir / "both" / "summary.json"));
+  }
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Cli, RunRigRejectsBadScenariosBeforeWritingAnything) {
   const auto dir = tempDir("rigbad");
   std::filesystem::create_directories(dir);
