@@ -1,4 +1,4 @@
-// heavesim compare [SCENARIO.yaml] --integrators rk4,cvode-adams,cvode-bdf --tolerances 1e-4,1e-6,1e-8
+// heavesim compare [SCENARIO.yaml] --integrators rk4,cvode-adams,cvode-bdf,ida --tolerances 1e-4,1e-6,1e-8
 //                  [--rk4-steps 0.02,0.01,0.005] [--reference-rtol 1e-11] [--out DIR]
 // The integrator comparison: every integrator at every tolerance (RK4 at every step) on the same
 // rig scenario, error of the crown-block heave and the hook load against a tight reference run,
@@ -73,9 +73,9 @@ int cmdCompare(int argc, char** argv) {
       "Options");
   opts.add_options()("help,h", "show this help")
       ("integrators", po::value<std::string>()->default_value("rk4,cvode-adams,cvode-bdf"),
-       "comma-separated: rk4, cvode-adams, cvode-bdf")
+       "comma-separated: rk4, cvode-adams, cvode-bdf, ida (the rig's DAE form, constraints exact)")
       ("tolerances", po::value<std::string>()->default_value("1e-4,1e-6,1e-8"),
-       "CVODE tolerances (rtol = atol), comma-separated")
+       "CVODE / IDA tolerances (rtol = atol, atol in state units), comma-separated")
       ("rk4-steps", po::value<std::string>()->default_value("0.02,0.01,0.005"), "RK4 steps, s, comma-separated")
       ("reference-rtol", po::value<double>()->default_value(1e-11), "tolerance of the CVODE BDF reference run")
       ("set", po::value<std::vector<std::string>>()->composing(), "override a scenario key (repeatable)")
@@ -91,9 +91,6 @@ int cmdCompare(int argc, char** argv) {
 
   std::vector<Method> methods;
   for (const auto& m : splitList(vm["integrators"].as<std::string>())) {
-    if (m == "ida")
-      throw UsageError("--integrators: ida is not available for the rig yet (the rig runs as an ODE with "
-                       "constraint stabilisation; IDA is used for the seven-body DAE)");
     try {
       methods.push_back(parseMethod(m));
     } catch (const std::invalid_argument& e) {
@@ -114,8 +111,14 @@ int cmdCompare(int argc, char** argv) {
     makeOutputDirectory(out);
   }
 
-  IntegratorOptions ref_opt = sc.integrator;
-  ref_opt.method = Method::CvodeBdf;
+  // the scenario's integrator.linear_solver (klu: the rig's DAE form only) applies to the ida runs
+  auto optionsFor = [&](Method m) {
+    IntegratorOptions o = sc.integrator;
+    o.method = m;
+    if (m != Method::Ida) o.linear_solver = LinearSolver::Dense;
+    return o;
+  };
+  IntegratorOptions ref_opt = optionsFor(Method::CvodeBdf);
   ref_opt.rtol = ref_opt.atol = ref_tol;
   const Trace ref = runOnce(sc, ref_opt);
   if (!ref.summary.error.empty()) throw std::runtime_error("the reference run failed: " + ref.summary.error);
@@ -135,8 +138,7 @@ int cmdCompare(int argc, char** argv) {
     const bool rk4 = m == Method::RK4;
     const Eigen::VectorXd& values = rk4 ? steps : tols;
     for (double value : values) {
-      IntegratorOptions o = sc.integrator;
-      o.method = m;
+      IntegratorOptions o = optionsFor(m);
       if (rk4)
         o.dt = value;
       else

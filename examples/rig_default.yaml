@@ -72,11 +72,15 @@ simulation:
   output_step: 0.05           # s
   analysis_start: 120        # steady-state window for the amplitudes starts here, s
 integrator:
-  method: cvode-bdf          # rk4 | cvode-adams | cvode-bdf
-  rtol: 1e-08                # CVODE relative tolerance
-  atol: 1e-09                # CVODE absolute tolerance (state units)
+  method: cvode-bdf          # rk4 | cvode-adams | cvode-bdf | ida
+  rtol: 1e-08                # CVODE / IDA relative tolerance
+  atol: 1e-09                # CVODE / IDA absolute tolerance (state units)
   rk4_step: 0.001           # s
-  max_step: 0              # CVODE maximum step, s (0: unlimited)
+  max_step: 0              # CVODE / IDA maximum step, s (0: unlimited)
+  max_steps: 1000000         # CVODE / IDA maximum internal steps per output interval
+  linear_solver: dense      # Newton-matrix solver: dense | klu (klu: ida only)
+  multiplier_atol: 1      # ida: absolute tolerance of the multipliers lambda (N, N m) and mu (m, rad)
+  nonlinear_convergence: 0.03  # ida: Newton convergence coefficient, -
   baumgarte_alpha: 2       # constraint stabilisation, 1/s
   baumgarte_beta: 2        # 1/s
 outputs:

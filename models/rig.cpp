@@ -249,6 +249,7 @@ Built buildModel(const RigParams& p, const DrillStringLoad& load) {
                        rigidInertia(load.string_mass, b.string_com, (load.string_mass * Mat3::Identity()).eval()),
                        "drill_string");
   L.v_stroke = m.idx_v[L.ahc_rod];
+  L.q_stroke = m.idx_q[L.ahc_rod];
 
   const Mat3 to_y = rotX(-0.5 * kPi);  // closure frames: z along the world y axis (revolute axis)
   for (int k = 0; k < 2; ++k) {
@@ -309,6 +310,7 @@ Rig::Rig(const RigParams& params) : params_(params) {
                                         b.string_com, *inputs);
   sys_ = std::make_unique<ConstrainedMultibody>(std::move(b.model), std::move(b.closures),
                                                 std::vector<std::shared_ptr<const AppliedForces>>{forces_});
+  extras_ = std::make_unique<RigExtras>(*this);
   const Model& m = sys_->model();
   AssemblyOptions opt;
   opt.held = {layout_.v_stroke};
@@ -382,7 +384,7 @@ double Rig::stiffness(double s, double h) { return -(statics(s + h).force - stat
 Eigen::VectorXd Rig::initialState() {
   const Model& m = sys_->model();
   const Statics st = statics(params_.initial_stroke);
-  Eigen::VectorXd x = Eigen::VectorXd::Zero(m.nq + m.nv + kAhcStates);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(m.nq + m.nv + RigExtraLayout::size);
   x.head(m.nq) = st.q;
   return x;
 }
@@ -442,6 +444,43 @@ RigCalibration calibrateGeometry(const RigParams& base, double efficiency, doubl
   return c;
 }
 
+void RigExtras::evaluate(double t, const ConstVecRef& q, const ConstVecRef& v, const double* e, double* e_rate) {
+  const RigLayout& L = rig_.layout_;
+  // platform input: the prescribed heave acts as pseudo-gravity on the platform frame
+  const PlatformState ps = platformHeave(rig_.params_.platform, t);
+  rig_.sys_->data().base_acceleration = Vec3(0.0, 0.0, ps.zdd);
+  // AHC controller: e[ahc, ahc + kAhcStates), force on the stroke
+  AhcInput in;
+  in.crown_heave = ps.z + q[L.q_stroke];
+  in.crown_heave_rate = ps.zd + v[L.v_stroke];
+  in.platform_heave = ps.z;
+  in.platform_heave_rate = ps.zd;
+  in.platform_heave_acceleration = ps.zdd;
+  const AhcOutput ahc = activeHeaveCompensator(rig_.ahc_, in, e + RigExtraLayout::ahc);
+  rig_.inputs_->ahc_force = ahc.force;
+  for (int k = 0; k < kAhcStates; ++k) e_rate[RigExtraLayout::ahc + k] = ahc.state_rate[static_cast<size_t>(k)];
+  // further extra states: their rates into e_rate at their RigExtraLayout offset, the force
+  // inputs they drive into *rig_.inputs_
+}
+
+void RigExtras::jacobianPattern(int, int, int oq, int ov, int oe, std::vector<std::pair<int, int>>& p) const {
+  const RigLayout& L = rig_.layout_;
+  // AHC: (z, F)' from the crown heave (q, v of the stroke) and (z, F); F acts on the stroke
+  for (int k = 0; k < kAhcStates; ++k) {
+    const int row = oe + RigExtraLayout::ahc + k;
+    p.emplace_back(row, oq + L.q_stroke);
+    p.emplace_back(row, ov + L.v_stroke);
+    for (int j = 0; j < kAhcStates; ++j) p.emplace_back(row, oe + RigExtraLayout::ahc + j);
+  }
+  for (int j = 0; j < kAhcStates; ++j) p.emplace_back(ov + L.v_stroke, oe + RigExtraLayout::ahc + j);
+}
+
+std::string RigExtras::componentName(int k) const {
+  if (k == RigExtraLayout::ahc) return "ahc integral state z (m s)";
+  if (k == RigExtraLayout::ahc + 1) return "ahc actuator force F (N)";
+  return "e[" + std::to_string(k) + "]";
+}
+
 RigOde::RigOde(Rig& rig)
     : rig_(rig),
       nq_(rig.system().model().nq),
@@ -449,33 +488,21 @@ RigOde::RigOde(Rig& rig)
       qdd_(nv_),
       lambda_(rig.system().nc()),
       qdot_(nq_),
-      xdot_(nq_ + nv_ + kAhcStates) {}
+      xdot_(nq_ + nv_ + RigExtraLayout::size) {}
 
 void RigOde::rhs(double t, const double* x, double* xdot) {
   const Eigen::Map<const Eigen::VectorXd> q(x, nq_), v(x + nq_, nv_);
   Eigen::Map<Eigen::VectorXd> qd(xdot, nq_), vd(xdot + nq_, nv_);
-  const RigLayout& L = rig_.layout_;
-  const PlatformState ps = platformHeave(rig_.params_.platform, t);
-  AhcInput in;
-  in.crown_heave = ps.z + x[L.v_stroke];
-  in.crown_heave_rate = ps.zd + x[nq_ + L.v_stroke];
-  in.platform_heave = ps.z;
-  in.platform_heave_rate = ps.zd;
-  in.platform_heave_acceleration = ps.zdd;
-  const AhcOutput ahc = activeHeaveCompensator(rig_.ahc_, in, x + nq_ + nv_);
-  rig_.inputs_->ahc_force = ahc.force;
+  rig_.extras().evaluate(t, q, v, x + nq_ + nv_, xdot + nq_ + nv_);
   ConstrainedMultibody& sys = rig_.system();
-  sys.data().base_acceleration = Vec3(0.0, 0.0, ps.zdd);
   sys.accelerations(t, q, v, rig_.params_.baumgarte_alpha, rig_.params_.baumgarte_beta, vd, lambda_);
   configurationRate(sys.model(), q, v, qd);
-  xdot[nq_ + nv_] = ahc.state_rate[0];
-  xdot[nq_ + nv_ + 1] = ahc.state_rate[1];
 }
 
 std::string RigOde::componentName(int k) const {
   if (k < nq_) return rig_.sys_->coordinateName(k);
   if (k < nq_ + nv_) return "v[" + std::to_string(k - nq_) + "]";
-  return k == nq_ + nv_ ? "ahc integral state z (m s)" : "ahc actuator force F (N)";
+  return rig_.extras_->componentName(k - nq_ - nv_);
 }
 
 RigOutputs RigOde::outputs(double t, const Eigen::VectorXd& x) {
@@ -484,7 +511,7 @@ RigOutputs RigOde::outputs(double t, const Eigen::VectorXd& x) {
   const Rig& r = rig_;
   RigOutputs o;
   o.platform = platformHeave(r.params_.platform, t);
-  o.stroke = x[L.v_stroke];
+  o.stroke = x[L.q_stroke];
   o.stroke_rate = x[nq_ + L.v_stroke];
   o.stroke_acceleration = xdot_[nq_ + L.v_stroke];
   o.crown_heave = o.platform.z + o.stroke;
@@ -501,7 +528,7 @@ RigOutputs RigOde::outputs(double t, const Eigen::VectorXd& x) {
   o.cylinder_force = gs.force;
   o.gas_energy = gasSpringEnergy(r.gas_, X);
   o.end_stop_force = endStop(r.params_.end_stops, o.stroke, o.stroke_rate).force;
-  o.ahc_force = r.ahc_.enabled ? x[nq_ + nv_ + 1] : 0.0;
+  o.ahc_force = r.ahc_.enabled ? x[nq_ + nv_ + RigExtraLayout::ahc + 1] : 0.0;
   const double g = r.params_.drill_string.gravity;
   o.hook_load = r.load_.string_mass * (g + o.platform.zdd + o.stroke_acceleration) - r.buoyancy_;
   ConstrainedMultibody& sys = rig_.system();
@@ -511,6 +538,14 @@ RigOutputs RigOde::outputs(double t, const Eigen::VectorXd& x) {
   o.kinetic_energy = kineticEnergy(m, sys.data());
   o.potential_energy = potentialEnergy(m, sys.data()) - r.buoyancy_ * sys.data().X_world_body[L.string].p.z();
   return o;
+}
+
+RigDae::RigDae(Rig& rig) : ConstrainedDae(rig.system(), &rig.extras()), rig_(rig) {}
+
+void RigDae::initialValues(Eigen::VectorXd& y, Eigen::VectorXd& yp) {
+  const Model& m = rig_.system().model();
+  const Eigen::VectorXd x = rig_.initialState();
+  ConstrainedDae::initialValues(0.0, x.head(m.nq), x.segment(m.nq, m.nv), x.tail(RigExtraLayout::size), y, yp);
 }
 
 }  // namespace heavesim

@@ -26,8 +26,14 @@
 // Forces (one AppliedForces element, RigForces): gas spring on the two rod coordinates (one
 // shared circuit, V = V_G0 + A_C (x_l + x_r)), Stribeck seal friction on each rod coordinate,
 // end stops on the stroke s, AHC force on s (its controller state z and actuator force F are
-// integrator states of RigOde), buoyancy of the drill string in the (earth-fixed) mud.
-// The full state is x = (q, v, z_ahc, F_ahc).
+// integrator states), buoyancy of the drill string in the (earth-fixed) mud.
+//
+// Two formulations share ONE evaluation of everything that is not multibody dynamics (RigExtras:
+// platform input, AHC controller, force inputs, rates of the extra states e, layout RigExtraLayout):
+//   RigOde  x = (q, v, e) for RK4 / CVODE, closures by Baumgarte stabilisation;
+//   RigDae  y = (q, v, e, lambda, mu) for IDA: ConstrainedDae (stabilised index 2, g = 0 and
+//           G v = 0 exactly) with the rig's RigExtras.
+// Today e = (z_ahc, F_ahc).
 #pragma once
 
 #include <memory>
@@ -135,6 +141,34 @@ struct RigLayout {
   int crown = 0, string = 0, ahc_rod = 0;
   int tube[2]{}, rod[2]{}, lower[2]{}, upper[2]{};
   int v_stroke = 0, v_rod[2]{};      ///< velocity indices (1-DOF joints: q index = v index)
+  int q_stroke = 0;                  ///< configuration index of the stroke (= v_stroke while no joint before it has nq != nv)
+};
+
+/// Layout of the rig's extra (non-mechanical) states e: offsets into e, which follows (q, v) in
+/// RigOde's x and precedes the multipliers in the DAE's y. To add states (e.g. radiation states,
+/// elastic string states): give them an offset here after the existing ones, grow `size`, and
+/// extend the three RigExtras functions (evaluate: their rates and the force inputs they drive;
+/// jacobianPattern: their couplings; componentName).
+struct RigExtraLayout {
+  static constexpr int ahc = 0;      ///< [ahc, ahc + kAhcStates): AHC integral state z (m s), actuator force F (N)
+  static constexpr int size = ahc + kAhcStates;
+};
+
+class Rig;
+
+/// The non-mechanical part of the rig's equations, shared by RigOde and the DAE form: platform
+/// heave input (Data::base_acceleration), AHC controller, force inputs (RigForceInputs), rates of
+/// the extra states. No allocation.
+class RigExtras : public ExtraStates {
+ public:
+  explicit RigExtras(Rig& rig) : rig_(rig) {}
+  int size() const override { return RigExtraLayout::size; }
+  void evaluate(double t, const ConstVecRef& q, const ConstVecRef& v, const double* e, double* e_rate) override;
+  void jacobianPattern(int nq, int nv, int oq, int ov, int oe, std::vector<std::pair<int, int>>& p) const override;
+  std::string componentName(int k) const override;
+
+ private:
+  Rig& rig_;
 };
 
 /// Output quantities at one state.
@@ -191,11 +225,14 @@ class Rig {
   /// Effective vertical stiffness -dF/ds at stroke s, N/m (central difference, h in m).
   double stiffness(double s, double h = 1e-3);
 
-  /// Initial state x0 = (q, v, z, F) at rest at the initial stroke.
+  /// Initial state x0 = (q, v, e) at rest at the initial stroke (assembled, e = 0).
   Eigen::VectorXd initialState();
+  /// The shared non-mechanical part (extra states e, inputs); see RigExtras.
+  RigExtras& extras() { return *extras_; }
 
  private:
   friend class RigOde;
+  friend class RigExtras;
   RigParams params_;
   RigLayout layout_;
   GasSpringParams gas_;
@@ -206,6 +243,7 @@ class Rig {
   std::shared_ptr<RigForceInputs> inputs_;
   std::shared_ptr<RigForces> forces_;
   std::unique_ptr<ConstrainedMultibody> sys_;
+  std::unique_ptr<RigExtras> extras_;
   RedundancyReport redundancy_;
   Eigen::VectorXd q_ref_;
   double computeForceAtRest(const Eigen::VectorXd& q, const Eigen::VectorXd& tangent);
@@ -234,20 +272,36 @@ struct RigCalibration {
 RigCalibration calibrateGeometry(const RigParams& base, double efficiency = 0.967, double wave_period = 10.0,
                                  double factor_efficiency = 1.0, double factor_neutral = 1.8);
 
-/// x = (q, v, z_ahc, F_ahc): the rig as an OdeSystem (CVODE / RK4).
+/// x = (q, v, e): the rig as an OdeSystem (CVODE / RK4), constraints by Baumgarte stabilisation.
 class RigOde : public OdeSystem {
  public:
   explicit RigOde(Rig& rig);
-  int size() const override { return nq_ + nv_ + kAhcStates; }
+  int size() const override { return nq_ + nv_ + RigExtraLayout::size; }
   void rhs(double t, const double* x, double* xdot) override;
   std::string componentName(int k) const override;
   /// Output quantities at (t, x) (evaluates the right-hand side once; not for the hot path).
+  /// Also for the DAE form: x = the first nq + nv + ne entries of its y.
   RigOutputs outputs(double t, const Eigen::VectorXd& x);
 
  private:
   Rig& rig_;
   int nq_, nv_;
   Eigen::VectorXd qdd_, lambda_, qdot_, xdot_;
+};
+
+/// The rig in the DAE form (IDA): y = (q, v, e, lambda, mu); see ConstrainedDae.
+class RigDae : public ConstrainedDae {
+ public:
+  explicit RigDae(Rig& rig);
+  using ConstrainedDae::initialValues;  // at any consistent (t, q, v, e)
+  /// Consistent (y0, y0') at the rig's initial state (at rest, assembled): lambda from the
+  /// constrained accelerations, mu = 0.
+  void initialValues(Eigen::VectorXd& y, Eigen::VectorXd& yp);
+  /// The ODE state x = (q, v, e) of y.
+  Eigen::VectorXd odeState(const Eigen::VectorXd& y) const { return y.head(multiplierOffset()); }
+
+ private:
+  Rig& rig_;
 };
 
 }  // namespace heavesim

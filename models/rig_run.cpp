@@ -47,29 +47,43 @@ RigRunSummary runRig(Rig& rig, const IntegratorOptions& options, double duration
   const EndStopParams& stops = rig.params().end_stops;
   bool first = true, in_contact = false;
   const auto start = std::chrono::steady_clock::now();
+  auto record = [&](double t, const Eigen::VectorXd& x) {
+    const RigOutputs o = ode.outputs(t, x);
+    ts.push_back(t), zp.push_back(o.platform.z), zc.push_back(o.crown_heave);
+    if (first) {
+      s.stroke_min = s.stroke_max = o.stroke;
+      s.min_gas_pressure = s.max_gas_pressure = o.gas_pressure;
+      s.min_hook_load = s.max_hook_load = o.hook_load;
+      first = false;
+    }
+    s.stroke_min = std::min(s.stroke_min, o.stroke), s.stroke_max = std::max(s.stroke_max, o.stroke);
+    s.min_gas_pressure = std::min(s.min_gas_pressure, o.gas_pressure);
+    s.max_gas_pressure = std::max(s.max_gas_pressure, o.gas_pressure);
+    s.min_hook_load = std::min(s.min_hook_load, o.hook_load);
+    s.max_hook_load = std::max(s.max_hook_load, o.hook_load);
+    s.max_constraint_residual = std::max(s.max_constraint_residual, o.constraint_residual);
+    const bool contact = endStopGap(stops, o.stroke) <= 0.0;
+    if (contact && !in_contact) s.end_stop_hits.push_back({t, o.stroke > 0.0});
+    in_contact = contact;
+    s.t_end = t;
+    if (observe) observe(t, o);
+  };
+  const std::vector<double> times = outputTimes(0.0, duration, output_step);
   try {
-    s.stats = integrate(ode, rig.initialState(), outputTimes(0.0, duration, output_step), options,
-                        [&](double t, const Eigen::VectorXd& x) {
-                          const RigOutputs o = ode.outputs(t, x);
-                          ts.push_back(t), zp.push_back(o.platform.z), zc.push_back(o.crown_heave);
-                          if (first) {
-                            s.stroke_min = s.stroke_max = o.stroke;
-                            s.min_gas_pressure = s.max_gas_pressure = o.gas_pressure;
-                            s.min_hook_load = s.max_hook_load = o.hook_load;
-                            first = false;
-                          }
-                          s.stroke_min = std::min(s.stroke_min, o.stroke), s.stroke_max = std::max(s.stroke_max, o.stroke);
-                          s.min_gas_pressure = std::min(s.min_gas_pressure, o.gas_pressure);
-                          s.max_gas_pressure = std::max(s.max_gas_pressure, o.gas_pressure);
-                          s.min_hook_load = std::min(s.min_hook_load, o.hook_load);
-                          s.max_hook_load = std::max(s.max_hook_load, o.hook_load);
-                          s.max_constraint_residual = std::max(s.max_constraint_residual, o.constraint_residual);
-                          const bool contact = endStopGap(stops, o.stroke) <= 0.0;
-                          if (contact && !in_contact) s.end_stop_hits.push_back({t, o.stroke > 0.0});
-                          in_contact = contact;
-                          s.t_end = t;
-                          if (observe) observe(t, o);
-                        });
+    if (options.method == Method::Ida) {
+      // the DAE form: same outputs, evaluated by RigOde::outputs at x = (q, v, e) of y
+      RigDae dae(rig);
+      Eigen::VectorXd y0, yp0, x(dae.multiplierOffset());
+      dae.initialValues(y0, yp0);
+      DaeOptions d = daeOptions(options);
+      d.atol_per_component = dae.absoluteTolerances(options.atol, options.multiplier_atol);
+      s.stats = integrateDae(dae, y0, yp0, times, d, [&](double t, const Eigen::VectorXd& y, const Eigen::VectorXd&) {
+        x = y.head(x.size());
+        record(t, x);
+      });
+    } else {
+      s.stats = integrate(ode, rig.initialState(), times, options, record);
+    }
   } catch (const IntegrationError& e) {
     s.error = e.what();
     s.stats = e.stats;

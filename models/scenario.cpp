@@ -55,6 +55,8 @@ Scenario::Scenario() {
   integrator.rtol = 1e-8;
   integrator.atol = 1e-9;
   integrator.dt = 1e-3;
+  // IDA on the rig: a tighter corrector than IDA's 0.33 halves the steps (bench/README.md)
+  integrator.ida_nonlinear_convergence = 0.03;
 }
 
 Scenario parseScenario(const InputNode& root) {
@@ -171,12 +173,25 @@ Scenario parseScenario(const InputNode& root) {
     if (auto c = n->optional("analysis_start")) s.analysis_start = c->asDouble(0.0, 1e300);
   }
   if (auto n = section(root, "integrator")) {
-    n->checkKeys({"method", "rtol", "atol", "rk4_step", "max_step", "baumgarte_alpha", "baumgarte_beta"});
-    if (auto c = n->optional("method")) s.integrator.method = parseMethod(c->asChoice({"rk4", "cvode-adams", "cvode-bdf"}));
+    n->checkKeys({"method", "rtol", "atol", "rk4_step", "max_step", "max_steps", "linear_solver",
+                  "multiplier_atol", "nonlinear_convergence",
+                  "baumgarte_alpha", "baumgarte_beta"});
+    if (auto c = n->optional("method"))
+      s.integrator.method = parseMethod(c->asChoice({"rk4", "cvode-adams", "cvode-bdf", "ida"}));
     if (auto c = n->optional("rtol")) s.integrator.rtol = c->asPositive();
     if (auto c = n->optional("atol")) s.integrator.atol = c->asPositive();
     if (auto c = n->optional("rk4_step")) s.integrator.dt = c->asPositive();
     if (auto c = n->optional("max_step")) s.integrator.max_step = c->asDouble(0.0, 1e300);
+    if (auto c = n->optional("max_steps")) s.integrator.max_steps = c->asInt(1, 1000000000);
+    if (auto c = n->optional("linear_solver")) {
+      s.integrator.linear_solver = c->asChoice({"dense", "klu"}) == "klu" ? LinearSolver::Klu : LinearSolver::Dense;
+      // the rig's ODE form has no sparse Jacobian pattern (yet): KLU is for its DAE form
+      if (s.integrator.linear_solver == LinearSolver::Klu && s.integrator.method != Method::Ida)
+        c->failMessage(std::string("expected dense with method ") + methodName(s.integrator.method) +
+                       " (klu needs method ida), got klu");
+    }
+    if (auto c = n->optional("multiplier_atol")) s.integrator.multiplier_atol = c->asPositive();
+    if (auto c = n->optional("nonlinear_convergence")) s.integrator.ida_nonlinear_convergence = c->asDouble(1e-6, 1.0);
     get(*n, "baumgarte_alpha", r.baumgarte_alpha);
     get(*n, "baumgarte_beta", r.baumgarte_beta);
   }
@@ -342,11 +357,18 @@ std::string scenarioYaml(const Scenario& s) {
        "  output_step: " << fmt(s.output_step) << "           # s\n"
        "  analysis_start: " << fmt(s.analysis_start) << "        # steady-state window for the amplitudes starts here, s\n"
        "integrator:\n"
-       "  method: " << methodName(s.integrator.method) << "          # rk4 | cvode-adams | cvode-bdf\n"
-       "  rtol: " << fmt(s.integrator.rtol) << "                # CVODE relative tolerance\n"
-       "  atol: " << fmt(s.integrator.atol) << "                # CVODE absolute tolerance (state units)\n"
+       "  method: " << methodName(s.integrator.method) << "          # rk4 | cvode-adams | cvode-bdf | ida\n"
+       "  rtol: " << fmt(s.integrator.rtol) << "                # CVODE / IDA relative tolerance\n"
+       "  atol: " << fmt(s.integrator.atol) << "                # CVODE / IDA absolute tolerance (state units)\n"
        "  rk4_step: " << fmt(s.integrator.dt) << "           # s\n"
-       "  max_step: " << fmt(s.integrator.max_step) << "              # CVODE maximum step, s (0: unlimited)\n"
+       "  max_step: " << fmt(s.integrator.max_step) << "              # CVODE / IDA maximum step, s (0: unlimited)\n"
+       "  max_steps: " << s.integrator.max_steps << "         # CVODE / IDA maximum internal steps per output interval\n"
+       "  linear_solver: " << (s.integrator.linear_solver == LinearSolver::Klu ? "klu" : "dense")
+    << "      # Newton-matrix solver: dense | klu (klu: ida only)\n"
+       "  multiplier_atol: " << fmt(s.integrator.multiplier_atol)
+    << "      # ida: absolute tolerance of the multipliers lambda (N, N m) and mu (m, rad)\n"
+       "  nonlinear_convergence: " << fmt(s.integrator.ida_nonlinear_convergence)
+    << "  # ida: Newton convergence coefficient, -\n"
        "  baumgarte_alpha: " << fmt(r.baumgarte_alpha) << "       # constraint stabilisation, 1/s\n"
        "  baumgarte_beta: " << fmt(r.baumgarte_beta) << "        # 1/s\n"
        "outputs:\n"

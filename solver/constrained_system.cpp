@@ -240,14 +240,37 @@ IntegratorStats integrateConstrained(ConstrainedOde& ode, const Eigen::VectorXd&
   return total;
 }
 
-ConstrainedDae::ConstrainedDae(ConstrainedMultibody& sys)
-    : sys_(sys), nq_(sys.model().nq), nv_(sys.model().nv), nc_(sys.nc()), w_(sys.model().nv), qdot_(sys.model().nq) {}
+void ExtraStates::jacobianPattern(int nq, int nv, int oq, int ov, int oe, std::vector<std::pair<int, int>>& p) const {
+  const int ne = size();
+  for (int k = oe; k < oe + ne; ++k) {
+    for (int j = oq; j < oq + nq; ++j) p.emplace_back(k, j);
+    for (int j = ov; j < ov + nv; ++j) p.emplace_back(k, j);
+    for (int j = oe; j < oe + ne; ++j) p.emplace_back(k, j);
+  }
+  for (int i = ov; i < ov + nv; ++i)
+    for (int j = oe; j < oe + ne; ++j) p.emplace_back(i, j);
+}
+
+ConstrainedDae::ConstrainedDae(ConstrainedMultibody& sys, ExtraStates* extras)
+    : sys_(sys),
+      extras_(extras),
+      nq_(sys.model().nq),
+      nv_(sys.model().nv),
+      ne_(extras ? extras->size() : 0),
+      nc_(sys.nc()),
+      w_(sys.model().nv),
+      qdot_(sys.model().nq),
+      e_rate_(ne_) {}
 
 void ConstrainedDae::residual(double t, const double* y, const double* yp, double* res) {
-  const Eigen::Map<const Eigen::VectorXd> q(y, nq_), v(y + nq_, nv_), lambda(y + nq_ + nv_, nc_),
-      mu(y + nq_ + nv_ + nc_, nc_);
+  const int oe = nq_ + nv_, ol = oe + ne_, om = ol + nc_;
+  const Eigen::Map<const Eigen::VectorXd> q(y, nq_), v(y + nq_, nv_), lambda(y + ol, nc_), mu(y + om, nc_);
   const Eigen::Map<const Eigen::VectorXd> qp(yp, nq_), vp(yp + nq_, nv_);
-  Eigen::Map<Eigen::VectorXd> rq(res, nq_), rv(res + nq_, nv_), rl(res + nq_ + nv_, nc_), rm(res + nq_ + nv_ + nc_, nc_);
+  Eigen::Map<Eigen::VectorXd> rq(res, nq_), rv(res + nq_, nv_), rl(res + ol, nc_), rm(res + om, nc_);
+  if (extras_) {
+    extras_->evaluate(t, q, v, y + oe, e_rate_.data());  // inputs of the force elements first
+    for (int k = 0; k < ne_; ++k) res[oe + k] = yp[oe + k] - e_rate_[k];
+  }
   sys_.dynamicsTerms(t, q, v);  // leaves the body poses of q in data()
   sys_.evaluate(true, false);
   const Eigen::MatrixXd& G = sys_.G();
@@ -263,12 +286,12 @@ void ConstrainedDae::residual(double t, const double* y, const double* yp, doubl
 }
 
 void ConstrainedDae::differentialIds(double* id) const {
-  for (int k = 0; k < size(); ++k) id[k] = k < nq_ + nv_ ? 1.0 : 0.0;
+  for (int k = 0; k < size(); ++k) id[k] = k < nq_ + nv_ + ne_ ? 1.0 : 0.0;
 }
 
 std::vector<std::pair<int, int>> ConstrainedDae::jacobianPattern() const {
   std::vector<std::pair<int, int>> p;
-  const int oq = 0, ov = nq_, ol = nq_ + nv_, om = nq_ + nv_ + nc_;
+  const int oq = 0, ov = nq_, oe = nq_ + nv_, ol = oe + ne_, om = ol + nc_;
   auto block = [&](int r0, int nr, int c0, int ncol) {
     for (int j = c0; j < c0 + ncol; ++j)
       for (int i = r0; i < r0 + nr; ++i) p.emplace_back(i, j);
@@ -282,31 +305,46 @@ std::vector<std::pair<int, int>> ConstrainedDae::jacobianPattern() const {
   block(ol, nc_, oq, nq_);  // G v rows: q, v
   block(ol, nc_, ov, nv_);
   block(om, nc_, oq, nq_);  // g rows: q
+  if (extras_) {            // e rows: e' (diagonal) and the extras' couplings; v rows: forces on e
+    for (int k = oe; k < oe + ne_; ++k) p.emplace_back(k, k);
+    extras_->jacobianPattern(nq_, nv_, oq, ov, oe, p);
+  }
   return p;
 }
 
 std::string ConstrainedDae::componentName(int k) const {
   if (k < nq_) return sys_.coordinateName(k);
   if (k < nq_ + nv_) return "v[" + std::to_string(k - nq_) + "]";
-  if (k < nq_ + nv_ + nc_) return "lambda[" + std::to_string(k - nq_ - nv_) + "] (" + sys_.rowName(k - nq_ - nv_) + ")";
-  return "mu[" + std::to_string(k - nq_ - nv_ - nc_) + "] (" + sys_.rowName(k - nq_ - nv_ - nc_) + ")";
+  if (k < nq_ + nv_ + ne_) return extras_->componentName(k - nq_ - nv_);
+  const int l = k - nq_ - nv_ - ne_;
+  if (l < nc_) return "lambda[" + std::to_string(l) + "] (" + sys_.rowName(l) + ")";
+  return "mu[" + std::to_string(l - nc_) + "] (" + sys_.rowName(l - nc_) + ")";
 }
 
 void ConstrainedDae::initialValues(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v, Eigen::VectorXd& y,
                                    Eigen::VectorXd& yp) {
+  initialValues(t, q, v, Eigen::VectorXd(), y, yp);
+}
+
+void ConstrainedDae::initialValues(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+                                   const Eigen::VectorXd& e, Eigen::VectorXd& y, Eigen::VectorXd& yp) {
   if (q.size() != nq_ || v.size() != nv_) throw std::invalid_argument("ConstrainedDae::initialValues: wrong q or v size");
-  Eigen::VectorXd qdd(nv_), lambda(nc_), qdot(nq_);
+  if (e.size() != ne_)
+    throw std::invalid_argument("ConstrainedDae::initialValues: " + std::to_string(e.size()) + " extra states, the system has " +
+                                std::to_string(ne_));
+  Eigen::VectorXd qdd(nv_), lambda(nc_), qdot(nq_), e_rate(ne_);
+  if (extras_) extras_->evaluate(t, q, v, e.data(), e_rate.data());
   sys_.accelerations(t, q, v, 0.0, 0.0, qdd, lambda);
   configurationRate(sys_.model(), q, v, qdot);
   y.setZero(size());
   yp.setZero(size());
-  y << q, v, lambda, Eigen::VectorXd::Zero(nc_);
-  yp << qdot, qdd, Eigen::VectorXd::Zero(2 * nc_);
+  y << q, v, e, lambda, Eigen::VectorXd::Zero(nc_);
+  yp << qdot, qdd, e_rate, Eigen::VectorXd::Zero(2 * nc_);
 }
 
 std::vector<double> ConstrainedDae::absoluteTolerances(double atol, double multiplier_atol) const {
   std::vector<double> a(static_cast<size_t>(size()), atol);
-  for (int k = nq_ + nv_; k < size(); ++k) a[static_cast<size_t>(k)] = multiplier_atol;
+  for (int k = nq_ + nv_ + ne_; k < size(); ++k) a[static_cast<size_t>(k)] = multiplier_atol;
   return a;
 }
 

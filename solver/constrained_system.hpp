@@ -2,14 +2,18 @@
 //   ConstrainedOde  x = (q, v) for CVODE / RK4: at each right-hand side the accelerations and
 //                   multipliers solve [M G^T; G 0] [v'; lambda] = [f; -Gdot v - 2 a G v - b^2 g]
 //                   (Baumgarte stabilisation with rates a, b in 1/s; a = b = 0: none).
-//   ConstrainedDae  y = (q, v, lambda, mu) for IDA, stabilised index 2 (Gear-Gupta-Leimkuhler):
-//                     q' = qdot(q, v + G^T mu),  M v' = f - G^T lambda,  G v = 0,  g(q) = 0.
+//   ConstrainedDae  y = (q, v, e, lambda, mu) for IDA, stabilised index 2 (Gear-Gupta-Leimkuhler):
+//                     q' = qdot(q, v + G^T mu),  M v' = f - G^T lambda,  e' = r(t, q, v, e),
+//                     G v = 0,  g(q) = 0;
+//                   e: the optional non-mechanical differential states of an ExtraStates
+//                   (controller, radiation, ... states; none by default).
 // Sign convention (both): M v' = f - G^T lambda, f = applied generalised forces minus the bias
 // forces C(q, v) (+ gravity). Nothing allocates on the right-hand-side / residual path.
 #pragma once
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -30,6 +34,27 @@ class AppliedForces {
   virtual ~AppliedForces() = default;
   virtual void apply(double t, const Model& model, const Data& data, const ConstVecRef& q, const ConstVecRef& v,
                      VecRef tau, Force* f_ext) const = 0;
+};
+
+/// Non-mechanical differential states e coupled to a ConstrainedMultibody (controller states,
+/// radiation states, ...) together with the time-dependent inputs of its force elements (e.g. a
+/// prescribed base acceleration): the one function both an ODE form (x = (q, v, e)) and the DAE
+/// form (ConstrainedDae) evaluate before the multibody dynamics at the same (t, q, v).
+class ExtraStates {
+ public:
+  virtual ~ExtraStates() = default;
+  virtual int size() const = 0;
+  /// At (t, q, v, e): sets the inputs of the force elements and of the multibody Data (e.g.
+  /// Data::base_acceleration) for the evaluation that follows at the same (t, q, v), and writes
+  /// e' = r(t, q, v, e) into e_rate. Called before that evaluation (the kinematics in Data are not
+  /// those of q). Must not allocate and keep no history. May throw.
+  virtual void evaluate(double t, const ConstVecRef& q, const ConstVecRef& v, const double* e, double* e_rate) = 0;
+  /// Structural couplings, appended to `p` as (row, col) with the offsets oq, ov, oe of q, v and e
+  /// in the state vector: rows oe + k (r_k depends on q, v, e) and rows ov + i (the generalised force
+  /// on v_i depends on e). The e diagonal is added by the caller. Default: dense.
+  virtual void jacobianPattern(int nq, int nv, int oq, int ov, int oe, std::vector<std::pair<int, int>>& p) const;
+  /// Name of e[k] for failure reports.
+  virtual std::string componentName(int k) const { return "e[" + std::to_string(k) + "]"; }
 };
 
 /// Linear spring-damper between point_a on body a and point_b on body b (body frames; 0 = world):
@@ -147,29 +172,35 @@ IntegratorStats integrateConstrained(ConstrainedOde& ode, const Eigen::VectorXd&
                                      const IntegratorOptions& options, bool project, const Observer& observe,
                                      double* max_drift = nullptr);
 
-/// y = (q, v, lambda, mu); see the file comment.
+/// y = (q, v, e, lambda, mu); see the file comment.
 class ConstrainedDae : public DaeSystem {
  public:
-  explicit ConstrainedDae(ConstrainedMultibody& sys);
-  int size() const override { return nq_ + nv_ + 2 * nc_; }
+  /// `sys` must be assembled; `extras` (optional, may be null: no e) and `sys` must outlive this.
+  explicit ConstrainedDae(ConstrainedMultibody& sys, ExtraStates* extras = nullptr);
+  int size() const override { return nq_ + nv_ + ne_ + 2 * nc_; }
+  int extraOffset() const { return nq_ + nv_; }              ///< index of e[0] in y
+  int multiplierOffset() const { return nq_ + nv_ + ne_; }   ///< index of lambda[0] in y
   void residual(double t, const double* y, const double* yp, double* res) override;
   void differentialIds(double* id) const override;
   std::vector<std::pair<int, int>> jacobianPattern() const override;
   std::string componentName(int k) const override;
 
-  /// Consistent (y, y') from consistent (q, v): lambda and v' from the constrained
-  /// acceleration system, mu = 0.
+  /// Consistent (y, y') from consistent (q, v) (and e, size ne; empty without extras): e' from
+  /// the extras, lambda and v' from the constrained acceleration system, mu = 0.
   void initialValues(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v, Eigen::VectorXd& y,
                      Eigen::VectorXd& yp);
-  /// Absolute tolerances: `atol` on q and v, `multiplier_atol` on lambda and mu (see
+  void initialValues(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::VectorXd& e,
+                     Eigen::VectorXd& y, Eigen::VectorXd& yp);
+  /// Absolute tolerances: `atol` on q, v and e, `multiplier_atol` on lambda and mu (see
   /// DaeOptions::atol_per_component).
   std::vector<double> absoluteTolerances(double atol, double multiplier_atol) const;
   ConstrainedMultibody& system() { return sys_; }
 
  private:
   ConstrainedMultibody& sys_;
-  int nq_, nv_, nc_;
-  Eigen::VectorXd w_, qdot_;
+  ExtraStates* extras_;
+  int nq_, nv_, ne_, nc_;
+  Eigen::VectorXd w_, qdot_, e_rate_;
 };
 
 }  // namespace heavesim

@@ -85,7 +85,9 @@ int sparseJacobianCallback(realtype t, realtype cj, N_Vector y, N_Vector yp, N_V
     for (int j = 0; j <= c->n; ++j) colptr[j] = c->colptr[static_cast<size_t>(j)];
     for (size_t k = 0; k < c->rowind.size(); ++k) rowind[k] = c->rowind[k];
     for (int j = 0; j < c->n; ++j) {
-      double inc = srur * std::max({std::abs(yv[j]), std::abs(h * ypv[j]), 1.0 / w[j]});
+      // IDA's own difference-quotient increment (idaLsDenseDQJac): 1/w is not scaled by srur
+      // (otherwise components near 0 get increments ~ 1e-8 atol, lost in round-off)
+      double inc = std::max(srur * std::max(std::abs(yv[j]), std::abs(h * ypv[j])), 1.0 / w[j]);
       if (h * ypv[j] < 0.0) inc = -inc;
       inc = (yv[j] + inc) - yv[j];
       y1[j] = yv[j] + inc;
@@ -135,6 +137,17 @@ IntegratorStats collectStats(void* mem, const IdaContext& c) {
 }
 
 }  // namespace
+
+DaeOptions daeOptions(const IntegratorOptions& o) {
+  DaeOptions d;
+  d.rtol = o.rtol;
+  d.atol = o.atol;
+  d.max_step = o.max_step;
+  d.max_steps = o.max_steps;
+  d.linear_solver = o.linear_solver;
+  d.nonlinear_convergence = o.ida_nonlinear_convergence;
+  return d;
+}
 
 IntegratorStats integrateDae(DaeSystem& system, const Eigen::VectorXd& y0, const Eigen::VectorXd& yp0,
                              const std::vector<double>& times, const DaeOptions& opt, const DaeObserver& observe) {

@@ -53,6 +53,10 @@ struct DaeOptions {
   bool compute_initial_algebraic = false;  ///< IDACalcIC(IDA_YA_YDP_INIT) before the first step
 };
 
+/// DaeOptions from an ODE run's options (method Ida): rtol, atol, max_step, max_steps,
+/// linear_solver, nonlinear_convergence; atol_per_component stays empty (the DAE form knows its multipliers).
+DaeOptions daeOptions(const IntegratorOptions& options);
+
 /// Called at every output time with (t, y, y').
 using DaeObserver = std::function<void(double t, const Eigen::VectorXd& y, const Eigen::VectorXd& yp)>;
 

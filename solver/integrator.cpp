@@ -25,6 +25,7 @@ const char* methodName(Method m) {
     case Method::RK4: return "rk4";
     case Method::CvodeAdams: return "cvode-adams";
     case Method::CvodeBdf: return "cvode-bdf";
+    case Method::Ida: return "ida";
   }
   return "?";
 }
@@ -33,7 +34,8 @@ Method parseMethod(const std::string& s) {
   if (s == "rk4") return Method::RK4;
   if (s == "cvode-adams") return Method::CvodeAdams;
   if (s == "cvode-bdf") return Method::CvodeBdf;
-  throw std::invalid_argument("unknown integrator '" + s + "' (expected rk4, cvode-adams or cvode-bdf)");
+  if (s == "ida") return Method::Ida;
+  throw std::invalid_argument("unknown integrator '" + s + "' (expected rk4, cvode-adams, cvode-bdf or ida)");
 }
 
 const char* jacobianSourceName(JacobianSource s) {
@@ -378,6 +380,8 @@ IntegratorStats integrateCvode(OdeSystem& sys, const Eigen::VectorXd& x0, const 
 IntegratorStats integrate(OdeSystem& system, const Eigen::VectorXd& x0, const std::vector<double>& times,
                           const IntegratorOptions& options, const Observer& observe) {
   checkTimes(times, system.size(), x0);
+  if (options.method == Method::Ida)
+    throw std::invalid_argument("integrate: ida integrates DAE systems (integrateDae), not an OdeSystem");
   if (options.method == Method::RK4) return integrateRk4(system, x0, times, options, observe);
   return integrateCvode(system, x0, times, options, observe);
 }

@@ -37,14 +37,16 @@ class OdeSystem {
   virtual void jacobian(double t, const double* x, const double* f, double* values);
 };
 
-enum class Method { RK4, CvodeAdams, CvodeBdf };
+/// Ida: SUNDIALS IDA on a DAE form of the system (integrateDae, solver/dae.hpp; daeOptions()
+/// maps these options); integrate() rejects it.
+enum class Method { RK4, CvodeAdams, CvodeBdf, Ida };
 
 const char* methodName(Method m);
-/// Parses "rk4", "cvode-adams", "cvode-bdf"; throws std::invalid_argument otherwise.
+/// Parses "rk4", "cvode-adams", "cvode-bdf", "ida"; throws std::invalid_argument otherwise.
 Method parseMethod(const std::string& s);
 
-/// Newton-matrix linear solver of CVODE BDF (and Adams with adams_newton): dense LU, or KLU on
-/// the system's sparse pattern (needs jacobianPattern()).
+/// Newton-matrix linear solver of CVODE BDF (and Adams with adams_newton) and IDA: dense LU, or
+/// KLU on the system's sparse pattern (needs jacobianPattern()).
 enum class LinearSolver { Dense, Klu };
 
 /// Where df/dx comes from. Auto: the analytic Jacobian if the system has one, otherwise colored
@@ -54,8 +56,13 @@ const char* jacobianSourceName(JacobianSource s);
 
 struct IntegratorOptions {
   Method method = Method::CvodeBdf;
-  double rtol = 1e-8;           ///< relative tolerance (CVODE)
-  double atol = 1e-10;          ///< absolute tolerance (CVODE), same unit as each component
+  double rtol = 1e-8;           ///< relative tolerance (CVODE, IDA)
+  double atol = 1e-10;          ///< absolute tolerance (CVODE, IDA), same unit as each component
+  /// IDA on a constrained DAE form: absolute tolerance on the multipliers lambda (N, N m) and
+  /// mu (m, rad); see DaeOptions::atol_per_component.
+  double multiplier_atol = 1.0;
+  /// IDA: nonlinear convergence coefficient (DaeOptions::nonlinear_convergence; 0 = IDA's 0.33).
+  double ida_nonlinear_convergence = 0.0;
   double dt = 1e-3;             ///< RK4 step, s
   double max_step = 0.0;        ///< CVODE maximum step, s (0 = unlimited)
   long max_steps = 1000000;     ///< CVODE maximum internal steps per output interval

@@ -66,6 +66,15 @@ TEST(Scenario, ValuesAreRead) {
   EXPECT_EQ(s.integrator.method, Method::RK4);
   EXPECT_EQ(s.integrator.dt, 0.002);
   EXPECT_EQ(s.duration, 30.0);
+  // IDA (the rig's DAE form) and its options
+  const Scenario d = loadScenarioString(
+      "integrator: {method: ida, linear_solver: klu, multiplier_atol: 10, nonlinear_convergence: 0.1, max_steps: 500}\n",
+      "d.yaml");
+  EXPECT_EQ(d.integrator.method, Method::Ida);
+  EXPECT_EQ(d.integrator.linear_solver, LinearSolver::Klu);
+  EXPECT_EQ(d.integrator.multiplier_atol, 10.0);
+  EXPECT_EQ(d.integrator.ida_nonlinear_convergence, 0.1);
+  EXPECT_EQ(d.integrator.max_steps, 500);
 }
 
 TEST(Scenario, SetOverridesReplaceOrAddKeys) {
@@ -103,6 +112,19 @@ TEST(Scenario, ErrorsNameFileLineColumnAndKey) {
   EXPECT_NE(errorOf("friction: {enabled: maybe}\n").find("friction.enabled: expected true or false, got 'maybe'"),
             std::string::npos);
   EXPECT_NE(errorOf("integrator: {method: euler}\n").find("integrator.method: expected one of"), std::string::npos);
+  EXPECT_NE(errorOf("integrator:\n  linear_solver: klu\n")
+                .find("s.yaml:2:18: integrator.linear_solver: expected dense with method cvode-bdf (klu needs method "
+                      "ida), got klu"),
+            std::string::npos)
+      << errorOf("integrator:\n  linear_solver: klu\n");
+  EXPECT_NE(errorOf("integrator: {method: ida, linear_solver: lu}\n").find("integrator.linear_solver: expected one of"),
+            std::string::npos);
+  EXPECT_NE(errorOf("integrator: {method: ida, nonlinear_convergence: 2}\n").find("integrator.nonlinear_convergence: expected"),
+            std::string::npos)
+      << errorOf("integrator: {method: ida, nonlinear_convergence: 2}\n");
+  EXPECT_NE(errorOf("integrator: {multiplier_atol: 0}\n").find("integrator.multiplier_atol: expected a positive number"),
+            std::string::npos);
+  EXPECT_NE(errorOf("integrator: {max_steps: 0}\n").find("integrator.max_steps: expected"), std::string::npos);
   EXPECT_NE(errorOf("waves: 3\n").find("s.yaml:1:8: waves: expected a map, got '3'"), std::string::npos)
       << errorOf("waves: 3\n");
   // physically impossible values, at the key
