@@ -81,28 +81,50 @@ static void BM_RigPneumatics(benchmark::State& st) {
 }
 BENCHMARK(BM_RigPneumatics);
 
+/// One DAE residual of the rig's IDA form (RigDae): the shared non-mechanical part, kernel
+/// (M, f), g and G (no Gdot v, no KKT solve), configuration rate.
+static void BM_RigDaeResidual(benchmark::State& st) {
+  Rig rig{RigParams{}};
+  const Eigen::VectorXd x = midRunState(rig);
+  RigDae dae(rig);
+  const int nq = rig.system().model().nq, nv = rig.system().model().nv;
+  Eigen::VectorXd y, yp, res(dae.size());
+  dae.initialValues(100.0, x.head(nq), x.segment(nq, nv), x.tail(RigExtraLayout::size), y, yp);
+  double t = 100.0;
+  for (auto _ : st) {
+    dae.residual(t, y.data(), yp.data(), res.data());
+    benchmark::DoNotOptimize(res.data());
+    t += 1e-6;
+  }
+}
+BENCHMARK(BM_RigDaeResidual);
+
 /// The default 600 s run (4 m, 10 s waves; outputs every 0.05 s evaluated as by `heavesim run`, no files).
+/// method: 0 CVODE Adams, 1 CVODE BDF, 2 RK4 (0.01 s), 3 IDA dense, 4 IDA KLU (the DAE form).
 static void BM_RigDefaultRun(benchmark::State& st) {
-  const Method methods[] = {Method::CvodeAdams, Method::CvodeBdf, Method::RK4};
+  const Method methods[] = {Method::CvodeAdams, Method::CvodeBdf, Method::RK4, Method::Ida, Method::Ida};
   IntegratorOptions o;
   o.method = methods[st.range(0)];
   o.rtol = 1e-8;
   o.atol = 1e-9;
   o.dt = 0.01;
+  o.ida_nonlinear_convergence = 0.03;  // the scenario default
+  if (st.range(0) == 4) o.linear_solver = LinearSolver::Klu;
   const double output_step = st.range(1) ? 0.05 : 1.0;
-  long rhs = 0, steps = 0;
+  RigRunSummary s;
   for (auto _ : st) {
     Rig rig{RigParams{}};
-    const RigRunSummary s = runRig(rig, o, 600.0, output_step, 120.0);
-    rhs = s.stats.rhs_evaluations, steps = s.stats.steps;
+    s = runRig(rig, o, 600.0, output_step, 120.0);
     benchmark::DoNotOptimize(s.efficiency);
   }
-  st.counters["rhs_evaluations"] = static_cast<double>(rhs);
-  st.counters["steps"] = static_cast<double>(steps);
-  st.SetLabel(methodName(o.method));
+  st.counters["rhs_evaluations"] = static_cast<double>(s.stats.rhs_evaluations);
+  st.counters["steps"] = static_cast<double>(s.stats.steps);
+  st.counters["jacobian_evaluations"] = static_cast<double>(s.stats.jacobian_evaluations);
+  st.counters["max_abs_g_m"] = s.max_constraint_residual;
+  st.SetLabel(std::string(methodName(o.method)) + (st.range(0) == 4 ? " klu" : ""));
 }
 BENCHMARK(BM_RigDefaultRun)
-    ->ArgsProduct({{0, 1, 2}, {0, 1}})
+    ->ArgsProduct({{0, 1, 2, 3, 4}, {0, 1}})
     ->ArgNames({"method", "outputs_50ms"})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(2);

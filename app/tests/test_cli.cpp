@@ -182,6 +182,41 @@ TEST(Cli, RunRigSolverFailureExitCode3WritesPartialResultsAndError) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(Cli, RunRigUnderIdaAndItsSolverFailure) {
+  // the DAE form (integrator.method ida): constraints kept by IDA, same summary entries
+  const auto dir = tempDir("rigida");
+  Result r = run("run --set integrator.method=ida --set simulation.duration=30 --set simulation.analysis_start=10 "
+                 "--no-plots --quiet --out " + dir.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  {
+    std::ifstream js(dir / "summary.json");
+    const auto s = nlohmann::json::parse(js);
+    EXPECT_EQ(s["integrator"], "ida");
+    EXPECT_EQ(s["linear_solver"], "dense");
+    EXPECT_GT(s["steps"].get<long>(), 0);
+    EXPECT_GT(s["rhs_evaluations"].get<long>(), s["steps"].get<long>());
+    EXPECT_GT(s["jacobian_evaluations"].get<long>(), 0);
+    EXPECT_LT(s["max_constraint_residual"].get<double>(), 1e-8);
+    EXPECT_EQ(s["t_end_s"].get<double>(), 30.0);
+  }
+  // too few steps per output interval: IDA stops, exit code 3, partial results and the error kept
+  std::filesystem::remove_all(dir);
+  r = run("run --set integrator.method=ida --set integrator.max_steps=5 --set simulation.duration=30 "
+          "--set simulation.analysis_start=10 --no-plots --quiet --out " + dir.string());
+  EXPECT_EQ(r.code, 3) << r.output;
+  EXPECT_NE(r.output.find("IDA_TOO_MUCH_WORK"), std::string::npos) << r.output;
+  std::ifstream js(dir / "summary.json");
+  const auto s = nlohmann::json::parse(js);
+  EXPECT_NE(s["error"].get<std::string>().find("integration failed at t = "), std::string::npos);
+  EXPECT_LT(s["t_end_s"].get<double>(), 30.0);
+  EXPECT_TRUE(std::filesystem::exists(dir / "timeseries.csv"));
+  // simulate integrates ODE models only
+  r = run("simulate --integrator ida --out " + dir.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("--integrator: expected rk4, cvode-adams or cvode-bdf"), std::string::npos) << r.output;
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Cli, RigStiffnessTable) {
   const Result r = run("rig stiffness --points 5");
   ASSERT_EQ(r.code, 0) << r.output;

@@ -56,18 +56,22 @@ TEST(CliScenario, PrintDefaultRoundTripsAndCheckValidates) {
 TEST(CliCompare, TableErrorsShrinkWithTolerance) {
   const auto dir = tempDir("compare");
   const auto r = run(std::string("compare ") + kShort +
-                     " --integrators cvode-bdf,rk4 --tolerances 1e-4,1e-8 --rk4-steps 0.02 --no-plots --out " +
+                     " --integrators cvode-bdf,ida,rk4 --tolerances 1e-4,1e-8 --rk4-steps 0.02 --no-plots --out " +
                      dir.string());
   ASSERT_EQ(r.code, 0) << r.output;
   const auto rows = readCsv(dir / "compare.csv");
-  ASSERT_EQ(rows.size(), 4u);  // header + 2 BDF + 1 RK4
-  const int err = column(rows[0], "crown_heave_error_m");
+  ASSERT_EQ(rows.size(), 6u);  // header + 2 BDF + 2 IDA + 1 RK4
+  const int err = column(rows[0], "crown_heave_error_m"), name = column(rows[0], "integrator");
   ASSERT_GE(err, 0);
-  const double loose = std::stod(rows[1][err]), tight = std::stod(rows[2][err]);
-  EXPECT_LT(tight, 0.1 * loose) << "tighter tolerance, smaller error against the reference";
-  EXPECT_LT(std::stod(rows[3][err]), 1e-5);  // RK4 at 0.02 s on a 10 s wave is accurate
+  ASSERT_GE(name, 0);
+  for (size_t k : {1u, 3u}) {  // BDF, then IDA (the rig's DAE form): errors shrink with the tolerance
+    const double loose = std::stod(rows[k][err]), tight = std::stod(rows[k + 1][err]);
+    EXPECT_LT(tight, 0.1 * loose) << rows[k][name] << ": tighter tolerance, smaller error against the reference";
+  }
+  EXPECT_EQ(rows[3][name], "ida");
+  EXPECT_LT(std::stod(rows[4][err]), 1e-5);  // IDA at 1e-8
+  EXPECT_LT(std::stod(rows[5][err]), 1e-5);  // RK4 at 0.02 s on a 10 s wave is accurate
   EXPECT_EQ(run("compare --integrators euler").code, 2);
-  EXPECT_NE(run("compare --integrators ida").output.find("ida is not available for the rig"), std::string::npos);
   fs::remove_all(dir);
 }
 
