@@ -54,7 +54,8 @@ int cmdSimulate(int argc, char** argv) {
     throw UsageError(std::string("--integrator: ") + e.what());
   }
   if (opt.method == Method::Ida)
-    throw UsageError("--integrator: expected rk4, cvode-adams or cvode-bdf (simulate integrates the model as an ODE), got ida");
+    throw UsageError("--integrator: expected rk4, cvode-adams or cvode-bdf (simulate integrates the model as an "
+                     "ODE), got ida");
   opt.rtol = vm["rtol"].as<double>();
   opt.atol = vm["atol"].as<double>();
   opt.dt = vm["dt"].as<double>();

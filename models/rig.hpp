@@ -141,7 +141,7 @@ struct RigLayout {
   int crown = 0, string = 0, ahc_rod = 0;
   int tube[2]{}, rod[2]{}, lower[2]{}, upper[2]{};
   int v_stroke = 0, v_rod[2]{};      ///< velocity indices (1-DOF joints: q index = v index)
-  int q_stroke = 0;                  ///< configuration index of the stroke (= v_stroke while no joint before it has nq != nv)
+  int q_stroke = 0;                  ///< configuration index of the stroke (= v_stroke unless a joint before it has nq != nv)
 };
 
 /// Layout of the rig's extra (non-mechanical) states e: offsets into e, which follows (q, v) in

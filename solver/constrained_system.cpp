@@ -330,8 +330,8 @@ void ConstrainedDae::initialValues(double t, const Eigen::VectorXd& q, const Eig
                                    const Eigen::VectorXd& e, Eigen::VectorXd& y, Eigen::VectorXd& yp) {
   if (q.size() != nq_ || v.size() != nv_) throw std::invalid_argument("ConstrainedDae::initialValues: wrong q or v size");
   if (e.size() != ne_)
-    throw std::invalid_argument("ConstrainedDae::initialValues: " + std::to_string(e.size()) + " extra states, the system has " +
-                                std::to_string(ne_));
+    throw std::invalid_argument("ConstrainedDae::initialValues: " + std::to_string(e.size()) +
+                                " extra states, the system has " + std::to_string(ne_));
   Eigen::VectorXd qdd(nv_), lambda(nc_), qdot(nq_), e_rate(ne_);
   if (extras_) extras_->evaluate(t, q, v, e.data(), e_rate.data());
   sys_.accelerations(t, q, v, 0.0, 0.0, qdd, lambda);

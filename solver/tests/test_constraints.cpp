@@ -400,3 +400,75 @@ TEST(Constraints, CoordinateProjectionRemovesDriftOfTheUnstabilisedOde) {
   EXPECT_LT(g_after, 1e-14);
   EXPECT_LT(gv_after, 1e-12);
 }
+
+namespace {
+// An extra differential state driving a force: a first-order actuator lag F' = (u(t) - F) / tau
+// with the ramp input u = U t, pushing a free slider of mass m (no closures). Closed form from rest:
+//   F = U (t - tau + tau e^{-t/tau}),  x = U/m (t^3/6 - tau t^2/2 + tau^2 t - tau^3 (1 - e^{-t/tau})).
+struct LagInput {
+  double force = 0.0;  ///< N
+};
+class LagForce : public AppliedForces {
+ public:
+  explicit LagForce(const LagInput& in) : in_(in) {}
+  void apply(double, const Model&, const Data&, const ConstVecRef&, const ConstVecRef&, VecRef tau,
+             Force*) const override {
+    tau[0] += in_.force;
+  }
+
+ private:
+  const LagInput& in_;
+};
+class LagState : public ExtraStates {
+ public:
+  LagState(LagInput& in, double U, double tau) : in_(in), U_(U), tau_(tau) {}
+  int size() const override { return 1; }
+  void evaluate(double t, const ConstVecRef&, const ConstVecRef&, const double* e, double* e_rate) override {
+    in_.force = e[0];
+    e_rate[0] = (U_ * t - e[0]) / tau_;
+  }
+
+ private:
+  LagInput& in_;
+  double U_, tau_;
+};
+}  // namespace
+
+TEST(Constraints, DaeWithExtraStatesLagForceClosedForm) {
+  const double m = 2.5, U = 3.0, tau = 0.4;
+  Model model;
+  model.gravity = Vec3::Zero();
+  model.addBody(0, Joint::prismatic(Vec3::UnitX()), rigidInertia(m, Vec3::Zero(), (m * Mat3::Identity()).eval()),
+                "slider");
+  LagInput in;
+  ConstrainedMultibody sys(model, {}, {std::make_shared<LagForce>(in)});
+  LagState lag(in, U, tau);
+  ConstrainedDae dae(sys, &lag);
+  ASSERT_EQ(dae.size(), 3);  // q, v, F
+  EXPECT_EQ(dae.extraOffset(), 2);
+  EXPECT_EQ(dae.multiplierOffset(), 3);
+  double id[3];
+  dae.differentialIds(id);
+  EXPECT_EQ(id[2], 1.0);
+  Eigen::VectorXd y0, yp0;
+  dae.initialValues(0.0, Eigen::VectorXd::Zero(1), Eigen::VectorXd::Zero(1), Eigen::VectorXd::Zero(1), y0, yp0);
+  EXPECT_THROW(dae.initialValues(0.0, Eigen::VectorXd::Zero(1), Eigen::VectorXd::Zero(1), y0, yp0),
+               std::invalid_argument);  // the extra state's initial value is missing
+  for (LinearSolver ls : {LinearSolver::Dense, LinearSolver::Klu}) {  // KLU on the default (dense) extras pattern
+    DaeOptions opt;
+    opt.rtol = 1e-10;
+    opt.atol = 1e-12;
+    opt.linear_solver = ls;
+    double err_x = 0.0, err_f = 0.0;
+    integrateDae(dae, y0, yp0, outputTimes(0.0, 2.0, 0.1), opt,
+                 [&](double t, const Eigen::VectorXd& y, const Eigen::VectorXd&) {
+                   const double ex = std::exp(-t / tau);
+                   const double x = U / m * (t * t * t / 6 - tau * t * t / 2 + tau * tau * t - tau * tau * tau * (1 - ex));
+                   err_x = std::max(err_x, std::abs(y[0] - x));
+                   err_f = std::max(err_f, std::abs(y[2] - U * (t - tau + tau * ex)));
+                 });
+    EXPECT_LT(err_x, 1e-7) << (ls == LinearSolver::Klu ? "klu" : "dense");
+    EXPECT_LT(err_f, 1e-7) << (ls == LinearSolver::Klu ? "klu" : "dense");
+  }
+  EXPECT_EQ(dae.componentName(2), "e[0]");
+}
