@@ -72,7 +72,7 @@ int cmdCompare(int argc, char** argv) {
       "the crown-block heave (m) and the hook load (N) at the output times with a tight CVODE BDF reference.\n"
       "Options");
   opts.add_options()("help,h", "show this help")
-      ("integrators", po::value<std::string>()->default_value("rk4,cvode-adams,cvode-bdf"),
+      ("integrators", po::value<std::string>()->default_value("rk4,cvode-adams,cvode-bdf,ida"),
        "comma-separated: rk4, cvode-adams, cvode-bdf, ida (the rig's DAE form, constraints exact)")
       ("tolerances", po::value<std::string>()->default_value("1e-4,1e-6,1e-8"),
        "CVODE / IDA tolerances (rtol = atol, atol in state units), comma-separated")
