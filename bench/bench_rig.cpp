@@ -89,7 +89,7 @@ static void BM_RigDaeResidual(benchmark::State& st) {
   RigDae dae(rig);
   const int nq = rig.system().model().nq, nv = rig.system().model().nv;
   Eigen::VectorXd y, yp, res(dae.size());
-  dae.initialValues(100.0, x.head(nq), x.segment(nq, nv), x.tail(RigExtraLayout::size), y, yp);
+  dae.initialValues(100.0, x.head(nq), x.segment(nq, nv), x.tail(rig.extraLayout().size), y, yp);
   double t = 100.0;
   for (auto _ : st) {
     dae.residual(t, y.data(), yp.data(), res.data());

@@ -384,7 +384,7 @@ double Rig::stiffness(double s, double h) { return -(statics(s + h).force - stat
 Eigen::VectorXd Rig::initialState() {
   const Model& m = sys_->model();
   const Statics st = statics(params_.initial_stroke);
-  Eigen::VectorXd x = Eigen::VectorXd::Zero(m.nq + m.nv + RigExtraLayout::size);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(m.nq + m.nv + extra_layout_.size);
   x.head(m.nq) = st.q;
   return x;
 }
@@ -444,8 +444,11 @@ RigCalibration calibrateGeometry(const RigParams& base, double efficiency, doubl
   return c;
 }
 
+int RigExtras::size() const { return rig_.extra_layout_.size; }
+
 void RigExtras::evaluate(double t, const ConstVecRef& q, const ConstVecRef& v, const double* e, double* e_rate) {
   const RigLayout& L = rig_.layout_;
+  const RigExtraLayout& X = rig_.extra_layout_;
   // platform input: the prescribed heave acts as pseudo-gravity on the platform frame
   const PlatformState ps = platformHeave(rig_.params_.platform, t);
   rig_.sys_->data().base_acceleration = Vec3(0.0, 0.0, ps.zdd);
@@ -456,28 +459,30 @@ void RigExtras::evaluate(double t, const ConstVecRef& q, const ConstVecRef& v, c
   in.platform_heave = ps.z;
   in.platform_heave_rate = ps.zd;
   in.platform_heave_acceleration = ps.zdd;
-  const AhcOutput ahc = activeHeaveCompensator(rig_.ahc_, in, e + RigExtraLayout::ahc);
+  const AhcOutput ahc = activeHeaveCompensator(rig_.ahc_, in, e + X.ahc);
   rig_.inputs_->ahc_force = ahc.force;
-  for (int k = 0; k < kAhcStates; ++k) e_rate[RigExtraLayout::ahc + k] = ahc.state_rate[static_cast<size_t>(k)];
+  for (int k = 0; k < kAhcStates; ++k) e_rate[X.ahc + k] = ahc.state_rate[static_cast<size_t>(k)];
   // further extra states: their rates into e_rate at their RigExtraLayout offset, the force
-  // inputs they drive into *rig_.inputs_
+  // inputs they drive into *rig_.inputs_ (read by RigForces::apply)
 }
 
 void RigExtras::jacobianPattern(int, int, int oq, int ov, int oe, std::vector<std::pair<int, int>>& p) const {
   const RigLayout& L = rig_.layout_;
+  const RigExtraLayout& X = rig_.extra_layout_;
   // AHC: (z, F)' from the crown heave (q, v of the stroke) and (z, F); F acts on the stroke
   for (int k = 0; k < kAhcStates; ++k) {
-    const int row = oe + RigExtraLayout::ahc + k;
+    const int row = oe + X.ahc + k;
     p.emplace_back(row, oq + L.q_stroke);
     p.emplace_back(row, ov + L.v_stroke);
-    for (int j = 0; j < kAhcStates; ++j) p.emplace_back(row, oe + RigExtraLayout::ahc + j);
+    for (int j = 0; j < kAhcStates; ++j) p.emplace_back(row, oe + X.ahc + j);
   }
-  for (int j = 0; j < kAhcStates; ++j) p.emplace_back(ov + L.v_stroke, oe + RigExtraLayout::ahc + j);
+  for (int j = 0; j < kAhcStates; ++j) p.emplace_back(ov + L.v_stroke, oe + X.ahc + j);
 }
 
 std::string RigExtras::componentName(int k) const {
-  if (k == RigExtraLayout::ahc) return "ahc integral state z (m s)";
-  if (k == RigExtraLayout::ahc + 1) return "ahc actuator force F (N)";
+  const RigExtraLayout& X = rig_.extra_layout_;
+  if (k == X.ahc) return "ahc integral state z (m s)";
+  if (k == X.ahc + 1) return "ahc actuator force F (N)";
   return "e[" + std::to_string(k) + "]";
 }
 
@@ -485,10 +490,11 @@ RigOde::RigOde(Rig& rig)
     : rig_(rig),
       nq_(rig.system().model().nq),
       nv_(rig.system().model().nv),
+      ne_(rig.extraLayout().size),
       qdd_(nv_),
       lambda_(rig.system().nc()),
       qdot_(nq_),
-      xdot_(nq_ + nv_ + RigExtraLayout::size) {}
+      xdot_(nq_ + nv_ + ne_) {}
 
 void RigOde::rhs(double t, const double* x, double* xdot) {
   const Eigen::Map<const Eigen::VectorXd> q(x, nq_), v(x + nq_, nv_);
@@ -528,7 +534,7 @@ RigOutputs RigOde::outputs(double t, const Eigen::VectorXd& x) {
   o.cylinder_force = gs.force;
   o.gas_energy = gasSpringEnergy(r.gas_, X);
   o.end_stop_force = endStop(r.params_.end_stops, o.stroke, o.stroke_rate).force;
-  o.ahc_force = r.ahc_.enabled ? x[nq_ + nv_ + RigExtraLayout::ahc + 1] : 0.0;
+  o.ahc_force = r.ahc_.enabled ? x[nq_ + nv_ + r.extra_layout_.ahc + 1] : 0.0;
   const double g = r.params_.drill_string.gravity;
   o.hook_load = r.load_.string_mass * (g + o.platform.zdd + o.stroke_acceleration) - r.buoyancy_;
   ConstrainedMultibody& sys = rig_.system();
@@ -545,7 +551,8 @@ RigDae::RigDae(Rig& rig) : ConstrainedDae(rig.system(), &rig.extras()), rig_(rig
 void RigDae::initialValues(Eigen::VectorXd& y, Eigen::VectorXd& yp) {
   const Model& m = rig_.system().model();
   const Eigen::VectorXd x = rig_.initialState();
-  ConstrainedDae::initialValues(0.0, x.head(m.nq), x.segment(m.nq, m.nv), x.tail(RigExtraLayout::size), y, yp);
+  ConstrainedDae::initialValues(0.0, x.head(m.nq), x.segment(m.nq, m.nv), x.tail(rig_.extraLayout().size), y,
+                                 yp);
 }
 
 }  // namespace heavesim

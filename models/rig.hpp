@@ -145,13 +145,15 @@ struct RigLayout {
 };
 
 /// Layout of the rig's extra (non-mechanical) states e: offsets into e, which follows (q, v) in
-/// RigOde's x and precedes the multipliers in the DAE's y. To add states (e.g. radiation states,
-/// elastic string states): give them an offset here after the existing ones, grow `size`, and
-/// extend the three RigExtras functions (evaluate: their rates and the force inputs they drive;
-/// jacobianPattern: their couplings; componentName).
+/// RigOde's x and precedes the multipliers in the DAE's y (Rig::extraLayout(), set by the Rig
+/// constructor). To add states (e.g. radiation states, elastic string states): give them an offset
+/// here after the existing ones and grow `size` (in the Rig constructor if the count depends on
+/// the parameters), then extend the three RigExtras functions (evaluate: their rates and the force
+/// inputs they drive, via RigForceInputs; jacobianPattern: their couplings; componentName) and
+/// Rig::initialState (their initial values; default 0).
 struct RigExtraLayout {
-  static constexpr int ahc = 0;      ///< [ahc, ahc + kAhcStates): AHC integral state z (m s), actuator force F (N)
-  static constexpr int size = ahc + kAhcStates;
+  int ahc = 0;             ///< [ahc, ahc + kAhcStates): AHC integral state z (m s), actuator force F (N)
+  int size = kAhcStates;   ///< number of extra states
 };
 
 class Rig;
@@ -162,7 +164,7 @@ class Rig;
 class RigExtras : public ExtraStates {
  public:
   explicit RigExtras(Rig& rig) : rig_(rig) {}
-  int size() const override { return RigExtraLayout::size; }
+  int size() const override;
   void evaluate(double t, const ConstVecRef& q, const ConstVecRef& v, const double* e, double* e_rate) override;
   void jacobianPattern(int nq, int nv, int oq, int ov, int oe, std::vector<std::pair<int, int>>& p) const override;
   std::string componentName(int k) const override;
@@ -229,6 +231,7 @@ class Rig {
   Eigen::VectorXd initialState();
   /// The shared non-mechanical part (extra states e, inputs); see RigExtras.
   RigExtras& extras() { return *extras_; }
+  const RigExtraLayout& extraLayout() const { return extra_layout_; }
 
  private:
   friend class RigOde;
@@ -243,6 +246,7 @@ class Rig {
   std::shared_ptr<RigForceInputs> inputs_;
   std::shared_ptr<RigForces> forces_;
   std::unique_ptr<ConstrainedMultibody> sys_;
+  RigExtraLayout extra_layout_;
   std::unique_ptr<RigExtras> extras_;
   RedundancyReport redundancy_;
   Eigen::VectorXd q_ref_;
@@ -276,7 +280,7 @@ RigCalibration calibrateGeometry(const RigParams& base, double efficiency = 0.96
 class RigOde : public OdeSystem {
  public:
   explicit RigOde(Rig& rig);
-  int size() const override { return nq_ + nv_ + RigExtraLayout::size; }
+  int size() const override { return nq_ + nv_ + ne_; }
   void rhs(double t, const double* x, double* xdot) override;
   std::string componentName(int k) const override;
   /// Output quantities at (t, x) (evaluates the right-hand side once; not for the hot path).
@@ -285,7 +289,7 @@ class RigOde : public OdeSystem {
 
  private:
   Rig& rig_;
-  int nq_, nv_;
+  int nq_, nv_, ne_;
   Eigen::VectorXd qdd_, lambda_, qdot_, xdot_;
 };
 

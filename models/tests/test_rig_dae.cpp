@@ -25,7 +25,7 @@ RigParams activeRig() {
 }
 
 /// A moving, consistent state at t = 70 s (platform in full waves): stroke 0.3 m, stroke rate
-/// 0.2 m/s, AHC states nonzero.
+/// 0.2 m/s, AHC states nonzero (other extra states 0).
 struct MovingState {
   double t = 70.0;
   Eigen::VectorXd q, v, e;
@@ -35,8 +35,9 @@ MovingState movingState(Rig& rig) {
   MovingState s;
   s.q = st.q;
   s.v = 0.2 * st.tangent;
-  s.e.resize(RigExtraLayout::size);
-  s.e << 0.01, 5.0e3;
+  s.e.setZero(rig.extraLayout().size);
+  s.e[rig.extraLayout().ahc] = 0.01;      // m s
+  s.e[rig.extraLayout().ahc + 1] = 5e3;   // N
   return s;
 }
 
@@ -57,7 +58,7 @@ TEST(RigDae, ResidualVanishesAtConsistentInitialValuesAndMatchesTheOdeForm) {
   Rig rig(activeRig());
   RigDae dae(rig);
   const Model& m = rig.system().model();
-  const int nq = m.nq, nv = m.nv, ne = RigExtraLayout::size, nc = rig.system().nc();
+  const int nq = m.nq, nv = m.nv, ne = rig.extraLayout().size, nc = rig.system().nc();
   ASSERT_EQ(dae.size(), nq + nv + ne + 2 * nc);
   Eigen::VectorXd y, yp, res(dae.size());
   // the rig's own initial state (at rest, assembled, t = 0) and a moving state in full waves
@@ -132,7 +133,7 @@ TEST(RigDae, JacobianPatternCoversTheFiniteDifferenceJacobian) {
   EXPECT_GT(nonzeros, n);
   // the AHC actuator force F acts on the stroke's v row
   const int v_stroke = rig.system().model().nq + rig.layout().v_stroke;
-  EXPECT_NE(Jy(v_stroke, dae.extraOffset() + RigExtraLayout::ahc + 1), 0.0);
+  EXPECT_NE(Jy(v_stroke, dae.extraOffset() + rig.extraLayout().ahc + 1), 0.0);
 }
 
 TEST(RigDae, ResidualDoesNotAllocate) {
