@@ -17,9 +17,12 @@ target_include_directories(heavesim_seven_body PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(heavesim_seven_body PUBLIC heavesim_constraints)
 
 # The heave compensation rig (issue 5): mechanism, forces, scenario.
-add_library(heavesim_rig STATIC rig.cpp scenario.cpp rig_run.cpp)
+# rig_platform.cpp: the hydrodynamic platform of the rig; it reads the bundled hydro/data
+# (HEAVESIM_SOURCE_DIR at run time if set, else this source tree).
+add_library(heavesim_rig STATIC rig.cpp rig_platform.cpp scenario.cpp rig_run.cpp)
 target_include_directories(heavesim_rig PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(heavesim_rig PUBLIC heavesim_constraints heavesim_pneumatics heavesim_drillstring heavesim_models)
+target_link_libraries(heavesim_rig PUBLIC heavesim_constraints heavesim_pneumatics heavesim_drillstring heavesim_models heavesim_hydro)
+target_compile_definitions(heavesim_rig PRIVATE HEAVESIM_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
 heavesim_add_tests(rig_tests SOURCES tests/test_rig.cpp tests/test_scenario.cpp ${PROJECT_SOURCE_DIR}/solver/tests/alloc_counter.cpp LIBS heavesim_rig)
 
 # Elastic drill string (issue 7): axial lumped-mass model, standalone OdeSystem and embeddable component.

@@ -151,6 +151,16 @@ void validate(const RigParams& p) {
   requireNonNegative("platform.heave_rao", w.heave_rao, "a RAO >= 0 m/m");
   requireNonNegative("platform.ramp_duration", w.ramp_duration, "a duration >= 0 s");
   if (!std::isfinite(w.phase)) throw RigParameterError("platform.phase", "expected a finite phase in rad, got " + num(w.phase));
+  const HydroPlatformSpec& h = p.hydrodynamic;
+  if (h.enabled) {
+    requirePositive("platform.crown_height", h.crown_height, "a height above the still-water plane > 0 m");
+    if (!(h.crown_height + es.lower_limit - kTopDriveDrop > 0.0) || !std::isfinite(h.crown_height))
+      throw RigParameterError("platform.crown_height",
+                              "expected the top drive above the still-water plane at the lower end stop (a height > " +
+                                  num(kTopDriveDrop - es.lower_limit) + " m), got " + num(h.crown_height));
+    if (!std::isfinite(h.wave_heading))
+      throw RigParameterError("waves.heading", "expected a finite heading in rad, got " + num(h.wave_heading));
+  }
   requireNonNegative("integrator.baumgarte_alpha", p.baumgarte_alpha, "a rate >= 0 1/s");
   requireNonNegative("integrator.baumgarte_beta", p.baumgarte_beta, "a rate >= 0 1/s");
 
@@ -199,7 +209,7 @@ class RigForces : public AppliedForces {
              Force* f_ext) const override {
     const int r0 = l_.v_rod[0], r1 = l_.v_rod[1], s = l_.v_stroke;
     if (in_.gas) {
-      const double F = gasSpring(gas_, q[r0] + q[r1]).force;
+      const double F = gasSpring(gas_, q[l_.q_rod[0]] + q[l_.q_rod[1]]).force;
       tau[r0] += F;
       tau[r1] += F;
     }
@@ -207,7 +217,7 @@ class RigForces : public AppliedForces {
       tau[r0] += sealFriction(fr_, v[r0]);
       tau[r1] += sealFriction(fr_, v[r1]);
     }
-    tau[s] += endStop(stops_, q[s], v[s]).force + in_.ahc_force;
+    tau[s] += endStop(stops_, q[l_.q_stroke], v[s]).force + in_.ahc_force;
     if (buoyancy_ != 0.0) f_ext[l_.string] += pointForceToBody(data, l_.string, com_, Vec3(0.0, 0.0, buoyancy_));
   }
 
@@ -230,25 +240,30 @@ struct Built {
   Vec3 string_com;
 };
 
-Built buildModel(const RigParams& p, const DrillStringLoad& load) {
+/// The rig's tree; with `platform`, body 1 is the floating platform and the derrick is fixed to it.
+Built buildModel(const RigParams& p, const DrillStringLoad& load, const RigPlatform* platform) {
   Built b;
   Model& m = b.model;
   RigLayout& L = b.layout;
   m.gravity = Vec3(0.0, 0.0, -p.drill_string.gravity);
   const RigGeometry& g = p.geometry;
   const RigMasses& ms = p.masses;
-  const int derrick = m.addBody(0, Joint::fixed(), block(1000.0, Vec3::Zero()), "derrick");
+  if (platform) L.platform = platform->addBody(m);
+  const int derrick = m.addBody(L.platform, Joint::fixed(platform ? platform->derrickPlacement() : SE3::Identity()),
+                                block(1000.0, Vec3::Zero()), "derrick");
   const int ahc_tube = m.addBody(derrick, Joint::fixed(), block(1000.0, Vec3(0, 0, -2.0)), "ahc_tube");
   L.ahc_rod = m.addBody(ahc_tube, Joint::prismatic(Vec3::UnitZ()), block(ms.ahc_rod, Vec3(0, 0, -2.0)), "ahc_rod");
   L.crown = m.addBody(L.ahc_rod, Joint::fixed(), block(ms.crown_block, Vec3::Zero()), "crown_block");
   m.addBody(L.crown, Joint::fixed(), block(p.drill_string.travelling_block_mass, Vec3(0, 0, -kTravellingBlockDrop)),
             "travelling_block");
   m.addBody(L.crown, Joint::fixed(), block(p.drill_string.top_drive_mass, Vec3(0, 0, -kTopDriveDrop)), "top_drive");
-  b.string_com = Vec3(0, 0, -kStringTopDrop - 0.5 * load.string_length);
+  // hydrodynamic platform: the string's mass at the hook (rig.hpp)
+  b.string_com = Vec3(0, 0, -kStringTopDrop - (platform ? 0.0 : 0.5 * load.string_length));
   L.string = m.addBody(L.crown, Joint::fixed(),
                        rigidInertia(load.string_mass, b.string_com, (load.string_mass * Mat3::Identity()).eval()),
                        "drill_string");
   L.v_stroke = m.idx_v[L.ahc_rod];
+  L.q_stroke = m.idx_q[L.ahc_rod];
 
   const Mat3 to_y = rotX(-0.5 * kPi);  // closure frames: z along the world y axis (revolute axis)
   for (int k = 0; k < 2; ++k) {
@@ -264,6 +279,7 @@ Built buildModel(const RigParams& p, const DrillStringLoad& load) {
     L.rod[k] = m.addBody(L.tube[k], Joint::prismatic(Vec3::UnitZ()), slender(ms.cylinder_rod, 0.75 * lref, 0.5 * lref),
                          std::string("cylinder_rod") + side);
     L.v_rod[k] = m.idx_v[L.rod[k]];
+    L.q_rod[k] = m.idx_q[L.rod[k]];
     b.closures.push_back({std::string("cylinder") + side + "_crown", ClosureType::Revolute, L.rod[k],
                           SE3(to_y, Vec3(0, 0, lref)), L.crown, SE3(to_y, pc)});
     // rocker arm: lower link pinned to the derrick, upper link to the lower link and to the crown block
@@ -301,17 +317,23 @@ Rig::Rig(const RigParams& params) : params_(params) {
   gas_.reference_pressure = rg.reference_pressure > 0.0 ? rg.reference_pressure : 1e7;
   validate(gas_);
 
-  Built b = buildModel(params_, load_);
+  if (params_.hydrodynamic.enabled) platform_ = makePlatform();
+  Built b = buildModel(params_, load_, platform_.get());
   layout_ = b.layout;
+  string_com_ = b.string_com;
   inputs_ = std::make_shared<RigForceInputs>();
   RigForceInputs* inputs = inputs_.get();
   forces_ = std::make_shared<RigForces>(layout_, gas_, friction_, params_.friction_enabled, params_.end_stops, buoyancy_,
                                         b.string_com, *inputs);
-  sys_ = std::make_unique<ConstrainedMultibody>(std::move(b.model), std::move(b.closures),
-                                                std::vector<std::shared_ptr<const AppliedForces>>{forces_});
+  std::vector<std::shared_ptr<const AppliedForces>> elements{forces_};
+  if (platform_) elements.push_back(platform_->forceElement(layout_.platform));
+  sys_ = std::make_unique<ConstrainedMultibody>(std::move(b.model), std::move(b.closures), std::move(elements));
   const Model& m = sys_->model();
+  held_ = {layout_.v_stroke};
+  if (platform_)
+    for (int k = 0; k < 6; ++k) held_.push_back(m.idx_v[layout_.platform] + k);
   AssemblyOptions opt;
-  opt.held = {layout_.v_stroke};
+  opt.held = held_;
   Eigen::VectorXd v1 = Eigen::VectorXd::Zero(m.nv);
   v1[layout_.v_stroke] = 1.0;
   AssemblyResult r;
@@ -346,6 +368,19 @@ Rig::Rig(const RigParams& params) : params_(params) {
   validate(ahc_);
 }
 
+std::unique_ptr<RigPlatform> Rig::makePlatform() const {
+  const Built pre = buildModel(params_, load_, nullptr);  // the rig's bodies, for the mass budget
+  double rig_mass = 0.0;
+  for (int i = 1; i < pre.model.nbodies(); ++i) rig_mass += pre.model.mass[i];
+  const PlatformMotion& w = params_.platform;
+  try {
+    return std::make_unique<RigPlatform>(params_.hydrodynamic, w.waves ? w.amplitude : 0.0, w.period, w.phase,
+                                         w.ramp_duration, rig_mass, buoyancy_, params_.drill_string.gravity);
+  } catch (const std::exception& e) {
+    throw RigParameterError("platform.mode", std::string("expected a usable hydrodynamic platform, got: ") + e.what());
+  }
+}
+
 double Rig::computeForceAtRest(const Eigen::VectorXd& q, const Eigen::VectorXd& tangent) {
   inputs_->ahc_force = 0.0;
   sys_->data().base_acceleration.setZero();
@@ -356,9 +391,9 @@ double Rig::computeForceAtRest(const Eigen::VectorXd& q, const Eigen::VectorXd& 
 Rig::Statics Rig::statics(double s) {
   const Model& m = sys_->model();
   AssemblyOptions opt;
-  opt.held = {layout_.v_stroke};
+  opt.held = held_;
   Eigen::VectorXd q = q_ref_, v1 = Eigen::VectorXd::Zero(m.nv);
-  q[layout_.v_stroke] = s;
+  q[layout_.q_stroke] = s;
   v1[layout_.v_stroke] = 1.0;
   const AssemblyResult r = sys_->assemble(q, v1, opt);
   Statics st;
@@ -366,10 +401,10 @@ Rig::Statics Rig::statics(double s) {
   st.tangent = r.v;
   st.force = computeForceAtRest(r.q, r.v);
   st.effective_mass = r.v.dot(sys_->massMatrix() * r.v);
-  const GasSpringState gs = gasSpring(gas_, r.q[layout_.v_rod[0]] + r.q[layout_.v_rod[1]]);
+  const GasSpringState gs = gasSpring(gas_, r.q[layout_.q_rod[0]] + r.q[layout_.q_rod[1]]);
   st.gas_pressure = gs.pressure;
   st.gas_volume = gs.volume;
-  st.extension = r.q[layout_.v_rod[0]];
+  st.extension = r.q[layout_.q_rod[0]];
   sys_->data().base_acceleration = Vec3(0.0, 0.0, 1.0);
   sys_->dynamicsTerms(0.0, r.q, Eigen::VectorXd::Zero(m.nv));
   st.forcing_mass = st.force - r.v.dot(sys_->forces());
@@ -382,7 +417,8 @@ double Rig::stiffness(double s, double h) { return -(statics(s + h).force - stat
 Eigen::VectorXd Rig::initialState() {
   const Model& m = sys_->model();
   const Statics st = statics(params_.initial_stroke);
-  Eigen::VectorXd x = Eigen::VectorXd::Zero(m.nq + m.nv + kAhcStates);
+  const int nrad = platform_ ? platform_->radiationStates() : 0;
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(m.nq + m.nv + kAhcStates + nrad);
   x.head(m.nq) = st.q;
   return x;
 }
@@ -390,6 +426,7 @@ Eigen::VectorXd Rig::initialState() {
 RigLinearResponse linearResponse(const RigParams& p, double wave_period) {
   RigParams q = p;
   q.initial_stroke = 0.0;
+  q.hydrodynamic.enabled = false;  // the mechanism's response to the derrick's heave
   Rig rig(q);
   const Rig::Statics st = rig.statics(0.0);
   RigLinearResponse r;
@@ -449,32 +486,70 @@ RigOde::RigOde(Rig& rig)
       qdd_(nv_),
       lambda_(rig.system().nc()),
       qdot_(nq_),
-      xdot_(nq_ + nv_ + kAhcStates) {}
+      xdot_(nq_ + nv_ + kAhcStates + (rig.platform_ ? rig.platform_->radiationStates() : 0)) {
+  if (rig.platform_) {
+    nrad_ = rig.platform_->radiationStates();
+    rad_ = nq_ + nv_ + kAhcStates;
+  }
+}
 
 void RigOde::rhs(double t, const double* x, double* xdot) {
   const Eigen::Map<const Eigen::VectorXd> q(x, nq_), v(x + nq_, nv_);
   Eigen::Map<Eigen::VectorXd> qd(xdot, nq_), vd(xdot + nq_, nv_);
   const RigLayout& L = rig_.layout_;
-  const PlatformState ps = platformHeave(rig_.params_.platform, t);
+  const bool hydro = rig_.platform_ != nullptr;
+  const PlatformState ps = hydro ? PlatformState{} : platformHeave(rig_.params_.platform, t);
   AhcInput in;
-  in.crown_heave = ps.z + x[L.v_stroke];
-  in.crown_heave_rate = ps.zd + x[nq_ + L.v_stroke];
-  in.platform_heave = ps.z;
-  in.platform_heave_rate = ps.zd;
-  in.platform_heave_acceleration = ps.zdd;
-  const AhcOutput ahc = activeHeaveCompensator(rig_.ahc_, in, x + nq_ + nv_);
+  if (hydro) {
+    in = hydroAhcInput(x, xdot);
+  } else {
+    in.crown_heave = ps.z + x[L.q_stroke];
+    in.crown_heave_rate = ps.zd + x[nq_ + L.v_stroke];
+    in.platform_heave = ps.z;
+    in.platform_heave_rate = ps.zd;
+    in.platform_heave_acceleration = ps.zdd;
+  }
+  AhcOutput ahc = activeHeaveCompensator(rig_.ahc_, in, x + nq_ + nv_);
   rig_.inputs_->ahc_force = ahc.force;
   ConstrainedMultibody& sys = rig_.system();
   sys.data().base_acceleration = Vec3(0.0, 0.0, ps.zdd);
   sys.accelerations(t, q, v, rig_.params_.baumgarte_alpha, rig_.params_.baumgarte_beta, vd, lambda_);
   configurationRate(sys.model(), q, v, qd);
+  if (hydro) {
+    // the AHC force is its state (independent of the measurements); the feed-forward
+    // acceleration enters only the state rates: evaluate them with the solved acceleration
+    rig_.platform_->unbind();
+    in.platform_heave_acceleration = hydroHeaveAcceleration(x, xdot);
+    ahc = activeHeaveCompensator(rig_.ahc_, in, x + nq_ + nv_);
+  }
   xdot[nq_ + nv_] = ahc.state_rate[0];
   xdot[nq_ + nv_ + 1] = ahc.state_rate[1];
+}
+
+AhcInput RigOde::hydroAhcInput(const double* x, double* xdot) {
+  const RigLayout& L = rig_.layout_;
+  const int qp = rig_.sys_->model().idx_q[L.platform], vp = rig_.sys_->model().idx_v[L.platform];
+  const PlatformKinematics k =
+      rig_.platform_->kinematics(x + qp, x + nq_ + vp, x[L.q_stroke], x[nq_ + L.v_stroke]);
+  rig_.platform_->bind(x + rad_, xdot + rad_);  // the force element writes the radiation state rates
+  AhcInput in;
+  in.crown_heave = k.crown_z;
+  in.crown_heave_rate = k.crown_zd;
+  in.platform_heave = k.eta(2);
+  in.platform_heave_rate = k.u(2);
+  return in;
+}
+
+double RigOde::hydroHeaveAcceleration(const double* x, const double* xdot) const {
+  const Model& m = rig_.sys_->model();
+  const int qp = m.idx_q[rig_.layout_.platform], vp = m.idx_v[rig_.layout_.platform];
+  return RigPlatform::heaveAcceleration(x + qp, x + nq_ + vp, xdot + nq_ + vp);
 }
 
 std::string RigOde::componentName(int k) const {
   if (k < nq_) return rig_.sys_->coordinateName(k);
   if (k < nq_ + nv_) return "v[" + std::to_string(k - nq_) + "]";
+  if (k >= rad_ && nrad_ > 0) return "platform radiation state " + std::to_string(k - rad_);
   return k == nq_ + nv_ ? "ahc integral state z (m s)" : "ahc actuator force F (N)";
 }
 
@@ -483,15 +558,25 @@ RigOutputs RigOde::outputs(double t, const Eigen::VectorXd& x) {
   const RigLayout& L = rig_.layout_;
   const Rig& r = rig_;
   RigOutputs o;
-  o.platform = platformHeave(r.params_.platform, t);
-  o.stroke = x[L.v_stroke];
+  o.stroke = x[L.q_stroke];
   o.stroke_rate = x[nq_ + L.v_stroke];
   o.stroke_acceleration = xdot_[nq_ + L.v_stroke];
-  o.crown_heave = o.platform.z + o.stroke;
-  o.crown_heave_rate = o.platform.zd + o.stroke_rate;
+  if (r.platform_) {
+    const Model& m = r.sys_->model();
+    const int qp = m.idx_q[L.platform], vp = m.idx_v[L.platform];
+    const PlatformKinematics k = r.platform_->kinematics(x.data() + qp, x.data() + nq_ + vp, o.stroke, o.stroke_rate);
+    o.platform = {k.eta(2), k.u(2), hydroHeaveAcceleration(x.data(), xdot_.data())};
+    o.platform_displacement = k.eta;
+    o.crown_heave = k.crown_z;
+    o.crown_heave_rate = k.crown_zd;
+  } else {
+    o.platform = platformHeave(r.params_.platform, t);
+    o.crown_heave = o.platform.z + o.stroke;
+    o.crown_heave_rate = o.platform.zd + o.stroke_rate;
+  }
   double X = 0.0;
   for (int k = 0; k < 2; ++k) {
-    o.extension[k] = x[L.v_rod[k]];
+    o.extension[k] = x[L.q_rod[k]];
     X += o.extension[k];
     if (r.params_.friction_enabled) o.friction_force += sealFriction(r.friction_, x[nq_ + L.v_rod[k]]);
   }
@@ -503,10 +588,15 @@ RigOutputs RigOde::outputs(double t, const Eigen::VectorXd& x) {
   o.end_stop_force = endStop(r.params_.end_stops, o.stroke, o.stroke_rate).force;
   o.ahc_force = r.ahc_.enabled ? x[nq_ + nv_ + 1] : 0.0;
   const double g = r.params_.drill_string.gravity;
-  o.hook_load = r.load_.string_mass * (g + o.platform.zdd + o.stroke_acceleration) - r.buoyancy_;
   ConstrainedMultibody& sys = rig_.system();
-  o.constraint_residual = sys.positionResidual(x.head(nq_));
   const Model& m = sys.model();
+  if (r.platform_) {  // the string's earth-frame vertical acceleration from the kinematics
+    forwardKinematics(m, sys.data(), x.head(nq_), x.segment(nq_, nv_), xdot_.segment(nq_, nv_));
+    o.hook_load = r.load_.string_mass * (g + pointAcceleration(sys.data(), L.string, r.string_com_).z()) - r.buoyancy_;
+  } else {
+    o.hook_load = r.load_.string_mass * (g + o.platform.zdd + o.stroke_acceleration) - r.buoyancy_;
+  }
+  o.constraint_residual = sys.positionResidual(x.head(nq_));
   forwardKinematics(m, sys.data(), x.head(nq_), x.segment(nq_, nv_));
   o.kinetic_energy = kineticEnergy(m, sys.data());
   o.potential_energy = potentialEnergy(m, sys.data()) - r.buoyancy_ * sys.data().X_world_body[L.string].p.z();

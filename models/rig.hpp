@@ -28,6 +28,14 @@
 // end stops on the stroke s, AHC force on s (its controller state z and actuator force F are
 // integrator states of RigOde), buoyancy of the drill string in the (earth-fixed) mud.
 // The full state is x = (q, v, z_ahc, F_ahc).
+//
+// Hydrodynamic platform (RigParams::hydrodynamic.enabled, scenario platform.mode: hydrodynamic;
+// models/rig_platform.hpp): the platform is body 1 with a free joint from the EARTH frame, the
+// derrick is fixed to it at the crown-block reference height, there is no pseudo-gravity, and
+// the state is x = (q, v, z_ahc, F_ahc, radiation states). The drill string's mass then sits at
+// the hook (kStringTopDrop below the crown block) instead of at its own centre 800 m lower: the
+// string hangs in the well, guided by the riser, and must not swing as a rigid 800 m pendulum
+// when the platform pitches (in pure heave both give the same dynamics).
 #pragma once
 
 #include <memory>
@@ -37,6 +45,7 @@
 #include <Eigen/Core>
 
 #include "models/drill_string.hpp"
+#include "models/rig_platform.hpp"
 #include "pneumatics/active_compensator.hpp"
 #include "pneumatics/end_stop.hpp"
 #include "pneumatics/gas_spring.hpp"
@@ -113,6 +122,7 @@ struct RigParams {
   RigAhc ahc;
   DrillStringParams drill_string;
   PlatformMotion platform;
+  HydroPlatformSpec hydrodynamic;      ///< enabled: the hydrodynamic platform replaces the prescribed heave
   double initial_stroke = 0.0;         ///< s(0), m (inside the end stops)
   double baumgarte_alpha = 2.0;        ///< 1/s
   double baumgarte_beta = 2.0;         ///< 1/s
@@ -132,14 +142,17 @@ void validate(const RigParams& p);
 
 /// Indices of the rig's bodies and coordinates.
 struct RigLayout {
+  int platform = 0;                  ///< hydrodynamic mode: the platform body (free joint, v indices 0..5), else 0
   int crown = 0, string = 0, ahc_rod = 0;
   int tube[2]{}, rod[2]{}, lower[2]{}, upper[2]{};
-  int v_stroke = 0, v_rod[2]{};      ///< velocity indices (1-DOF joints: q index = v index)
+  int v_stroke = 0, v_rod[2]{};      ///< velocity indices
+  int q_stroke = 0, q_rod[2]{};      ///< configuration indices (= the velocity indices without the platform)
 };
 
 /// Output quantities at one state.
 struct RigOutputs {
-  PlatformState platform;
+  PlatformState platform;               ///< heave of the platform (hydrodynamic: of its reference point), earth frame
+  Vec6 platform_displacement = Vec6::Zero();  ///< hydrodynamic mode: WAMIT [x y z roll pitch yaw] of the reference point, m and rad
   double stroke = 0.0, stroke_rate = 0.0, stroke_acceleration = 0.0;  ///< m, m/s, m/s^2 (relative to the derrick)
   double crown_heave = 0.0, crown_heave_rate = 0.0;   ///< earth frame, m, m/s
   double extension[2]{};                ///< cylinder extensions, m
@@ -150,7 +163,9 @@ struct RigOutputs {
   double ahc_force = 0.0;               ///< on the crown block, + up, N
   double hook_load = 0.0;               ///< force in the hook carrying the drill string (weight in mud + inertia), N
   double constraint_residual = 0.0;     ///< max |g|, m or rad
-  double kinetic_energy = 0.0, potential_energy = 0.0, gas_energy = 0.0;  ///< J (platform frame; potential incl. buoyancy)
+  /// J (platform frame; potential incl. buoyancy). Hydrodynamic mode: earth frame, all bodies
+  /// including the platform and its added inertia, no hydrostatic energy.
+  double kinetic_energy = 0.0, potential_energy = 0.0, gas_energy = 0.0;
 };
 
 class RigForces;
@@ -175,6 +190,8 @@ class Rig {
   double movingMass() const { return moving_mass_; }   ///< effective mass at mid-stroke, kg
   double buoyancy() const { return buoyancy_; }         ///< N (upward on the drill string)
   const RedundancyReport& redundancy() const { return redundancy_; }
+  bool hydrodynamic() const { return platform_ != nullptr; }
+  const RigPlatform* platform() const { return platform_.get(); }  ///< null in prescribed mode
 
   /// Assembled configuration at stroke s (m), the tangent dq/ds, all at rest.
   struct Statics {
@@ -205,10 +222,14 @@ class Rig {
   double moving_mass_ = 0.0, buoyancy_ = 0.0;
   std::shared_ptr<RigForceInputs> inputs_;
   std::shared_ptr<RigForces> forces_;
+  std::unique_ptr<RigPlatform> platform_;
   std::unique_ptr<ConstrainedMultibody> sys_;
   RedundancyReport redundancy_;
+  Vec3 string_com_ = Vec3::Zero();
+  std::vector<int> held_;  ///< coordinates held in the assembly: the stroke (and the platform's six)
   Eigen::VectorXd q_ref_;
   double computeForceAtRest(const Eigen::VectorXd& q, const Eigen::VectorXd& tangent);
+  std::unique_ptr<RigPlatform> makePlatform() const;
 };
 
 /// Linearised passive response at mid-stroke (no friction, no AHC): effective mass m, forcing
@@ -234,19 +255,25 @@ struct RigCalibration {
 RigCalibration calibrateGeometry(const RigParams& base, double efficiency = 0.967, double wave_period = 10.0,
                                  double factor_efficiency = 1.0, double factor_neutral = 1.8);
 
-/// x = (q, v, z_ahc, F_ahc): the rig as an OdeSystem (CVODE / RK4).
+/// x = (q, v, z_ahc, F_ahc[, radiation states]): the rig as an OdeSystem (CVODE / RK4).
 class RigOde : public OdeSystem {
  public:
   explicit RigOde(Rig& rig);
-  int size() const override { return nq_ + nv_ + kAhcStates; }
+  int size() const override { return nq_ + nv_ + kAhcStates + nrad_; }
   void rhs(double t, const double* x, double* xdot) override;
   std::string componentName(int k) const override;
   /// Output quantities at (t, x) (evaluates the right-hand side once; not for the hot path).
   RigOutputs outputs(double t, const Eigen::VectorXd& x);
 
  private:
+  // hydrodynamic platform: AHC measurements from the free joint (binds the radiation states),
+  // and the feed-forward acceleration from the solved accelerations
+  AhcInput hydroAhcInput(const double* x, double* xdot);
+  double hydroHeaveAcceleration(const double* x, const double* xdot) const;
+
   Rig& rig_;
   int nq_, nv_;
+  int nrad_ = 0, rad_ = 0;  ///< radiation states and their offset in x (hydrodynamic mode)
   Eigen::VectorXd qdd_, lambda_, qdot_, xdot_;
 };
 

@@ -76,7 +76,7 @@ RigRunSummary runRig(Rig& rig, const IntegratorOptions& options, double duration
   }
   s.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const PlatformMotion& pm = rig.params().platform;
-  if (pm.waves && pm.amplitude > 0.0 && pm.heave_rao > 0.0) {
+  if (pm.waves && pm.amplitude > 0.0 && (rig.hydrodynamic() || pm.heave_rao > 0.0)) {
     s.platform = firstHarmonic(ts, zp, pm.period, analysis_start);
     s.crown = firstHarmonic(ts, zc, pm.period, analysis_start);
     s.efficiency = 1.0 - s.crown.amplitude / s.platform.amplitude;

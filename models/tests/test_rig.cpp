@@ -145,3 +145,88 @@ TEST(Rig, ParameterErrorsNameTheField) {
   p.drill_string.mud_density = 8000.0;
   expectError(p, "drill_string.mud_density", "expected a density below the steel density 7850 kg/m^3, got 8000");
 }
+
+// --- hydrodynamic platform (models/rig_platform.hpp) ----------------------------------------
+
+namespace {
+RigParams hydroParams(RadiationModel radiation) {
+  RigParams p;
+  p.hydrodynamic.enabled = true;
+  p.hydrodynamic.radiation = radiation;
+  return p;
+}
+}  // namespace
+
+TEST(RigHydro, RightHandSideDoesNotAllocate) {
+  RigParams p = hydroParams(RadiationModel::StateSpace);
+  p.friction_enabled = true;
+  p.ahc.params.enabled = true;
+  p.ahc.params.feedforward_acceleration_gain = 1e4;
+  Rig rig(p);
+  RigOde ode(rig);
+  ASSERT_GT(rig.platform()->radiationStates(), 0);
+  Eigen::VectorXd x = rig.initialState(), xd(x.size());
+  ASSERT_EQ(x.size(), ode.size());
+  for (int k = ode.size() - rig.platform()->radiationStates(); k < ode.size(); ++k) x[k] = 1e-3 * (k % 7);
+  x[2] = 0.3;                                  // platform heave
+  x[rig.system().model().nq + 4] = 0.01;       // pitch rate
+  ode.rhs(0.0, x.data(), xd.data());  // warm-up
+  const long before = allocations();
+  for (int k = 0; k < 100; ++k) ode.rhs(70.0 + 0.01 * k, x.data(), xd.data());
+  EXPECT_EQ(allocations() - before, 0);
+  EXPECT_TRUE(xd.allFinite());
+  // the radiation states move (the force element wrote their rates into xdot)
+  EXPECT_GT(xd.tail(rig.platform()->radiationStates()).norm(), 0.0);
+}
+
+TEST(RigHydro, MassBudgetFloatsTheRigAtItsDraft) {
+  RigParams p = hydroParams(RadiationModel::None);
+  p.platform.waves = false;
+  Rig rig(p);
+  const PlatformMassBudget& b = rig.platform()->budget();
+  const double g = p.drill_string.gravity, rho = rig.platform()->database().rho;
+  // rig bodies (derrick 1 t, AHC tube 1 t, AHC rod, crown block, 2 cylinders, 4 links, travelling
+  // block, top drive) and the string
+  const double rig_mass = 2000.0 + p.masses.ahc_rod + p.masses.crown_block + 2 * (p.masses.cylinder_tube + p.masses.cylinder_rod) +
+                          4 * p.masses.rocker_link + p.drill_string.travelling_block_mass +
+                          p.drill_string.top_drive_mass + rig.drillString().string_mass;
+  EXPECT_NEAR(b.rig_mass, rig_mass, 1e-6);
+  EXPECT_NEAR((b.platform_mass + b.rig_mass) * g - rig.buoyancy(), rho * g * b.displaced_volume, 1e-6 * rho * g * b.displaced_volume);
+  // at rest every acceleration vanishes: platform, mechanism, radiation
+  RigOde ode(rig);
+  const Eigen::VectorXd x = rig.initialState();
+  Eigen::VectorXd xd(x.size());
+  ode.rhs(0.0, x.data(), xd.data());
+  EXPECT_LT(xd.cwiseAbs().maxCoeff(), 1e-9) << xd.transpose();
+  // and the static force along the stroke is that of the prescribed-mode rig (same p_G0)
+  RigParams pp = p;
+  pp.hydrodynamic.enabled = false;
+  Rig prescribed(pp);
+  EXPECT_NEAR(rig.referencePressure(), prescribed.referencePressure(), 1e-9 * prescribed.referencePressure());
+}
+
+TEST(RigHydro, PlatformAndCrownKinematicsAgreeWithTheKernel) {
+  RigParams p = hydroParams(RadiationModel::None);
+  Rig rig(p);
+  RigOde ode(rig);
+  const Model& m = rig.system().model();
+  const RigLayout& L = rig.layout();
+  Eigen::VectorXd x = rig.initialState();
+  // platform displaced, pitched and rolled, moving; stroke and stroke rate non-zero
+  x.segment<3>(0) = Vec3(0.4, -0.2, 0.7);
+  const Quat qr(axisAngle(Vec3(0.3, 1.0, 0.1).normalized(), 0.05));
+  x[3] = qr.w(), x[4] = qr.x(), x[5] = qr.y(), x[6] = qr.z();
+  x.segment<6>(m.nq) << 0.01, -0.02, 0.005, 0.3, -0.1, 0.4;
+  const RigOutputs o = ode.outputs(10.0, x);
+  Eigen::VectorXd xd(x.size());
+  ode.rhs(10.0, x.data(), xd.data());
+  Data& d = rig.system().data();
+  forwardKinematics(m, d, x.head(m.nq), x.segment(m.nq, m.nv), xd.segment(m.nq, m.nv));
+  const double H = p.hydrodynamic.crown_height;
+  EXPECT_NEAR(o.crown_heave, pointPosition(d, L.crown, Vec3::Zero()).z() - H, 1e-12);
+  EXPECT_NEAR(o.crown_heave_rate, pointVelocity(d, L.crown, Vec3::Zero()).z(), 1e-12);
+  EXPECT_NEAR(o.platform.z, 0.7, 1e-15);
+  EXPECT_NEAR(o.platform.zd, pointVelocity(d, L.platform, Vec3::Zero()).z(), 1e-12);
+  EXPECT_NEAR(o.platform.zdd, pointAcceleration(d, L.platform, Vec3::Zero()).z(), 1e-9);
+  EXPECT_NEAR(o.platform_displacement(4), std::asin(-qr.toRotationMatrix()(2, 0)), 1e-12);
+}
