@@ -59,7 +59,9 @@ int cmdRun(int argc, char** argv) {
     csv->stream() << "t_s,platform_heave_m,platform_heave_rate_m_s,crown_block_heave_m,crown_block_heave_rate_m_s,"
                      "stroke_m,stroke_rate_m_s,cylinder_extension_m,gas_volume_m3,gas_pressure_Pa,cylinder_force_N,"
                      "friction_force_N,end_stop_force_N,ahc_force_N,hook_load_N,constraint_residual_m,"
-                     "kinetic_energy_J,potential_energy_J,gas_energy_J\n"
+                     "kinetic_energy_J,potential_energy_J,gas_energy_J"
+                  << (rig.hydrodynamic() ? ",platform_surge_m,platform_sway_m,platform_roll_rad,platform_pitch_rad,platform_yaw_rad" : "")
+                  << "\n"
                   << std::setprecision(10);
   }
   std::unique_ptr<VtkSeries> vtk;
@@ -74,9 +76,11 @@ int cmdRun(int argc, char** argv) {
                                  [&](double t, const RigOutputs& o) {
                                    if (vtk && t >= next_frame - 1e-9) {
                                      // the output evaluation left this state's kinematics in the
-                                     // system's Data; lift the platform frame by its heave
+                                     // system's Data; lift the platform frame by its heave (the
+                                     // hydrodynamic platform's tree is in the earth frame already)
                                      poses = rig.system().data().X_world_body;
-                                     for (SE3& X : poses) X.p.z() += o.platform.z;
+                                     if (!rig.hydrodynamic())
+                                       for (SE3& X : poses) X.p.z() += o.platform.z;
                                      vtk->frame(t, poses);
                                      next_frame += vtk_step;
                                    }
@@ -88,7 +92,13 @@ int cmdRun(int argc, char** argv) {
                                                  << o.friction_force << ',' << o.end_stop_force << ',' << o.ahc_force
                                                  << ',' << o.hook_load << ',' << o.constraint_residual << ','
                                                  << o.kinetic_energy << ',' << o.potential_energy << ','
-                                                 << o.gas_energy << '\n';
+                                                 << o.gas_energy;
+                                   if (rig.hydrodynamic()) {
+                                     const Vec6& e = o.platform_displacement;
+                                     csv->stream() << ',' << e(0) << ',' << e(1) << ',' << e(3) << ',' << e(4) << ','
+                                                   << e(5);
+                                   }
+                                   csv->stream() << '\n';
                                  });
   if (csv) csv->commit();
   if (vtk) vtk->finish();

@@ -1,13 +1,17 @@
 # heavesim rig scenario (every key: docs/scenario.md). SI units; all keys optional.
 platform:
-  mode: prescribed            # prescribed: heave = RAO x wave (hydrodynamic: not yet coupled)
-  heave_rao: 0.1491          # platform heave amplitude / wave amplitude, m/m
-  phase: 0                 # rad
-  ramp_duration: 60        # smooth (C2) start of the motion, s
+  mode: prescribed            # prescribed: heave = RAO x wave | hydrodynamic: floating platform body
+  heave_rao: 0.1491          # platform heave amplitude / wave amplitude, m/m (prescribed)
+  phase: 0                 # rad (prescribed: of the heave; hydrodynamic: of the wave)
+  ramp_duration: 60        # smooth start of the motion (hydrodynamic: of the wave), s
+  crown_height: 70         # hydrodynamic: crown block at mid-stroke above the still-water plane, m
+  radiation: state-space     # hydrodynamic: state-space | none
+  hydrostatics: linear       # hydrodynamic: linear | nonlinear (hull mesh)
 waves:
   enabled: true             # false: platform at rest (static balance)
   amplitude: 4              # regular wave amplitude, m
   period: 10                # s
+  heading: 0                # hydrodynamic: propagation direction from the x axis, rad
 dsc:                       # drill string compensator: two cylinders on one gas circuit
   piston_area: 0.018638806    # A_C of each cylinder, m^2 (calibrated)
   cylinder_gas_volume: 0     # gas in each cylinder at mid-stroke, m^3

@@ -65,21 +65,26 @@ Scenario parseScenario(const InputNode& root) {
                   "gravity", "simulation", "integrator", "outputs"});
   RigParams& r = s.rig;
   if (auto n = section(root, "platform")) {
-    n->checkKeys({"mode", "heave_rao", "phase", "ramp_duration"});
-    if (auto m = n->optional("mode")) {
-      s.platform_mode = m->asChoice({"prescribed", "hydrodynamic"});
-      if (s.platform_mode == "hydrodynamic")
-        m->failMessage("expected prescribed (the hydrodynamic platform is not yet coupled to the rig), got 'hydrodynamic'");
-    }
+    n->checkKeys({"mode", "heave_rao", "phase", "ramp_duration", "crown_height", "radiation", "hydrostatics"});
+    if (auto m = n->optional("mode")) s.platform_mode = m->asChoice({"prescribed", "hydrodynamic"});
     get(*n, "heave_rao", r.platform.heave_rao);
     get(*n, "phase", r.platform.phase);
     get(*n, "ramp_duration", r.platform.ramp_duration);
+    HydroPlatformSpec& h = r.hydrodynamic;
+    get(*n, "crown_height", h.crown_height);
+    if (auto c = n->optional("radiation"))
+      h.radiation = c->asChoice({"state-space", "none"}) == "none" ? RadiationModel::None : RadiationModel::StateSpace;
+    if (auto c = n->optional("hydrostatics"))
+      h.hydrostatics =
+          c->asChoice({"linear", "nonlinear"}) == "linear" ? HydrostaticsModel::Linear : HydrostaticsModel::Nonlinear;
   }
+  r.hydrodynamic.enabled = s.platform_mode == "hydrodynamic";
   if (auto n = section(root, "waves")) {
-    n->checkKeys({"enabled", "amplitude", "period"});
+    n->checkKeys({"enabled", "amplitude", "period", "heading"});
     get(*n, "enabled", r.platform.waves);
     get(*n, "amplitude", r.platform.amplitude);
     get(*n, "period", r.platform.period);
+    get(*n, "heading", r.hydrodynamic.wave_heading);
   }
   if (auto n = section(root, "dsc")) {
     n->checkKeys({"piston_area", "cylinder_gas_volume", "vessel_volumes", "apv_factor", "polytropic_exponent",
@@ -191,7 +196,9 @@ Scenario parseScenario(const InputNode& root) {
   }
   try {
     validate(s.rig);
-    Rig rig(s.rig);  // assembly and static balance (cheap)
+    RigParams mechanism = s.rig;
+    mechanism.hydrodynamic.enabled = false;  // the platform's database and radiation fit are loaded by the run
+    Rig rig(mechanism);                      // assembly and static balance (cheap)
   } catch (const RigParameterError& e) {
     reportAt(root, e);
   }
@@ -268,14 +275,20 @@ std::string scenarioYaml(const Scenario& s) {
   std::ostringstream o;
   o << "# heavesim rig scenario (every key: docs/scenario.md). SI units; all keys optional.\n"
        "platform:\n"
-       "  mode: " << s.platform_mode << "            # prescribed: heave = RAO x wave (hydrodynamic: not yet coupled)\n"
-       "  heave_rao: " << fmt(r.platform.heave_rao) << "          # platform heave amplitude / wave amplitude, m/m\n"
-       "  phase: " << fmt(r.platform.phase) << "                 # rad\n"
-       "  ramp_duration: " << fmt(r.platform.ramp_duration) << "        # smooth (C2) start of the motion, s\n"
+       "  mode: " << s.platform_mode << "            # prescribed: heave = RAO x wave | hydrodynamic: floating platform body\n"
+       "  heave_rao: " << fmt(r.platform.heave_rao) << "          # platform heave amplitude / wave amplitude, m/m (prescribed)\n"
+       "  phase: " << fmt(r.platform.phase) << "                 # rad (prescribed: of the heave; hydrodynamic: of the wave)\n"
+       "  ramp_duration: " << fmt(r.platform.ramp_duration) << "        # smooth start of the motion (hydrodynamic: of the wave), s\n"
+       "  crown_height: " << fmt(r.hydrodynamic.crown_height) << "         # hydrodynamic: crown block at mid-stroke above the still-water plane, m\n"
+       "  radiation: " << (r.hydrodynamic.radiation == RadiationModel::None ? "none" : "state-space")
+    << "     # hydrodynamic: state-space | none\n"
+       "  hydrostatics: " << (r.hydrodynamic.hydrostatics == HydrostaticsModel::Linear ? "linear" : "nonlinear")
+    << "       # hydrodynamic: linear | nonlinear (hull mesh)\n"
        "waves:\n"
        "  enabled: " << b(r.platform.waves) << "             # false: platform at rest (static balance)\n"
        "  amplitude: " << fmt(r.platform.amplitude) << "              # regular wave amplitude, m\n"
        "  period: " << fmt(r.platform.period) << "                # s\n"
+       "  heading: " << fmt(r.hydrodynamic.wave_heading) << "                # hydrodynamic: propagation direction from the x axis, rad\n"
        "dsc:                       # drill string compensator: two cylinders on one gas circuit\n"
        "  piston_area: " << fmt(r.gas.piston_area) << "    # A_C of each cylinder, m^2 (calibrated)\n"
        "  cylinder_gas_volume: " << fmt(r.gas.cylinder_gas_volume) << "     # gas in each cylinder at mid-stroke, m^3\n"

@@ -138,6 +138,45 @@ TEST(Scenario, ErrorsNameFileLineColumnAndKey) {
                       "stop), got 12"),
             std::string::npos)
       << errorOf("end_stops: {lower_limit: -20, upper_limit: 3}\n");
-  EXPECT_NE(errorOf("platform: {mode: hydrodynamic}\n").find("platform.mode: expected prescribed"), std::string::npos);
+  EXPECT_NE(errorOf("platform: {mode: floating}\n").find("platform.mode: expected one of"), std::string::npos)
+      << errorOf("platform: {mode: floating}\n");
   EXPECT_NE(errorOf("waves: [\n").find("s.yaml:"), std::string::npos);  // YAML syntax error
+}
+
+// The hydrodynamic platform's keys (docs/scenario.md): read, written back, and each error at its key.
+TEST(Scenario, HydrodynamicPlatformKeys) {
+  const Scenario s = loadScenarioString(
+      "platform: {mode: hydrodynamic, crown_height: 60, radiation: none, hydrostatics: nonlinear}\n"
+      "waves: {heading: 0.5}\n",
+      "s.yaml");
+  EXPECT_TRUE(s.rig.hydrodynamic.enabled);
+  EXPECT_EQ(s.platform_mode, "hydrodynamic");
+  EXPECT_EQ(s.rig.hydrodynamic.crown_height, 60.0);
+  EXPECT_EQ(s.rig.hydrodynamic.radiation, RadiationModel::None);
+  EXPECT_EQ(s.rig.hydrodynamic.hydrostatics, HydrostaticsModel::Nonlinear);
+  EXPECT_EQ(s.rig.hydrodynamic.wave_heading, 0.5);
+  EXPECT_EQ(scenarioYaml(loadScenarioString(scenarioYaml(s), "again.yaml")), scenarioYaml(s));
+  EXPECT_FALSE(Scenario{}.rig.hydrodynamic.enabled);  // the built-in default stays prescribed
+  EXPECT_TRUE(loadScenario(nullptr, {"platform.mode=hydrodynamic"}).rig.hydrodynamic.enabled);
+
+  EXPECT_NE(errorOf("platform:\n  mode: hydrodynamic\n  crown_height: 20\n")
+                .find("s.yaml:3:17: platform.crown_height: expected the top drive above the still-water plane at the "
+                      "lower end stop (a height > 28.81 m), got 20"),
+            std::string::npos)
+      << errorOf("platform:\n  mode: hydrodynamic\n  crown_height: 20\n");
+  EXPECT_NE(errorOf("platform: {mode: hydrodynamic, crown_height: -1}\n")
+                .find("platform.crown_height: expected a height above the still-water plane > 0 m, got -1"),
+            std::string::npos);
+  EXPECT_NE(errorOf("platform: {radiation: convolution}\n")
+                .find("platform.radiation: expected one of state-space, none, got 'convolution'"),
+            std::string::npos)
+      << errorOf("platform: {radiation: convolution}\n");
+  EXPECT_NE(errorOf("platform: {hydrostatics: exact}\n").find("platform.hydrostatics: expected one of"),
+            std::string::npos);
+  EXPECT_NE(errorOf("platform: {crown_height: high}\n").find("platform.crown_height: expected a finite number"),
+            std::string::npos);
+  EXPECT_NE(errorOf("platform: {mode: hydrodynamic}\nwaves: {heading: .nan}\n").find("waves.heading: expected a finite"),
+            std::string::npos)
+      << errorOf("platform: {mode: hydrodynamic}\nwaves: {heading: .nan}\n");
+  EXPECT_NE(errorOf("waves: {headings: 0}\n").find("waves.headings: unknown key"), std::string::npos);
 }
