@@ -99,6 +99,30 @@ void BM_PlatformRhs(benchmark::State& state) {
 }
 BENCHMARK(BM_PlatformRhs)->Args({0, 0})->Args({1, 0})->Args({0, 1})->ArgNames({"conv", "nonlin"});
 
+// The platform alone (no rig), 600 s of the note's wave (4 m, 10 s, 60 s ramp), state-space
+// radiation, linear hydrostatics, outputs every 0.05 s, rtol 1e-8, atol 1e-9: CVODE Adams / BDF.
+void BM_PlatformOnly600s(benchmark::State& state) {
+  PlatformOptions o;
+  o.waves = regularWave(4.0, 10.0, 0.0, 0.0, setup().db.depth, 60.0);
+  FloatingPlatform sys(setup().db, volturnusDrillingPlatform(setup().db), setup().fit, o);
+  IntegratorOptions io;
+  io.method = state.range(0) == 0 ? Method::CvodeAdams : Method::CvodeBdf;
+  io.rtol = 1e-8;
+  io.atol = 1e-9;
+  const Eigen::VectorXd x0 = sys.initialState(Vec6::Zero(), Vec6::Zero());
+  const std::vector<double> times = outputTimes(0.0, 600.0, 0.05);
+  IntegratorStats stats;
+  double z = 0.0;
+  for (auto _ : state) {
+    stats = integrate(sys, x0, times, io, [&](double, const Eigen::VectorXd& x) { z = x(2); });
+    benchmark::DoNotOptimize(z);
+  }
+  state.counters["steps"] = static_cast<double>(stats.steps);
+  state.counters["rhs_evaluations"] = static_cast<double>(stats.rhs_evaluations);
+  state.SetLabel(methodName(io.method));
+}
+BENCHMARK(BM_PlatformOnly600s)->Arg(0)->Arg(1)->ArgName("bdf")->Unit(benchmark::kMillisecond)->Iterations(3);
+
 }  // namespace
 
 BENCHMARK_MAIN();

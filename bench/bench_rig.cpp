@@ -107,4 +107,26 @@ BENCHMARK(BM_RigDefaultRun)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(2);
 
+// The default 600 s run on the hydrodynamic platform (platform.mode: hydrodynamic), outputs every
+// 0.05 s as `heavesim run`; the Rig (database load and radiation fit) is built outside the timing.
+static void BM_RigHydroRun(benchmark::State& st) {
+  IntegratorOptions o;
+  o.method = st.range(0) == 0 ? Method::CvodeAdams : Method::CvodeBdf;
+  o.rtol = 1e-8;
+  o.atol = 1e-9;
+  RigParams p;
+  p.hydrodynamic.enabled = true;
+  Rig rig(p);
+  long rhs = 0, steps = 0;
+  for (auto _ : st) {
+    const RigRunSummary s = runRig(rig, o, 600.0, 0.05, 120.0);
+    rhs = s.stats.rhs_evaluations, steps = s.stats.steps;
+    benchmark::DoNotOptimize(s.efficiency);
+  }
+  st.counters["rhs_evaluations"] = static_cast<double>(rhs);
+  st.counters["steps"] = static_cast<double>(steps);
+  st.SetLabel(methodName(o.method));
+}
+BENCHMARK(BM_RigHydroRun)->Arg(0)->Arg(1)->ArgName("bdf")->Unit(benchmark::kMillisecond)->Iterations(3);
+
 BENCHMARK_MAIN();

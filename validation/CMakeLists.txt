@@ -35,3 +35,5 @@ heavesim_add_tests(validation_fuzz SOURCES fuzz_inputs_test.cpp LIBS heavesim_mo
 
 # Heave compensation rig (issue 5): static balance, gas-spring law, neutral geometry, energy balance, calibration.
 heavesim_add_tests(validation_rig SOURCES rig_validation_test.cpp LIBS heavesim_rig)
+# The rig on the hydrodynamic platform (issue 5): calm-water balance, coupled heave against the RAO.
+heavesim_add_tests(validation_rig_hydro SOURCES rig_hydro_validation_test.cpp LIBS heavesim_rig)

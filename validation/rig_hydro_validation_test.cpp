@@ -1,0 +1,116 @@
+// Physics validation of the rig on the hydrodynamic platform (models/rig_platform.hpp, scenario
+// platform.mode: hydrodynamic): static balance in calm water, and the coupled platform's heave
+// in a regular wave against the frequency-domain RAO (solveRao) of the same platform with the
+// rig's bodies rigidly attached. Table in validation/README.md ("Rig on the hydrodynamic platform").
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "hydro/platform.hpp"
+#include "models/rig_run.hpp"
+#include "solver/algorithms.hpp"
+
+using namespace heavesim;
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+RigParams hydroRig() {
+  RigParams p;
+  p.hydrodynamic.enabled = true;
+  return p;
+}
+
+IntegratorOptions scenarioIntegrator() {  // the default scenario's: CVODE BDF, rtol 1e-8, atol 1e-9
+  IntegratorOptions o;
+  o.method = Method::CvodeBdf;
+  o.rtol = 1e-8;
+  o.atol = 1e-9;
+  return o;
+}
+
+}  // namespace
+
+// (a) Calm water: the platform floats at its reference draft and the crown block holds
+// mid-stroke (drift < 1 mm over 600 s), with radiation states, station keeping and the full rig.
+TEST(RigHydroValidation, StaticBalanceInCalmWaterFor600s) {
+  RigParams p = hydroRig();
+  p.platform.waves = false;
+  Rig rig(p);
+  double crown = 0.0, platform = 0.0, pitch = 0.0;
+  // CVODE Adams: BDF's difference-quotient Jacobian is noise at this exact rest state (f ~ 0 gives
+  // round-off-sized increments) and costs 2,500 Jacobians (8 s); in waves BDF is fine (bench/README.md)
+  IntegratorOptions io = scenarioIntegrator();
+  io.method = Method::CvodeAdams;
+  const RigRunSummary s = runRig(rig, io, 600.0, 1.0, 0.0, [&](double, const RigOutputs& o) {
+    crown = std::max(crown, std::abs(o.crown_heave));
+    platform = std::max(platform, o.platform_displacement.head<3>().cwiseAbs().maxCoeff());
+    pitch = std::max(pitch, o.platform_displacement.tail<3>().cwiseAbs().maxCoeff());
+  });
+  ASSERT_TRUE(s.error.empty()) << s.error;
+  EXPECT_EQ(s.t_end, 600.0);
+  std::printf("[ static balance, hydrodynamic: max |crown heave| %.3g m, max |platform x, y, z| %.3g m, max |angle| %.3g rad, "
+              "%ld steps ]\n",
+              crown, platform, pitch, s.stats.steps);
+  EXPECT_LT(crown, 1e-3);
+  EXPECT_LT(platform, 1e-3);
+  EXPECT_LT(pitch, 1e-5);
+}
+
+// (b) Regular wave 1 m, T = 10 s, heading 0: the coupled platform's heave amplitude (first
+// harmonic over whole periods after the ramp) against the frequency-domain RAO of the same hull
+// carrying the rig's bodies rigidly: rigid-body mass matrix of all bodies at rest about the
+// reference point, restoring C_buoyancy + the gravity terms of the total mass + the string's
+// (earth-fixed) mud buoyancy at the hook + station keeping, the drilling variant's damping.
+// The rig is not rigid (the compensator isolates the crown block and the hanging load, 188 t
+// of 20,635 t), so a small difference remains; it is printed and bounded at 1 %.
+TEST(RigHydroValidation, CoupledHeaveMatchesTheFrequencyDomainRao) {
+  const double a = 1.0, T = 10.0, w = 2.0 * kPi / T;
+  RigParams p = hydroRig();
+  p.platform.amplitude = a;
+  p.platform.period = T;
+  Rig rig(p);
+  const RigPlatform& pl = *rig.platform();
+
+  // frequency-domain reference
+  const Model& m = rig.system().model();
+  Data& d = rig.system().data();
+  const Eigen::VectorXd x0 = rig.initialState();
+  forwardKinematics(m, d, x0.head(m.nq));
+  const Mat6 M = RigPlatform::attachedMassMatrix(m, d);
+  double mass = 0.0;
+  Vec3 mc = Vec3::Zero();
+  for (int i = 1; i < m.nbodies(); ++i) {
+    mass += m.mass[i];
+    mc += m.mass[i] * (d.X_world_body[i].p + d.X_world_body[i].R * m.com[i]);
+  }
+  PlatformParams total = pl.params();
+  total.mass = mass;
+  total.com = mc / mass;
+  const double g = p.drill_string.gravity;
+  const Vec3 hook = d.X_world_body[rig.layout().string].p + d.X_world_body[rig.layout().string].R * m.com[rig.layout().string];
+  const Mat6 C = totalRestoring(pl.database(), total) + gravityRestoring(-rig.buoyancy() / g, hook, g);
+  const Vec6c xi = a * solveRao(pl.database(), M, C, additionalDamping(pl.params()), w, 0.0);
+  // the reference's mass is the buoyancy (the budget)
+  EXPECT_NEAR(M(2, 2) - rig.buoyancy() / g, pl.budget().buoyancy_mass, 1e-6 * mass);
+
+  std::vector<double> ts, zs, pitch;
+  const RigRunSummary s = runRig(rig, scenarioIntegrator(), 240.0, 0.05, 120.0, [&](double t, const RigOutputs& o) {
+    ts.push_back(t), zs.push_back(o.platform.z), pitch.push_back(o.platform_displacement(4));
+  });
+  ASSERT_TRUE(s.error.empty()) << s.error;
+  const HarmonicFit h = firstHarmonic(ts, zs, T, 120.0), hp = firstHarmonic(ts, pitch, T, 120.0);
+  const double heave_ref = std::abs(xi(2)), pitch_ref = std::abs(xi(4));
+  std::printf("[ heave at T = 10 s: coupled time domain %.5f m/m, frequency domain (rig rigid) %.5f m/m, difference %.2f %%; "
+              "pitch %.4g vs %.4g rad/m; crown block %.5f m, efficiency %.2f %%; %ld steps, %ld RHS ]\n",
+              h.amplitude / a, heave_ref, 100.0 * (h.amplitude / heave_ref - 1.0), hp.amplitude / a, pitch_ref,
+              s.crown.amplitude, 100.0 * s.efficiency, s.stats.steps, s.stats.rhs_evaluations);
+  EXPECT_NEAR(h.amplitude / heave_ref, 1.0, 0.01);
+  EXPECT_NEAR(hp.amplitude / pitch_ref, 1.0, 0.05);
+  // the compensator isolates the crown block from the platform's heave as in prescribed mode (96.7 %)
+  EXPECT_GT(s.efficiency, 0.95);
+}
