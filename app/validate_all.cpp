@@ -164,10 +164,43 @@ void rig(std::vector<Row>& rows) {
   }
 }
 
+// --- the rig on the hydrodynamic platform (two-way coupled) -------------------------------
+void rigHydro(std::vector<Row>& rows) {
+  {
+    Scenario sc;
+    sc.rig.hydrodynamic.enabled = true;
+    sc.rig.platform.waves = false;
+    sc.integrator.method = Method::CvodeAdams;  // BDF's difference-quotient Jacobian is noise at exact rest
+    Rig rig(sc.rig);
+    double crown = 0.0, platform = 0.0;
+    const RigRunSummary r = runRig(rig, sc.integrator, sc.duration, 1.0, 0.0, [&](double, const RigOutputs& o) {
+      crown = std::max(crown, std::abs(o.crown_heave));
+      platform = std::max(platform, o.platform_displacement.head<3>().cwiseAbs().maxCoeff());
+    });
+    if (!r.error.empty()) throw std::runtime_error(r.error);
+    rows.push_back({"rig-hydro", "calm water: max |crown-block heave| over 600 s (mass budget, no drift)", "m", 0.0,
+                    crown, 1e-3, false});
+    rows.push_back({"rig-hydro", "calm water: max |platform x, y, z| over 600 s", "m", 0.0, platform, 1e-3, false});
+  }
+  {
+    const double T = 10.0;
+    Scenario sc;
+    sc.rig.hydrodynamic.enabled = true;
+    sc.rig.platform.amplitude = 1.0;
+    Rig rig(sc.rig);
+    const double ref = std::abs(attachedRigRao(rig, 2 * kPi / T, 0.0)(2));
+    const RigRunSummary r = runRig(rig, sc.integrator, 240.0, sc.output_step, 120.0);
+    if (!r.error.empty()) throw std::runtime_error(r.error);
+    rows.push_back({"rig-hydro", "coupled heave at 1 m / 10 s vs frequency-domain RAO with the rig attached", "m/m", ref,
+                    r.platform.amplitude, 0.01, true});
+  }
+}
+
 const std::pair<const char*, Check> kChecks[] = {
     {"seven-body", sevenBody},
     {"platform", platform},
     {"rig", rig},
+    {"rig-hydro", rigHydro},
 };
 
 }  // namespace

@@ -76,27 +76,10 @@ TEST(RigHydroValidation, CoupledHeaveMatchesTheFrequencyDomainRao) {
   Rig rig(p);
   const RigPlatform& pl = *rig.platform();
 
-  // frequency-domain reference
-  const Model& m = rig.system().model();
-  Data& d = rig.system().data();
-  const Eigen::VectorXd x0 = rig.initialState();
-  forwardKinematics(m, d, x0.head(m.nq));
-  const Mat6 M = RigPlatform::attachedMassMatrix(m, d);
-  double mass = 0.0;
-  Vec3 mc = Vec3::Zero();
-  for (int i = 1; i < m.nbodies(); ++i) {
-    mass += m.mass[i];
-    mc += m.mass[i] * (d.X_world_body[i].p + d.X_world_body[i].R * m.com[i]);
-  }
-  PlatformParams total = pl.params();
-  total.mass = mass;
-  total.com = mc / mass;
-  const double g = p.drill_string.gravity;
-  const Vec3 hook = d.X_world_body[rig.layout().string].p + d.X_world_body[rig.layout().string].R * m.com[rig.layout().string];
-  const Mat6 C = totalRestoring(pl.database(), total) + gravityRestoring(-rig.buoyancy() / g, hook, g);
-  const Vec6c xi = a * solveRao(pl.database(), M, C, additionalDamping(pl.params()), w, 0.0);
-  // the reference's mass is the buoyancy (the budget)
-  EXPECT_NEAR(M(2, 2) - rig.buoyancy() / g, pl.budget().buoyancy_mass, 1e-6 * mass);
+  const Vec6c xi = a * attachedRigRao(rig, w, 0.0);  // frequency-domain reference
+  // the reference's heave mass is the buoyancy plus the string's (the budget)
+  const Mat6 M = RigPlatform::attachedMassMatrix(rig.system().model(), rig.system().data());
+  EXPECT_NEAR(M(2, 2) - rig.buoyancy() / p.drill_string.gravity, pl.budget().buoyancy_mass, 1e-6 * M(2, 2));
 
   std::vector<double> ts, zs, pitch;
   const RigRunSummary s = runRig(rig, scenarioIntegrator(), 240.0, 0.05, 120.0, [&](double t, const RigOutputs& o) {
