@@ -30,10 +30,9 @@ Eigen::VectorXd midRunState(Rig& rig) {
 
 }  // namespace
 
-/// Full right-hand side: platform motion, AHC law, kernel (M, f via CRBA/RNEA), constraints
-/// (g, G, Gdot v), force element, KKT solve.
-static void BM_RigRhs(benchmark::State& st) {
-  Rig rig(withParts(st.range(0) != 0, st.range(0) != 0));
+/// Times RigOde::rhs at a state of the run's steady state.
+static void timeRhs(benchmark::State& st, const RigParams& p) {
+  Rig rig(p);
   RigOde ode(rig);
   const Eigen::VectorXd x = midRunState(rig);
   Eigen::VectorXd xd(x.size());
@@ -43,8 +42,21 @@ static void BM_RigRhs(benchmark::State& st) {
     benchmark::DoNotOptimize(xd.data());
     t += 1e-6;
   }
+  st.counters["states"] = static_cast<double>(ode.size());
 }
+
+/// Full right-hand side: platform motion, AHC law, kernel (M, f via CRBA/RNEA), constraints
+/// (g, G, Gdot v), force element, KKT solve.
+static void BM_RigRhs(benchmark::State& st) { timeRhs(st, withParts(st.range(0) != 0, st.range(0) != 0)); }
 BENCHMARK(BM_RigRhs)->Arg(0)->Arg(1)->ArgName("friction_and_ahc");
+
+/// The same on the hydrodynamic platform (free joint, PlatformHydrodynamics, 118 radiation states).
+static void BM_RigHydroRhs(benchmark::State& st) {
+  RigParams p;
+  p.hydrodynamic.enabled = true;
+  timeRhs(st, p);
+}
+BENCHMARK(BM_RigHydroRhs);
 
 /// Kernel only: M (CRBA) and f (RNEA bias + force element) — dynamicsTerms.
 static void BM_RigKernelTerms(benchmark::State& st) {
