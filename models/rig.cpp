@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "hydro/io/wamit.hpp"
 #include "solver/algorithms.hpp"
 
 namespace heavesim {
@@ -54,6 +55,9 @@ Vec3 elbow(const Vec3& a, const Vec3& b, double l1, double l2) {
 constexpr double kTravellingBlockDrop = 20.0;  // m below the crown block (no influence: the crown block only translates)
 constexpr double kTopDriveDrop = 25.0;         // m
 constexpr double kStringTopDrop = 50.0;        // m
+
+/// Buoyancy of the (earth-fixed) mud on the drill string, N upward.
+double stringBuoyancy(const DrillStringLoad& load) { return (1.0 - load.buoyancy_factor) * load.air_weight; }
 
 }  // namespace
 
@@ -305,7 +309,7 @@ Rig::~Rig() = default;
 Rig::Rig(const RigParams& params) : params_(params) {
   validate(params_);
   load_ = drillStringLoad(params_.drill_string);
-  buoyancy_ = (1.0 - load_.buoyancy_factor) * load_.air_weight;
+  buoyancy_ = stringBuoyancy(load_);
   const RigGas& rg = params_.gas;
   gas_.piston_area = rg.piston_area;
   gas_.cylinders = 2;
@@ -368,16 +372,39 @@ Rig::Rig(const RigParams& params) : params_(params) {
   validate(ahc_);
 }
 
+namespace {
+/// Mass of the rig's bodies (everything but the platform), kg.
+double rigBodiesMass(const RigParams& p, const DrillStringLoad& load) {
+  const Built pre = buildModel(p, load, nullptr);
+  double m = 0.0;
+  for (int i = 1; i < pre.model.nbodies(); ++i) m += pre.model.mass[i];
+  return m;
+}
+[[noreturn]] void platformError(const std::exception& e) {
+  throw RigParameterError("platform.mode", std::string("expected a usable hydrodynamic platform, got: ") + e.what());
+}
+}  // namespace
+
+void validateHydrodynamicPlatform(const RigParams& p) {
+  const DrillStringLoad load = drillStringLoad(p.drill_string);
+  try {
+    const HydroDatabase db = loadWamitDatabase(bundledHydroDatabase());
+    const PlatformParams drilling = volturnusDrillingPlatform(db);
+    RigPlatform::massBudget(db, drilling, drilling.displaced_volume, rigBodiesMass(p, load), stringBuoyancy(load),
+                            p.drill_string.gravity);
+  } catch (const std::exception& e) {
+    platformError(e);
+  }
+}
+
 std::unique_ptr<RigPlatform> Rig::makePlatform() const {
-  const Built pre = buildModel(params_, load_, nullptr);  // the rig's bodies, for the mass budget
-  double rig_mass = 0.0;
-  for (int i = 1; i < pre.model.nbodies(); ++i) rig_mass += pre.model.mass[i];
   const PlatformMotion& w = params_.platform;
   try {
     return std::make_unique<RigPlatform>(params_.hydrodynamic, w.waves ? w.amplitude : 0.0, w.period, w.phase,
-                                         w.ramp_duration, rig_mass, buoyancy_, params_.drill_string.gravity);
+                                         w.ramp_duration, rigBodiesMass(params_, load_), buoyancy_,
+                                         params_.drill_string.gravity);
   } catch (const std::exception& e) {
-    throw RigParameterError("platform.mode", std::string("expected a usable hydrodynamic platform, got: ") + e.what());
+    platformError(e);
   }
 }
 

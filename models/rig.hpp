@@ -140,6 +140,10 @@ class RigParameterError : public std::invalid_argument {
 /// Checks values and the mechanism's assemblability over the whole stroke; throws RigParameterError.
 void validate(const RigParams& p);
 
+/// Hydrodynamic mode: loads the bundled database and checks the mass budget (no radiation fit,
+/// cheap); throws RigParameterError at "platform.mode".
+void validateHydrodynamicPlatform(const RigParams& p);
+
 /// Indices of the rig's bodies and coordinates.
 struct RigLayout {
   int platform = 0;                  ///< hydrodynamic mode: the platform body (free joint, v indices 0..5), else 0

@@ -65,26 +65,7 @@ RigPlatform::RigPlatform(const HydroPlatformSpec& spec, double amplitude, double
   }
   if (amplitude > 0.0) o.waves = regularWave(amplitude, period, spec.wave_heading, phase, db_.depth, ramp_time, db_.g);
 
-  // mass budget: the drilling variant minus the rig (and the mud-buoyed string) at the equipment height
-  PlatformMassBudget& b = budget_;
-  b.buoyancy_mass = db_.rho * budget_.displaced_volume;
-  b.rig_mass = rig_mass;
-  b.string_buoyancy = string_buoyancy;
-  b.platform_mass = (db_.rho * db_.g * budget_.displaced_volume + string_buoyancy) / gravity - rig_mass;
-  const double M = params_.mass, removed = M - b.platform_mass;
-  const double equipment = M - 1.7838e7;  // the drilling variant's equipment (hull and ballast 1.7838e7 kg)
-  if (!(removed < equipment)) {
-    std::ostringstream s;
-    s << "expected rig bodies lighter than the platform's drilling equipment (" << equipment << " kg), got " << removed
-      << " kg (rig " << rig_mass << " kg less the string buoyancy " << string_buoyancy / gravity << " kg)";
-    throw std::invalid_argument(s.str());
-  }
-  const double zc = params_.com.z();
-  b.platform_com = Vec3(0.0, 0.0, (M * zc - removed * kEquipmentHeight) / b.platform_mass);
-  b.platform_inertia = params_.inertia_com;
-  for (int k = 0; k < 2; ++k)  // about the origin, less the point mass, back to the new centre of mass
-    b.platform_inertia(k, k) += M * zc * zc - removed * kEquipmentHeight * kEquipmentHeight -
-                                b.platform_mass * b.platform_com.z() * b.platform_com.z();
+  budget_ = massBudget(db_, params_, budget_.displaced_volume, rig_mass, string_buoyancy, gravity);
   // the element uses the displaced volume (linear hydrostatics), the damping and the station keeping
   PlatformParams pe = params_;
   pe.displaced_volume = budget_.displaced_volume;
@@ -92,6 +73,32 @@ RigPlatform::RigPlatform(const HydroPlatformSpec& spec, double amplitude, double
   zeros_.assign(hydro_->radiationStates() + 1, 0.0);
   scratch_.assign(hydro_->radiationStates() + 1, 0.0);
   unbind();
+}
+
+PlatformMassBudget RigPlatform::massBudget(const HydroDatabase& db, const PlatformParams& drilling, double V,
+                                           double rig_mass, double string_buoyancy, double gravity) {
+  // the drilling variant minus the rig (and the mud-buoyed string) at the equipment height
+  PlatformMassBudget b;
+  b.displaced_volume = V;
+  b.buoyancy_mass = db.rho * V;
+  b.rig_mass = rig_mass;
+  b.string_buoyancy = string_buoyancy;
+  b.platform_mass = (db.rho * db.g * V + string_buoyancy) / gravity - rig_mass;
+  const double M = drilling.mass, removed = M - b.platform_mass;
+  const double equipment = M - 1.7838e7;  // the drilling variant's equipment (hull and ballast 1.7838e7 kg)
+  if (!(removed < equipment)) {
+    std::ostringstream s;
+    s << "expected rig bodies lighter than the platform's drilling equipment (" << equipment << " kg), got " << removed
+      << " kg (rig " << rig_mass << " kg less the string buoyancy " << string_buoyancy / gravity << " kg)";
+    throw std::invalid_argument(s.str());
+  }
+  const double zc = drilling.com.z();
+  b.platform_com = Vec3(0.0, 0.0, (M * zc - removed * kEquipmentHeight) / b.platform_mass);
+  b.platform_inertia = drilling.inertia_com;
+  for (int k = 0; k < 2; ++k)  // about the origin, less the point mass, back to the new centre of mass
+    b.platform_inertia(k, k) += M * zc * zc - removed * kEquipmentHeight * kEquipmentHeight -
+                                b.platform_mass * b.platform_com.z() * b.platform_com.z();
+  return b;
 }
 
 int RigPlatform::addBody(Model& m) const {

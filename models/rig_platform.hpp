@@ -103,6 +103,11 @@ class RigPlatform {
   /// Earth-frame vertical acceleration of the reference point from q_free, v_free and vd_free.
   static double heaveAcceleration(const double* q_free, const double* v_free, const double* vd_free);
 
+  /// The mass budget (file comment) on the drilling variant `drilling` displacing `displaced_volume`
+  /// (m^3); throws std::invalid_argument if the rig outweighs the variant's drilling equipment.
+  static PlatformMassBudget massBudget(const HydroDatabase& db, const PlatformParams& drilling, double displaced_volume,
+                                       double rig_mass, double string_buoyancy, double gravity);
+
   /// Rigid-body 6x6 mass matrix (WAMIT order, about the reference point) of the platform with
   /// the rig's bodies rigidly attached, from the model's bodies at the poses in `data`.
   static Mat6 attachedMassMatrix(const Model& m, const Data& data);

@@ -199,6 +199,7 @@ Scenario parseScenario(const InputNode& root) {
     RigParams mechanism = s.rig;
     mechanism.hydrodynamic.enabled = false;  // the platform's database and radiation fit are loaded by the run
     Rig rig(mechanism);                      // assembly and static balance (cheap)
+    if (s.rig.hydrodynamic.enabled) validateHydrodynamicPlatform(s.rig);
   } catch (const RigParameterError& e) {
     reportAt(root, e);
   }

@@ -230,3 +230,35 @@ TEST(RigHydro, PlatformAndCrownKinematicsAgreeWithTheKernel) {
   EXPECT_NEAR(o.platform.zdd, pointAcceleration(d, L.platform, Vec3::Zero()).z(), 1e-9);
   EXPECT_NEAR(o.platform_displacement(4), std::asin(-qr.toRotationMatrix()(2, 0)), 1e-12);
 }
+
+TEST(RigHydro, ErrorsNameTheField) {
+  // a rig heavier than the drilling variant's 2.797e6 kg of equipment cannot float at the draft
+  RigParams p = hydroParams(RadiationModel::None);
+  p.drill_string.top_drive_mass = 3e6;
+  try {
+    validateHydrodynamicPlatform(p);
+    ADD_FAILURE() << "no error";
+  } catch (const RigParameterError& e) {
+    EXPECT_EQ(e.field, "platform.mode");
+    EXPECT_NE(e.message.find("expected rig bodies lighter than the platform's drilling equipment"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(Rig{p}, RigParameterError);
+  // the bundled database missing
+  const char* old = std::getenv("HEAVESIM_SOURCE_DIR");
+  const std::string keep = old ? old : "";
+  setenv("HEAVESIM_SOURCE_DIR", "/nonexistent", 1);
+  try {
+    validateHydrodynamicPlatform(hydroParams(RadiationModel::None));
+    ADD_FAILURE() << "no error";
+  } catch (const RigParameterError& e) {
+    EXPECT_EQ(e.field, "platform.mode");
+    EXPECT_NE(e.message.find("expected a usable hydrodynamic platform, got: "), std::string::npos) << e.what();
+    EXPECT_NE(e.message.find("/nonexistent/hydro/data/volturnus_s/"), std::string::npos) << e.what();
+  }
+  if (old) setenv("HEAVESIM_SOURCE_DIR", keep.c_str(), 1); else unsetenv("HEAVESIM_SOURCE_DIR");
+  // crown height too low for the top drive to clear the water
+  p = hydroParams(RadiationModel::None);
+  p.hydrodynamic.crown_height = 20.0;
+  EXPECT_THROW(validate(p), RigParameterError);
+}

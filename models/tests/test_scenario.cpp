@@ -179,4 +179,10 @@ TEST(Scenario, HydrodynamicPlatformKeys) {
             std::string::npos)
       << errorOf("platform: {mode: hydrodynamic}\nwaves: {heading: .nan}\n");
   EXPECT_NE(errorOf("waves: {headings: 0}\n").find("waves.headings: unknown key"), std::string::npos);
+  // the mass budget, checked at parse time (no radiation fit needed)
+  EXPECT_NE(errorOf("platform:\n  mode: hydrodynamic\nmasses: {top_drive: 3e6}\n")
+                .find("s.yaml:2:9: platform.mode: expected a usable hydrodynamic platform, got: expected rig bodies "
+                      "lighter than the platform's drilling equipment"),
+            std::string::npos)
+      << errorOf("platform:\n  mode: hydrodynamic\nmasses: {top_drive: 3e6}\n");
 }
