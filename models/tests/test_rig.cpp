@@ -262,3 +262,30 @@ TEST(RigHydro, ErrorsNameTheField) {
   p.hydrodynamic.crown_height = 20.0;
   EXPECT_THROW(validate(p), RigParameterError);
 }
+
+// Two-way coupling: the AHC force is internal (crown block up, derrick and platform down), so at
+// rest in calm water the vertical momentum of all bodies, added mass included, does not change:
+// sum m_i a_z(com_i) + (A_inf a_ref)_heave = 0, while the crown block alone accelerates.
+TEST(RigHydro, InternalAhcForceConservesVerticalMomentum) {
+  RigParams p = hydroParams(RadiationModel::None);
+  p.platform.waves = false;
+  p.ahc.params.enabled = true;
+  Rig rig(p);
+  RigOde ode(rig);
+  const Model& m = rig.system().model();
+  Eigen::VectorXd x = rig.initialState(), xd(x.size());
+  x[m.nq + m.nv + 1] = 1e5;  // actuator force state, N
+  ode.rhs(0.0, x.data(), xd.data());
+  Data& d = rig.system().data();
+  forwardKinematics(m, d, x.head(m.nq), x.segment(m.nq, m.nv), xd.segment(m.nq, m.nv));
+  double rate = 0.0;
+  for (int i = 1; i < m.nbodies(); ++i) rate += m.mass[i] * pointAcceleration(d, i, m.com[i]).z();
+  Vec6 a_ref;  // WAMIT order: linear then angular (platform at rest, axes = world axes)
+  a_ref << xd.segment<3>(m.nq + 3), xd.segment<3>(m.nq);
+  const Mat6 A = 0.5 * (rig.platform()->database().A_inf + rig.platform()->database().A_inf.transpose());
+  rate += (A * a_ref)(2);
+  EXPECT_NEAR(rate, 0.0, 1e-6 * 1e5);
+  // the crown block goes up, the platform down
+  EXPECT_GT(xd[m.nq + rig.layout().v_stroke], 0.0);
+  EXPECT_LT(xd[m.nq + 5], 0.0);
+}
