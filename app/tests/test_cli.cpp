@@ -9,6 +9,7 @@
 #include <cmath>
 #include <sstream>
 #include <string>
+#include <vector>
 #include <sys/wait.h>
 
 #include "app/tests/cli_harness.hpp"
@@ -141,6 +142,45 @@ TEST(Cli, RunRigWritesTimeSeriesAndSummary) {
   EXPECT_NEAR(s["platform_heave_amplitude_m"].get<double>(), 0.1491 * 4.0, 1e-6);
   EXPECT_EQ(s["redundant_constraint_rows"].size(), 12u);
   EXPECT_EQ(s["end_stop_hits"], 0);
+  std::filesystem::remove_all(dir);
+}
+
+// platform.mode: hydrodynamic: the same summary keys, the platform's surge..yaw columns added,
+// the mass-budget error at parse time (exit 2, nothing written).
+TEST(Cli, RunRigOnTheHydrodynamicPlatform) {
+  const auto dir = tempDir("righydro");
+  const std::string common = "run --set simulation.duration=40 --set simulation.analysis_start=20 --set "
+                             "platform.ramp_duration=10 --set simulation.output_step=0.1 --quiet --no-plots ";
+  Result r = run(common + "--set platform.mode=hydrodynamic --out " + (dir / "h").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  r = run(common + "--out " + (dir / "p").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::ifstream csv(dir / "h" / "timeseries.csv");
+  std::string header, line;
+  std::getline(csv, header);
+  EXPECT_NE(header.find(",gas_energy_J,platform_surge_m,platform_sway_m,platform_roll_rad,platform_pitch_rad,"
+                        "platform_yaw_rad"),
+            std::string::npos)
+      << header;
+  int rows = 0;
+  while (std::getline(csv, line)) ++rows;
+  EXPECT_EQ(rows, 401);
+  std::ifstream jh(dir / "h" / "summary.json"), jp(dir / "p" / "summary.json");
+  const auto h = nlohmann::json::parse(jh), p = nlohmann::json::parse(jp);
+  std::vector<std::string> kh, kp;
+  for (const auto& [k, v] : h.items()) kh.push_back(k);
+  for (const auto& [k, v] : p.items()) kp.push_back(k);
+  EXPECT_EQ(kh, kp);
+  EXPECT_EQ(h["platform_mode"], "hydrodynamic");
+  EXPECT_TRUE(h["efficiency"].is_number());
+  // the platform's own response, not the prescribed RAO
+  EXPECT_GT(std::abs(h["platform_heave_amplitude_m"].get<double>() - p["platform_heave_amplitude_m"].get<double>()), 0.1);
+  r = run("run --set platform.mode=hydrodynamic --set masses.top_drive=3e6 --out " + (dir / "bad").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("platform.mode: expected a usable hydrodynamic platform, got: expected rig bodies lighter"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "bad"));
   std::filesystem::remove_all(dir);
 }
 
