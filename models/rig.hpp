@@ -33,7 +33,15 @@
 //   RigOde  x = (q, v, e) for RK4 / CVODE, closures by Baumgarte stabilisation;
 //   RigDae  y = (q, v, e, lambda, mu) for IDA: ConstrainedDae (stabilised index 2, g = 0 and
 //           G v = 0 exactly) with the rig's RigExtras.
-// Today e = (z_ahc, F_ahc).
+// e = (z_ahc, F_ahc[, radiation states of the hydrodynamic platform]).
+//
+// Hydrodynamic platform (RigParams::hydrodynamic.enabled, scenario platform.mode: hydrodynamic;
+// models/rig_platform.hpp): the platform is body 1 with a free joint from the EARTH frame, the
+// derrick is fixed to it at the crown-block reference height, there is no pseudo-gravity, and
+// the radiation states follow the AHC states in e. The drill string's mass then sits at
+// the hook (kStringTopDrop below the crown block) instead of at its own centre 800 m lower: the
+// string hangs in the well, guided by the riser, and must not swing as a rigid 800 m pendulum
+// when the platform pitches (in pure heave both give the same dynamics).
 #pragma once
 
 #include <memory>
@@ -43,6 +51,7 @@
 #include <Eigen/Core>
 
 #include "models/drill_string.hpp"
+#include "models/rig_platform.hpp"
 #include "pneumatics/active_compensator.hpp"
 #include "pneumatics/end_stop.hpp"
 #include "pneumatics/gas_spring.hpp"
@@ -119,6 +128,7 @@ struct RigParams {
   RigAhc ahc;
   DrillStringParams drill_string;
   PlatformMotion platform;
+  HydroPlatformSpec hydrodynamic;      ///< enabled: the hydrodynamic platform replaces the prescribed heave
   double initial_stroke = 0.0;         ///< s(0), m (inside the end stops)
   double baumgarte_alpha = 2.0;        ///< 1/s
   double baumgarte_beta = 2.0;         ///< 1/s
@@ -136,12 +146,17 @@ class RigParameterError : public std::invalid_argument {
 /// Checks values and the mechanism's assemblability over the whole stroke; throws RigParameterError.
 void validate(const RigParams& p);
 
+/// Hydrodynamic mode: loads the bundled database and checks the mass budget (no radiation fit,
+/// cheap); throws RigParameterError at "platform.mode".
+void validateHydrodynamicPlatform(const RigParams& p);
+
 /// Indices of the rig's bodies and coordinates.
 struct RigLayout {
+  int platform = 0;                  ///< hydrodynamic mode: the platform body (free joint, v indices 0..5), else 0
   int crown = 0, string = 0, ahc_rod = 0;
   int tube[2]{}, rod[2]{}, lower[2]{}, upper[2]{};
-  int v_stroke = 0, v_rod[2]{};      ///< velocity indices (1-DOF joints: q index = v index)
-  int q_stroke = 0;                  ///< configuration index of the stroke (= v_stroke unless a joint before it has nq != nv)
+  int v_stroke = 0, v_rod[2]{};      ///< velocity indices
+  int q_stroke = 0, q_rod[2]{};      ///< configuration indices (= the velocity indices without the platform)
 };
 
 /// Layout of the rig's extra (non-mechanical) states e: offsets into e, which follows (q, v) in
@@ -153,6 +168,8 @@ struct RigLayout {
 /// Rig::initialState (their initial values; default 0).
 struct RigExtraLayout {
   int ahc = 0;             ///< [ahc, ahc + kAhcStates): AHC integral state z (m s), actuator force F (N)
+  int radiation = kAhcStates;  ///< [radiation, radiation + radiation_states): platform radiation states
+  int radiation_states = 0;    ///< hydrodynamic mode: PlatformHydrodynamics::radiationStates(), else 0
   int size = kAhcStates;   ///< number of extra states
 };
 
@@ -166,16 +183,23 @@ class RigExtras : public ExtraStates {
   explicit RigExtras(Rig& rig) : rig_(rig) {}
   int size() const override;
   void evaluate(double t, const ConstVecRef& q, const ConstVecRef& v, const double* e, double* e_rate) override;
+  /// Hydrodynamic mode: releases the radiation-state binding of the platform's force element and
+  /// evaluates the AHC rates with the platform's solved heave acceleration (the feed-forward).
+  void finish(double t, const ConstVecRef& q, const ConstVecRef& v, const ConstVecRef& vdot, const double* e,
+              double* e_rate) override;
   void jacobianPattern(int nq, int nv, int oq, int ov, int oe, std::vector<std::pair<int, int>>& p) const override;
   std::string componentName(int k) const override;
 
  private:
+  /// Hydrodynamic mode: AHC measurements (earth-frame crown and platform heave) from the free joint.
+  AhcInput hydroAhcInput(const ConstVecRef& q, const ConstVecRef& v) const;
   Rig& rig_;
 };
 
 /// Output quantities at one state.
 struct RigOutputs {
-  PlatformState platform;
+  PlatformState platform;               ///< heave of the platform (hydrodynamic: of its reference point), earth frame
+  Vec6 platform_displacement = Vec6::Zero();  ///< hydrodynamic mode: WAMIT [x y z roll pitch yaw] of the reference point, m and rad
   double stroke = 0.0, stroke_rate = 0.0, stroke_acceleration = 0.0;  ///< m, m/s, m/s^2 (relative to the derrick)
   double crown_heave = 0.0, crown_heave_rate = 0.0;   ///< earth frame, m, m/s
   double extension[2]{};                ///< cylinder extensions, m
@@ -186,7 +210,9 @@ struct RigOutputs {
   double ahc_force = 0.0;               ///< on the crown block, + up, N
   double hook_load = 0.0;               ///< force in the hook carrying the drill string (weight in mud + inertia), N
   double constraint_residual = 0.0;     ///< max |g|, m or rad
-  double kinetic_energy = 0.0, potential_energy = 0.0, gas_energy = 0.0;  ///< J (platform frame; potential incl. buoyancy)
+  /// J (platform frame; potential incl. buoyancy). Hydrodynamic mode: earth frame, all bodies
+  /// including the platform and its added inertia, no hydrostatic energy.
+  double kinetic_energy = 0.0, potential_energy = 0.0, gas_energy = 0.0;
 };
 
 class RigForces;
@@ -211,6 +237,8 @@ class Rig {
   double movingMass() const { return moving_mass_; }   ///< effective mass at mid-stroke, kg
   double buoyancy() const { return buoyancy_; }         ///< N (upward on the drill string)
   const RedundancyReport& redundancy() const { return redundancy_; }
+  bool hydrodynamic() const { return platform_ != nullptr; }
+  const RigPlatform* platform() const { return platform_.get(); }  ///< null in prescribed mode
 
   /// Assembled configuration at stroke s (m), the tangent dq/ds, all at rest.
   struct Statics {
@@ -245,12 +273,16 @@ class Rig {
   double moving_mass_ = 0.0, buoyancy_ = 0.0;
   std::shared_ptr<RigForceInputs> inputs_;
   std::shared_ptr<RigForces> forces_;
+  std::unique_ptr<RigPlatform> platform_;
   std::unique_ptr<ConstrainedMultibody> sys_;
   RigExtraLayout extra_layout_;
   std::unique_ptr<RigExtras> extras_;
   RedundancyReport redundancy_;
+  Vec3 string_com_ = Vec3::Zero();
+  std::vector<int> held_;  ///< coordinates held in the assembly: the stroke (and the platform's six)
   Eigen::VectorXd q_ref_;
   double computeForceAtRest(const Eigen::VectorXd& q, const Eigen::VectorXd& tangent);
+  std::unique_ptr<RigPlatform> makePlatform() const;
 };
 
 /// Linearised passive response at mid-stroke (no friction, no AHC): effective mass m, forcing
@@ -288,6 +320,9 @@ class RigOde : public OdeSystem {
   RigOutputs outputs(double t, const Eigen::VectorXd& x);
 
  private:
+  // hydrodynamic platform: the platform's heave acceleration from the solved accelerations
+  double hydroHeaveAcceleration(const double* x, const double* xdot) const;
+
   Rig& rig_;
   int nq_, nv_, ne_;
   Eigen::VectorXd qdd_, lambda_, qdot_, xdot_;

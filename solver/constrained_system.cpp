@@ -267,11 +267,12 @@ void ConstrainedDae::residual(double t, const double* y, const double* yp, doubl
   const Eigen::Map<const Eigen::VectorXd> q(y, nq_), v(y + nq_, nv_), lambda(y + ol, nc_), mu(y + om, nc_);
   const Eigen::Map<const Eigen::VectorXd> qp(yp, nq_), vp(yp + nq_, nv_);
   Eigen::Map<Eigen::VectorXd> rq(res, nq_), rv(res + nq_, nv_), rl(res + ol, nc_), rm(res + om, nc_);
+  if (extras_) extras_->evaluate(t, q, v, y + oe, e_rate_.data());  // inputs of the force elements first
+  sys_.dynamicsTerms(t, q, v);  // leaves the body poses of q in data()
   if (extras_) {
-    extras_->evaluate(t, q, v, y + oe, e_rate_.data());  // inputs of the force elements first
+    extras_->finish(t, q, v, vp, y + oe, e_rate_.data());
     for (int k = 0; k < ne_; ++k) res[oe + k] = yp[oe + k] - e_rate_[k];
   }
-  sys_.dynamicsTerms(t, q, v);  // leaves the body poses of q in data()
   sys_.evaluate(true, false);
   const Eigen::MatrixXd& G = sys_.G();
   w_ = v;
@@ -335,6 +336,7 @@ void ConstrainedDae::initialValues(double t, const Eigen::VectorXd& q, const Eig
   Eigen::VectorXd qdd(nv_), lambda(nc_), qdot(nq_), e_rate(ne_);
   if (extras_) extras_->evaluate(t, q, v, e.data(), e_rate.data());
   sys_.accelerations(t, q, v, 0.0, 0.0, qdd, lambda);
+  if (extras_) extras_->finish(t, q, v, qdd, e.data(), e_rate.data());
   configurationRate(sys_.model(), q, v, qdot);
   y.setZero(size());
   yp.setZero(size());

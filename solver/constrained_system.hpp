@@ -49,6 +49,13 @@ class ExtraStates {
   /// e' = r(t, q, v, e) into e_rate. Called before that evaluation (the kinematics in Data are not
   /// those of q). Must not allocate and keep no history. May throw.
   virtual void evaluate(double t, const ConstVecRef& q, const ConstVecRef& v, const double* e, double* e_rate) = 0;
+  /// After that evaluation at the same (t, q, v), with its accelerations vdot (ODE: the solved
+  /// ones; DAE: the trial v'): corrects e_rate where the rates depend on the accelerations (e.g.
+  /// a measured acceleration fed forward into a controller whose output is itself a state, so
+  /// there is no algebraic loop) and releases what evaluate() bound for the force elements.
+  /// Default: nothing.
+  virtual void finish(double /*t*/, const ConstVecRef& /*q*/, const ConstVecRef& /*v*/, const ConstVecRef& /*vdot*/,
+                      const double* /*e*/, double* /*e_rate*/) {}
   /// Structural couplings, appended to `p` as (row, col) with the offsets oq, ov, oe of q, v and e
   /// in the state vector: rows oe + k (r_k depends on q, v, e) and rows ov + i (the generalised force
   /// on v_i depends on e). The e diagonal is added by the caller. Default: dense.

@@ -244,3 +244,44 @@ TEST(RigDae, KluAndDenseIdaAgree) {
   EXPECT_LT(maxDiff(klu.crown, dense.crown), 1e-7);
   EXPECT_GT(klu.summary.stats.jacobian_evaluations, 0);
 }
+
+// The hydrodynamic platform in the DAE form: the radiation states are extra states written by the
+// platform's force element during the dynamics evaluation, and the AHC's acceleration feed-forward
+// uses the accelerations (the solved ones in the ODE form, the trial v' in the DAE form): at a
+// consistent moving state both forms give the same x', and a wrong platform v' changes the AHC's
+// state rates.
+TEST(RigDae, HydrodynamicPlatformMatchesTheOdeFormIncludingFeedForward) {
+  RigParams p = activeRig();
+  p.hydrodynamic.enabled = true;
+  p.ahc.params.feedforward_acceleration_gain = 2e5;  // kg
+  p.ahc.params.force_limit = 1e8;                    // N: unsaturated at this state
+  Rig rig(p);
+  RigDae dae(rig);
+  const Model& m = rig.system().model();
+  const int nq = m.nq, nv = m.nv, ne = rig.extraLayout().size;
+  ASSERT_GT(rig.extraLayout().radiation_states, 0);
+  MovingState s = movingState(rig);
+  const int vp = m.idx_v[rig.layout().platform];
+  s.v[vp + 5] = 0.5;  // platform heave velocity (free joint: angular first, body frame), m/s
+  for (int k = 0; k < rig.extraLayout().radiation_states; ++k)
+    s.e[rig.extraLayout().radiation + k] = 1e4 * std::sin(1.0 + k);  // nonzero radiation states
+  Eigen::VectorXd y, yp, res(dae.size());
+  dae.initialValues(s.t, s.q, s.v, s.e, y, yp);
+  dae.residual(s.t, y.data(), yp.data(), res.data());
+  EXPECT_LT(maxAbs(res.segment(nq + nv, ne)), 1e-12 * (1.0 + maxAbs(yp.segment(nq + nv, ne))));
+  RigOde ode(rig);
+  Eigen::VectorXd x = dae.odeState(y), xd(ode.size());
+  ode.rhs(s.t, x.data(), xd.data());
+  EXPECT_LT(maxAbs(xd - yp.head(ode.size())), 1e-9 * (1.0 + maxAbs(xd)));
+  EXPECT_GT(maxAbs(xd.segment(nq + nv + rig.extraLayout().radiation, rig.extraLayout().radiation_states)), 1.0)
+      << "the radiation rates are exercised";
+  // the feed-forward reads the platform's v': a different trial heave acceleration changes the
+  // AHC rows of the residual, not the radiation rows
+  const Eigen::VectorXd res0 = res;
+  yp[nq + vp + 5] += 0.1;  // platform heave acceleration, m/s^2
+  dae.residual(s.t, y.data(), yp.data(), res.data());
+  const int ahc = nq + nv + rig.extraLayout().ahc;
+  EXPECT_GT(std::abs(res[ahc + 1] - res0[ahc + 1]), 1.0);  // N/s
+  EXPECT_EQ(res.segment(nq + nv + rig.extraLayout().radiation, rig.extraLayout().radiation_states),
+            res0.segment(nq + nv + rig.extraLayout().radiation, rig.extraLayout().radiation_states));
+}
