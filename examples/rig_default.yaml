@@ -52,12 +52,27 @@ ahc:                       # active heave compensator on the earth-fixed crown-b
   feedforward_velocity_gain: 0      # N s/m
   feedforward_acceleration_gain: 0  # kg
   anti_windup_time: 0       # s (0: off)
-drill_string:              # rigid string in mud below the hook
+drill_string:              # string in mud below the hook
+  model: rigid            # rigid: bodies fixed below the crown block | elastic: axial lumped masses on the drill line
   drill_pipe: {length: 1200, linear_mass: 35, steel_area: 0.003403}
   heavy_weight_pipe: {length: 200, linear_mass: 73.4, steel_area: 0.008107}
   drill_collars: {length: 100, linear_mass: 223, steel_area: 0.02842}
   steel_density: 7850      # kg/m^3
   mud_density: 1438        # kg/m^3
+  elastic:                 # used with model: elastic
+    segments: 200           # N lumped segments (>= 1 per non-empty section)
+    youngs_modulus: 2e+11   # steel E, Pa
+    drill_line_stiffness: 29000000  # crown block to travelling block, N/m
+    drill_line_damping: 0      # N s/m
+    linear_drag: 5            # mud drag, N s/m per m of string
+    quadratic_drag: 1.4       # N s^2/m^2 per m of string
+    rayleigh_alpha: 0         # mass-proportional damping, 1/s
+    rayleigh_beta: 0          # Kelvin-Voigt (stiffness-proportional) damping, s
+    bottom: off_bottom        # off_bottom (free bit) | on_bottom (bit-rock contact)
+    bottom_mass: 0            # tip mass at the bit, kg
+    weight_on_bit: 0          # static weight on bit (on_bottom), N
+    contact_stiffness: 50000000  # bit-rock contact, N/m
+    contact_damping: 0        # N s/m
 masses:                    # kg
   crown_block: 34000
   ahc_rod: 2000
@@ -77,6 +92,7 @@ integrator:
   atol: 1e-09                # CVODE absolute tolerance (state units)
   rk4_step: 0.001           # s
   max_step: 0              # CVODE maximum step, s (0: unlimited)
+  linear_solver: dense        # CVODE BDF Newton solver: dense | klu (sparse, colored differences)
   baumgarte_alpha: 2       # constraint stabilisation, 1/s
   baumgarte_beta: 2        # 1/s
 outputs:

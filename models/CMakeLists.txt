@@ -19,8 +19,8 @@ target_link_libraries(heavesim_seven_body PUBLIC heavesim_constraints)
 # The heave compensation rig (issue 5): mechanism, forces, scenario.
 add_library(heavesim_rig STATIC rig.cpp scenario.cpp rig_run.cpp)
 target_include_directories(heavesim_rig PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(heavesim_rig PUBLIC heavesim_constraints heavesim_pneumatics heavesim_drillstring heavesim_models)
-heavesim_add_tests(rig_tests SOURCES tests/test_rig.cpp tests/test_scenario.cpp ${PROJECT_SOURCE_DIR}/solver/tests/alloc_counter.cpp LIBS heavesim_rig)
+target_link_libraries(heavesim_rig PUBLIC heavesim_constraints heavesim_pneumatics heavesim_drillstring heavesim_elastic_string heavesim_models)
+heavesim_add_tests(rig_tests SOURCES tests/test_rig.cpp tests/test_rig_elastic.cpp tests/test_scenario.cpp ${PROJECT_SOURCE_DIR}/solver/tests/alloc_counter.cpp LIBS heavesim_rig)
 
 # Elastic drill string (issue 7): axial lumped-mass model, standalone OdeSystem and embeddable component.
 add_library(heavesim_elastic_string STATIC elastic_string.cpp)

@@ -26,6 +26,47 @@ void requireNonNegative(const std::string& field, double v, const char* what) {
   if (!(v >= 0.0) || !std::isfinite(v)) throw RigParameterError(field, std::string("expected ") + what + ", got " + num(v));
 }
 
+/// Elastic drill string part of the parameter checks (drill_string.model: elastic).
+void validateElasticString(const RigParams& p) {
+  const ElasticStringParams& e = p.elastic_string;
+  const DrillStringParams& d = p.drill_string;
+  const std::string b = "drill_string.elastic.";
+  int nonempty = 0;
+  for (const DrillStringSection* s : {&d.drill_pipe, &d.heavy_weight_pipe, &d.drill_collars})
+    nonempty += s->length > 0.0 ? 1 : 0;
+  if (nonempty == 0)
+    throw RigParameterError("drill_string.drill_pipe", "expected a string of length > 0 m with drill_string.model "
+                                                       "elastic, got all three sections of length 0");
+  if (e.segments < nonempty || e.segments > kMaxStringSegments)
+    throw RigParameterError(b + "segments", "expected an integer number of segments in [" + std::to_string(nonempty) +
+                                                ", " + std::to_string(kMaxStringSegments) +
+                                                "] (at least one per non-empty section), got " +
+                                                std::to_string(e.segments));
+  requirePositive(b + "youngs_modulus", e.youngs_modulus, "a modulus > 0 Pa");
+  requirePositive(b + "drill_line_stiffness", e.drill_line_stiffness, "a stiffness > 0 N/m");
+  requireNonNegative(b + "drill_line_damping", e.drill_line_damping, "a damping >= 0 N s/m");
+  requireNonNegative(b + "linear_drag", e.linear_drag, "a drag coefficient >= 0 N s/m per m of string");
+  requireNonNegative(b + "quadratic_drag", e.quadratic_drag, "a drag coefficient >= 0 N s^2/m^2 per m of string");
+  requireNonNegative(b + "rayleigh_alpha", e.rayleigh_alpha, "a mass-proportional damping >= 0 1/s");
+  requireNonNegative(b + "rayleigh_beta", e.rayleigh_beta, "a stiffness-proportional damping >= 0 s");
+  requireNonNegative(b + "bottom_mass", e.bottom_mass, "a mass >= 0 kg");
+  requirePositive(b + "contact_stiffness", e.contact_stiffness, "a stiffness > 0 N/m");
+  requireNonNegative(b + "contact_damping", e.contact_damping, "a damping >= 0 N s/m");
+  requireNonNegative(b + "weight_on_bit", e.weight_on_bit, "a force >= 0 N");
+  if (!(d.top_drive_mass + d.travelling_block_mass > 0.0))
+    throw RigParameterError("masses.top_drive", "expected a top drive + travelling block mass > 0 kg (node 0 of the "
+                                                "elastic string hangs from the drill line), got " +
+                                                    num(d.top_drive_mass + d.travelling_block_mass));
+  if (e.bottom == StringBottom::OnBottom) {
+    const DrillStringLoad load = drillStringLoad(d);
+    const double buoyed = load.buoyed_weight + load.buoyancy_factor * e.bottom_mass * d.gravity;
+    if (!(e.weight_on_bit < buoyed))
+      throw RigParameterError(b + "weight_on_bit", "expected a weight on bit below the buoyed string weight " +
+                                                       num(buoyed) + " N (the hook would push), got " +
+                                                       num(e.weight_on_bit));
+  }
+}
+
 Mat3 rotY(double a) { return axisAngle(Vec3::UnitY(), a); }
 Mat3 rotX(double a) { return axisAngle(Vec3::UnitX(), a); }
 
@@ -153,6 +194,7 @@ void validate(const RigParams& p) {
   if (!std::isfinite(w.phase)) throw RigParameterError("platform.phase", "expected a finite phase in rad, got " + num(w.phase));
   requireNonNegative("integrator.baumgarte_alpha", p.baumgarte_alpha, "a rate >= 0 1/s");
   requireNonNegative("integrator.baumgarte_beta", p.baumgarte_beta, "a rate >= 0 1/s");
+  if (p.string_model == DrillStringModel::Elastic) validateElasticString(p);
 
   // The mechanism must assemble over the whole stroke.
   if (!(g.cylinder_height + es.lower_limit > 0.0))
@@ -187,6 +229,8 @@ void validate(const RigParams& p) {
 struct RigForceInputs {
   double ahc_force = 0.0;
   bool gas = true;
+  bool elastic_string = false;  ///< the crown block carries string_load (elastic string)
+  double string_load = 0.0;     ///< drill-line tension on the crown block, N (down)
 };
 
 class RigForces : public AppliedForces {
@@ -208,6 +252,7 @@ class RigForces : public AppliedForces {
       tau[r1] += sealFriction(fr_, v[r1]);
     }
     tau[s] += endStop(stops_, q[s], v[s]).force + in_.ahc_force;
+    if (in_.elastic_string) tau[s] -= in_.string_load;  // elastic string: the drill line pulls the crown block down
     if (buoyancy_ != 0.0) f_ext[l_.string] += pointForceToBody(data, l_.string, com_, Vec3(0.0, 0.0, buoyancy_));
   }
 
@@ -241,13 +286,16 @@ Built buildModel(const RigParams& p, const DrillStringLoad& load) {
   const int ahc_tube = m.addBody(derrick, Joint::fixed(), block(1000.0, Vec3(0, 0, -2.0)), "ahc_tube");
   L.ahc_rod = m.addBody(ahc_tube, Joint::prismatic(Vec3::UnitZ()), block(ms.ahc_rod, Vec3(0, 0, -2.0)), "ahc_rod");
   L.crown = m.addBody(L.ahc_rod, Joint::fixed(), block(ms.crown_block, Vec3::Zero()), "crown_block");
-  m.addBody(L.crown, Joint::fixed(), block(p.drill_string.travelling_block_mass, Vec3(0, 0, -kTravellingBlockDrop)),
-            "travelling_block");
-  m.addBody(L.crown, Joint::fixed(), block(p.drill_string.top_drive_mass, Vec3(0, 0, -kTopDriveDrop)), "top_drive");
-  b.string_com = Vec3(0, 0, -kStringTopDrop - 0.5 * load.string_length);
-  L.string = m.addBody(L.crown, Joint::fixed(),
-                       rigidInertia(load.string_mass, b.string_com, (load.string_mass * Mat3::Identity()).eval()),
-                       "drill_string");
+  L.string = -1;
+  if (p.string_model == DrillStringModel::Rigid) {  // elastic: blocks and string are the ElasticString
+    m.addBody(L.crown, Joint::fixed(), block(p.drill_string.travelling_block_mass, Vec3(0, 0, -kTravellingBlockDrop)),
+              "travelling_block");
+    m.addBody(L.crown, Joint::fixed(), block(p.drill_string.top_drive_mass, Vec3(0, 0, -kTopDriveDrop)), "top_drive");
+    b.string_com = Vec3(0, 0, -kStringTopDrop - 0.5 * load.string_length);
+    L.string = m.addBody(L.crown, Joint::fixed(),
+                         rigidInertia(load.string_mass, b.string_com, (load.string_mass * Mat3::Identity()).eval()),
+                         "drill_string");
+  }
   L.v_stroke = m.idx_v[L.ahc_rod];
 
   const Mat3 to_y = rotX(-0.5 * kPi);  // closure frames: z along the world y axis (revolute axis)
@@ -289,7 +337,9 @@ Rig::~Rig() = default;
 Rig::Rig(const RigParams& params) : params_(params) {
   validate(params_);
   load_ = drillStringLoad(params_.drill_string);
-  buoyancy_ = (1.0 - load_.buoyancy_factor) * load_.air_weight;
+  const bool elastic = params_.string_model == DrillStringModel::Elastic;
+  buoyancy_ = elastic ? 0.0 : (1.0 - load_.buoyancy_factor) * load_.air_weight;
+  if (elastic) string_ = makeElasticString(params_);
   const RigGas& rg = params_.gas;
   gas_.piston_area = rg.piston_area;
   gas_.cylinders = 2;
@@ -305,6 +355,7 @@ Rig::Rig(const RigParams& params) : params_(params) {
   layout_ = b.layout;
   inputs_ = std::make_shared<RigForceInputs>();
   RigForceInputs* inputs = inputs_.get();
+  inputs->elastic_string = elastic;
   forces_ = std::make_shared<RigForces>(layout_, gas_, friction_, params_.friction_enabled, params_.end_stops, buoyancy_,
                                         b.string_com, *inputs);
   sys_ = std::make_unique<ConstrainedMultibody>(std::move(b.model), std::move(b.closures),
@@ -338,6 +389,7 @@ Rig::Rig(const RigParams& params) : params_(params) {
   }
   sys_->dynamicsTerms(0.0, r.q, Eigen::VectorXd::Zero(m.nv));
   moving_mass_ = r.v.dot(sys_->massMatrix() * r.v);
+  if (string_) moving_mass_ += string_->nodeMass().sum();  // the string and blocks follow at the AHC bandwidth
 
   friction_ = makeSealFriction(params_.friction, gas_.piston_area * gas_.reference_pressure);
   ahc_ = params_.ahc.params;
@@ -348,6 +400,7 @@ Rig::Rig(const RigParams& params) : params_(params) {
 
 double Rig::computeForceAtRest(const Eigen::VectorXd& q, const Eigen::VectorXd& tangent) {
   inputs_->ahc_force = 0.0;
+  if (string_) inputs_->string_load = string_->staticHookLoad();  // the string at its static equilibrium
   sys_->data().base_acceleration.setZero();
   sys_->dynamicsTerms(0.0, q, Eigen::VectorXd::Zero(sys_->model().nv));
   return tangent.dot(sys_->forces());
@@ -382,7 +435,7 @@ double Rig::stiffness(double s, double h) { return -(statics(s + h).force - stat
 Eigen::VectorXd Rig::initialState() {
   const Model& m = sys_->model();
   const Statics st = statics(params_.initial_stroke);
-  Eigen::VectorXd x = Eigen::VectorXd::Zero(m.nq + m.nv + kAhcStates);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(m.nq + m.nv + kAhcStates + (string_ ? string_->stateSize() : 0));
   x.head(m.nq) = st.q;
   return x;
 }
@@ -448,8 +501,11 @@ RigOde::RigOde(Rig& rig)
       nv_(rig.system().model().nv),
       qdd_(nv_),
       lambda_(rig.system().nc()),
-      qdot_(nq_),
-      xdot_(nq_ + nv_ + kAhcStates) {}
+      qdot_(nq_) {
+  string_offset_ = nq_ + nv_ + kAhcStates;
+  string_states_ = rig.string_ ? rig.string_->stateSize() : 0;
+  xdot_.resize(size());
+}
 
 void RigOde::rhs(double t, const double* x, double* xdot) {
   const Eigen::Map<const Eigen::VectorXd> q(x, nq_), v(x + nq_, nv_);
@@ -464,6 +520,7 @@ void RigOde::rhs(double t, const double* x, double* xdot) {
   in.platform_heave_acceleration = ps.zdd;
   const AhcOutput ahc = activeHeaveCompensator(rig_.ahc_, in, x + nq_ + nv_);
   rig_.inputs_->ahc_force = ahc.force;
+  elasticStringPart(ps, x, xdot);
   ConstrainedMultibody& sys = rig_.system();
   sys.data().base_acceleration = Vec3(0.0, 0.0, ps.zdd);
   sys.accelerations(t, q, v, rig_.params_.baumgarte_alpha, rig_.params_.baumgarte_beta, vd, lambda_);
@@ -472,7 +529,51 @@ void RigOde::rhs(double t, const double* x, double* xdot) {
   xdot[nq_ + nv_ + 1] = ahc.state_rate[1];
 }
 
+// ---- elastic string part of RigOde (string states, crown-block load, Jacobian pattern) ----
+
+TopPoint RigOde::stringTop(const PlatformState& ps, const double* x) const {
+  const int s = rig_.layout_.v_stroke;
+  TopPoint top;
+  top.z = ps.z + x[s] - rig_.params_.initial_stroke;  // crown block, earth frame, from its initial position
+  top.v = ps.zd + x[nq_ + s];
+  top.a = 0.0;  // not used by the drill-line top
+  return top;
+}
+
+void RigOde::elasticStringPart(const PlatformState& ps, const double* x, double* xdot) {
+  const ElasticString* str = rig_.string_.get();
+  if (!str) return;
+  const TopPoint top = stringTop(ps, x);
+  const double* xs = x + string_offset_;
+  rig_.inputs_->string_load = str->topForce(top, xs);
+  str->rhs(top, xs, xdot + string_offset_);
+}
+
+JacobianPattern RigOde::jacobianPattern() const {
+  JacobianPattern p;
+  const int nr = string_offset_;  // q, v, AHC states: dense
+  for (int c = 0; c < nr; ++c)
+    for (int r = 0; r < nr; ++r) p.add(r, c);
+  if (const ElasticString* str = rig_.string_.get()) {
+    const int u0 = string_offset_, v0 = string_offset_ + 1, s = rig_.layout_.v_stroke;
+    for (int r = nq_; r < nq_ + nv_; ++r) p.add(r, u0), p.add(r, v0);  // accelerations <- line tension
+    p.add(v0, s), p.add(v0, nq_ + s);                                   // top node <- crown-block heave
+    str->appendJacobianPattern(string_offset_, p);
+  }
+  return p;
+}
+
+std::unique_ptr<ElasticString> makeElasticString(const RigParams& p) {
+  ElasticStringParams e = p.elastic_string;
+  e.string = p.drill_string;
+  e.top = StringTop::DrillLine;
+  return std::make_unique<ElasticString>(e);
+}
+
+// ---- end of the elastic string part ----
+
 std::string RigOde::componentName(int k) const {
+  if (k >= string_offset_) return "drill string " + rig_.string_->componentName(k - string_offset_);
   if (k < nq_) return rig_.sys_->coordinateName(k);
   if (k < nq_ + nv_) return "v[" + std::to_string(k - nq_) + "]";
   return k == nq_ + nv_ ? "ahc integral state z (m s)" : "ahc actuator force F (N)";
@@ -503,13 +604,17 @@ RigOutputs RigOde::outputs(double t, const Eigen::VectorXd& x) {
   o.end_stop_force = endStop(r.params_.end_stops, o.stroke, o.stroke_rate).force;
   o.ahc_force = r.ahc_.enabled ? x[nq_ + nv_ + 1] : 0.0;
   const double g = r.params_.drill_string.gravity;
-  o.hook_load = r.load_.string_mass * (g + o.platform.zdd + o.stroke_acceleration) - r.buoyancy_;
+  if (r.string_)
+    o.hook_load = r.string_->topForce(stringTop(o.platform, x.data()), x.data() + string_offset_);
+  else
+    o.hook_load = r.load_.string_mass * (g + o.platform.zdd + o.stroke_acceleration) - r.buoyancy_;
   ConstrainedMultibody& sys = rig_.system();
   o.constraint_residual = sys.positionResidual(x.head(nq_));
   const Model& m = sys.model();
   forwardKinematics(m, sys.data(), x.head(nq_), x.segment(nq_, nv_));
   o.kinetic_energy = kineticEnergy(m, sys.data());
-  o.potential_energy = potentialEnergy(m, sys.data()) - r.buoyancy_ * sys.data().X_world_body[L.string].p.z();
+  o.potential_energy = potentialEnergy(m, sys.data());
+  if (L.string >= 0) o.potential_energy -= r.buoyancy_ * sys.data().X_world_body[L.string].p.z();
   return o;
 }
 

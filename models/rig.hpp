@@ -37,6 +37,7 @@
 #include <Eigen/Core>
 
 #include "models/drill_string.hpp"
+#include "models/elastic_string.hpp"
 #include "pneumatics/active_compensator.hpp"
 #include "pneumatics/end_stop.hpp"
 #include "pneumatics/gas_spring.hpp"
@@ -103,6 +104,17 @@ struct RigAhc {
   double damping_ratio = 0.7;          ///< for the tuning, -
 };
 
+/// Drill-string model of the rig (scenario drill_string.model).
+///   Rigid: the string, travelling block and top drive are bodies fixed below the crown block
+///     (the rig issue's model; buoyancy as a force on the string body).
+///   Elastic: the string is the axial lumped-mass ElasticString (models/elastic_string.hpp) in
+///     mud, hanging with the travelling block and top drive (its node 0) from the crown block
+///     through the drill line. Its 2(N + 1) states (earth-frame displacements from static
+///     equilibrium) follow the rig states in RigOde's state vector; the drill line's upper end
+///     follows the crown block's EARTH-frame heave z_p + s - s(0); the line tension acts on the
+///     crown block (down, along the stroke) instead of the rigid bodies.
+enum class DrillStringModel { Rigid, Elastic };
+
 struct RigParams {
   RigGeometry geometry;
   RigMasses masses;
@@ -112,11 +124,19 @@ struct RigParams {
   EndStopParams end_stops;             ///< on the stroke s (default +-3.81 m: 7.62 m stroke)
   RigAhc ahc;
   DrillStringParams drill_string;
+  DrillStringModel string_model = DrillStringModel::Rigid;
+  /// Elastic string (string_model Elastic): segments, E, drill line, drag, damping, bottom. Its
+  /// `string` (sections, densities, block masses, gravity) and `top` (the drill line) are set from
+  /// drill_string by the rig; the values here are ignored.
+  ElasticStringParams elastic_string;
   PlatformMotion platform;
   double initial_stroke = 0.0;         ///< s(0), m (inside the end stops)
   double baumgarte_alpha = 2.0;        ///< 1/s
   double baumgarte_beta = 2.0;         ///< 1/s
 };
+
+/// Largest number of elastic string segments (drill_string.elastic.segments).
+inline constexpr int kMaxStringSegments = 100000;
 
 /// Problem in the rig parameters: `field` is the scenario key path relative to the rig
 /// (e.g. "geometry.cylinder_height"), `message` is "expected ..., got ...".
@@ -148,13 +168,17 @@ struct RigOutputs {
   double friction_force = 0.0;          ///< sum of both cylinders' seal friction along their axes, N
   double end_stop_force = 0.0;          ///< along +s, N
   double ahc_force = 0.0;               ///< on the crown block, + up, N
-  double hook_load = 0.0;               ///< force in the hook carrying the drill string (weight in mud + inertia), N
+  /// Rigid string: force in the hook carrying the drill string (weight in mud + inertia), N.
+  /// Elastic string: the drill-line tension (string, travelling block and top drive), N.
+  double hook_load = 0.0;
   double constraint_residual = 0.0;     ///< max |g|, m or rad
   double kinetic_energy = 0.0, potential_energy = 0.0, gas_energy = 0.0;  ///< J (platform frame; potential incl. buoyancy)
 };
 
 class RigForces;
 struct RigForceInputs;
+/// The rig's elastic string (sections etc. from p.drill_string, drill-line top); p validated.
+std::unique_ptr<ElasticString> makeElasticString(const RigParams& p);
 
 /// The assembled rig: multibody system with closures, force element, derived constants.
 class Rig {
@@ -175,6 +199,8 @@ class Rig {
   double movingMass() const { return moving_mass_; }   ///< effective mass at mid-stroke, kg
   double buoyancy() const { return buoyancy_; }         ///< N (upward on the drill string)
   const RedundancyReport& redundancy() const { return redundancy_; }
+  /// The elastic string (nullptr with the rigid string).
+  const ElasticString* elasticString() const { return string_.get(); }
 
   /// Assembled configuration at stroke s (m), the tangent dq/ds, all at rest.
   struct Statics {
@@ -191,7 +217,8 @@ class Rig {
   /// Effective vertical stiffness -dF/ds at stroke s, N/m (central difference, h in m).
   double stiffness(double s, double h = 1e-3);
 
-  /// Initial state x0 = (q, v, z, F) at rest at the initial stroke.
+  /// Initial state x0 = (q, v, z, F[, string]) at rest at the initial stroke (the elastic string at
+  /// its static equilibrium: zero displacements).
   Eigen::VectorXd initialState();
 
  private:
@@ -208,6 +235,7 @@ class Rig {
   std::unique_ptr<ConstrainedMultibody> sys_;
   RedundancyReport redundancy_;
   Eigen::VectorXd q_ref_;
+  std::unique_ptr<ElasticString> string_;  // elastic string part (nullptr: rigid)
   double computeForceAtRest(const Eigen::VectorXd& q, const Eigen::VectorXd& tangent);
 };
 
@@ -234,19 +262,32 @@ struct RigCalibration {
 RigCalibration calibrateGeometry(const RigParams& base, double efficiency = 0.967, double wave_period = 10.0,
                                  double factor_efficiency = 1.0, double factor_neutral = 1.8);
 
-/// x = (q, v, z_ahc, F_ahc): the rig as an OdeSystem (CVODE / RK4).
+/// x = (q, v, z_ahc, F_ahc[, u_0, v_0, ..., u_N, v_N]): the rig as an OdeSystem (CVODE / RK4),
+/// the elastic string's states (if any) last, from stringOffset().
 class RigOde : public OdeSystem {
  public:
   explicit RigOde(Rig& rig);
-  int size() const override { return nq_ + nv_ + kAhcStates; }
+  int size() const override { return string_offset_ + string_states_; }
   void rhs(double t, const double* x, double* xdot) override;
   std::string componentName(int k) const override;
+  /// Structural pattern of df/dx: the rig block (q, v, AHC states) dense; with the elastic string
+  /// also its band, the dependence of the rig accelerations on the top node (u_0, v_0) through the
+  /// line tension and of the top node's acceleration on the stroke (q_s, v_s) through the drill
+  /// line. Gives CVODE BDF + KLU with colored differences (no analytic Jacobian).
+  JacobianPattern jacobianPattern() const override;
   /// Output quantities at (t, x) (evaluates the right-hand side once; not for the hot path).
   RigOutputs outputs(double t, const Eigen::VectorXd& x);
+  int stringOffset() const { return string_offset_; }  ///< index of u_0 of the elastic string
 
  private:
+  /// Elastic string part of the right-hand side: the top point (crown block, earth frame) from the
+  /// stroke and the platform, the string's state rates into xdot, and the drill-line tension as
+  /// the crown-block load for the force element. No-op with the rigid string.
+  void elasticStringPart(const PlatformState& ps, const double* x, double* xdot);
+  TopPoint stringTop(const PlatformState& ps, const double* x) const;
   Rig& rig_;
   int nq_, nv_;
+  int string_offset_ = 0, string_states_ = 0;
   Eigen::VectorXd qdd_, lambda_, qdot_, xdot_;
 };
 

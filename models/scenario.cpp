@@ -26,6 +26,28 @@ void parseSection(const InputNode& n, DrillStringSection& s) {
   get(n, "steel_area", s.steel_area);
 }
 
+/// drill_string.elastic (the elastic string's own parameters; used with drill_string.model elastic).
+void parseElasticString(const InputNode& n, ElasticStringParams& e) {
+  if (!n.isMap()) n.fail("a map");
+  n.checkKeys({"segments", "youngs_modulus", "drill_line_stiffness", "drill_line_damping", "linear_drag",
+               "quadratic_drag", "rayleigh_alpha", "rayleigh_beta", "bottom", "bottom_mass", "weight_on_bit",
+               "contact_stiffness", "contact_damping"});
+  if (auto c = n.optional("segments")) e.segments = static_cast<int>(c->asInt(1, kMaxStringSegments));
+  get(n, "youngs_modulus", e.youngs_modulus);
+  get(n, "drill_line_stiffness", e.drill_line_stiffness);
+  get(n, "drill_line_damping", e.drill_line_damping);
+  get(n, "linear_drag", e.linear_drag);
+  get(n, "quadratic_drag", e.quadratic_drag);
+  get(n, "rayleigh_alpha", e.rayleigh_alpha);
+  get(n, "rayleigh_beta", e.rayleigh_beta);
+  if (auto c = n.optional("bottom"))
+    e.bottom = c->asChoice({"off_bottom", "on_bottom"}) == "on_bottom" ? StringBottom::OnBottom : StringBottom::OffBottom;
+  get(n, "bottom_mass", e.bottom_mass);
+  get(n, "weight_on_bit", e.weight_on_bit);
+  get(n, "contact_stiffness", e.contact_stiffness);
+  get(n, "contact_damping", e.contact_damping);
+}
+
 /// Reports a RigParameterError at the key it names (or at the closest enclosing key present).
 [[noreturn]] void reportAt(const InputNode& root, const RigParameterError& e) {
   InputNode node = root;
@@ -144,8 +166,11 @@ Scenario parseScenario(const InputNode& root) {
     get(*n, "anti_windup_time", a.anti_windup_time);
   }
   if (auto n = section(root, "drill_string")) {
-    n->checkKeys({"drill_pipe", "heavy_weight_pipe", "drill_collars", "steel_density", "mud_density"});
+    n->checkKeys({"model", "drill_pipe", "heavy_weight_pipe", "drill_collars", "steel_density", "mud_density", "elastic"});
     DrillStringParams& d = r.drill_string;
+    if (auto c = n->optional("model"))
+      r.string_model = c->asChoice({"rigid", "elastic"}) == "elastic" ? DrillStringModel::Elastic : DrillStringModel::Rigid;
+    if (auto c = n->optional("elastic")) parseElasticString(*c, r.elastic_string);
     if (auto c = n->optional("drill_pipe")) parseSection(*c, d.drill_pipe);
     if (auto c = n->optional("heavy_weight_pipe")) parseSection(*c, d.heavy_weight_pipe);
     if (auto c = n->optional("drill_collars")) parseSection(*c, d.drill_collars);
@@ -171,12 +196,14 @@ Scenario parseScenario(const InputNode& root) {
     if (auto c = n->optional("analysis_start")) s.analysis_start = c->asDouble(0.0, 1e300);
   }
   if (auto n = section(root, "integrator")) {
-    n->checkKeys({"method", "rtol", "atol", "rk4_step", "max_step", "baumgarte_alpha", "baumgarte_beta"});
+    n->checkKeys({"method", "rtol", "atol", "rk4_step", "max_step", "linear_solver", "baumgarte_alpha", "baumgarte_beta"});
     if (auto c = n->optional("method")) s.integrator.method = parseMethod(c->asChoice({"rk4", "cvode-adams", "cvode-bdf"}));
     if (auto c = n->optional("rtol")) s.integrator.rtol = c->asPositive();
     if (auto c = n->optional("atol")) s.integrator.atol = c->asPositive();
     if (auto c = n->optional("rk4_step")) s.integrator.dt = c->asPositive();
     if (auto c = n->optional("max_step")) s.integrator.max_step = c->asDouble(0.0, 1e300);
+    if (auto c = n->optional("linear_solver"))
+      s.integrator.linear_solver = c->asChoice({"dense", "klu"}) == "klu" ? LinearSolver::Klu : LinearSolver::Dense;
     get(*n, "baumgarte_alpha", r.baumgarte_alpha);
     get(*n, "baumgarte_beta", r.baumgarte_beta);
   }
@@ -261,6 +288,7 @@ std::string scenarioYaml(const Scenario& s) {
   const RigGeometry& g = r.geometry;
   const DrillStringParams& d = r.drill_string;
   const AhcParams& a = r.ahc.params;
+  const ElasticStringParams& e = r.elastic_string;
   auto b = [](bool v) { return v ? "true" : "false"; };
   auto sec = [&](const DrillStringSection& x) {
     return "{length: " + fmt(x.length) + ", linear_mass: " + fmt(x.linear_mass) + ", steel_area: " + fmt(x.steel_area) + "}";
@@ -322,12 +350,29 @@ std::string scenarioYaml(const Scenario& s) {
        "  feedforward_velocity_gain: " << fmt(a.feedforward_velocity_gain) << "      # N s/m\n"
        "  feedforward_acceleration_gain: " << fmt(a.feedforward_acceleration_gain) << "  # kg\n"
        "  anti_windup_time: " << fmt(a.anti_windup_time) << "       # s (0: off)\n"
-       "drill_string:              # rigid string in mud below the hook\n"
+       "drill_string:              # string in mud below the hook\n"
+       "  model: " << (r.string_model == DrillStringModel::Elastic ? "elastic" : "rigid")
+    << "            # rigid: bodies fixed below the crown block | elastic: axial lumped masses on the drill line\n"
        "  drill_pipe: " << sec(d.drill_pipe) << "\n"
        "  heavy_weight_pipe: " << sec(d.heavy_weight_pipe) << "\n"
        "  drill_collars: " << sec(d.drill_collars) << "\n"
        "  steel_density: " << fmt(d.steel_density) << "      # kg/m^3\n"
        "  mud_density: " << fmt(d.mud_density) << "        # kg/m^3\n"
+       "  elastic:                 # used with model: elastic\n"
+       "    segments: " << e.segments << "           # N lumped segments (>= 1 per non-empty section)\n"
+       "    youngs_modulus: " << fmt(e.youngs_modulus) << "   # steel E, Pa\n"
+       "    drill_line_stiffness: " << fmt(e.drill_line_stiffness) << "  # crown block to travelling block, N/m\n"
+       "    drill_line_damping: " << fmt(e.drill_line_damping) << "      # N s/m\n"
+       "    linear_drag: " << fmt(e.linear_drag) << "            # mud drag, N s/m per m of string\n"
+       "    quadratic_drag: " << fmt(e.quadratic_drag) << "       # N s^2/m^2 per m of string\n"
+       "    rayleigh_alpha: " << fmt(e.rayleigh_alpha) << "         # mass-proportional damping, 1/s\n"
+       "    rayleigh_beta: " << fmt(e.rayleigh_beta) << "          # Kelvin-Voigt (stiffness-proportional) damping, s\n"
+       "    bottom: " << (e.bottom == StringBottom::OnBottom ? "on_bottom" : "off_bottom")
+    << "        # off_bottom (free bit) | on_bottom (bit-rock contact)\n"
+       "    bottom_mass: " << fmt(e.bottom_mass) << "            # tip mass at the bit, kg\n"
+       "    weight_on_bit: " << fmt(e.weight_on_bit) << "          # static weight on bit (on_bottom), N\n"
+       "    contact_stiffness: " << fmt(e.contact_stiffness) << "  # bit-rock contact, N/m\n"
+       "    contact_damping: " << fmt(e.contact_damping) << "        # N s/m\n"
        "masses:                    # kg\n"
        "  crown_block: " << fmt(r.masses.crown_block) << "\n"
        "  ahc_rod: " << fmt(r.masses.ahc_rod) << "\n"
@@ -347,6 +392,8 @@ std::string scenarioYaml(const Scenario& s) {
        "  atol: " << fmt(s.integrator.atol) << "                # CVODE absolute tolerance (state units)\n"
        "  rk4_step: " << fmt(s.integrator.dt) << "           # s\n"
        "  max_step: " << fmt(s.integrator.max_step) << "              # CVODE maximum step, s (0: unlimited)\n"
+       "  linear_solver: " << (s.integrator.linear_solver == LinearSolver::Klu ? "klu" : "dense")
+    << "        # CVODE BDF Newton solver: dense | klu (sparse, colored differences)\n"
        "  baumgarte_alpha: " << fmt(r.baumgarte_alpha) << "       # constraint stabilisation, 1/s\n"
        "  baumgarte_beta: " << fmt(r.baumgarte_beta) << "        # 1/s\n"
        "outputs:\n"

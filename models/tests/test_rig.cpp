@@ -11,6 +11,7 @@
 #include "pneumatics/inclined_cylinder.hpp"
 
 #include "solver/tests/alloc_counter.hpp"
+#include "models/tests/rig_errors.hpp"
 
 namespace {
 long allocations() { return heavesim::testutil::allocationCount(); }
@@ -96,30 +97,27 @@ TEST(Rig, PlatformHeaveRampIsSmoothAndConsistent) {
 }
 
 TEST(Rig, RightHandSideDoesNotAllocate) {
-  RigParams p;
-  p.friction_enabled = true;
-  p.ahc.params.enabled = true;
-  Rig rig(p);
-  RigOde ode(rig);
-  Eigen::VectorXd x = rig.initialState(), xd(x.size());
-  x[ode.size() - 1] = 1e4;
-  ode.rhs(0.0, x.data(), xd.data());  // warm-up
-  const long before = allocations();
-  for (int k = 0; k < 100; ++k) ode.rhs(70.0 + 0.01 * k, x.data(), xd.data());
-  EXPECT_EQ(allocations() - before, 0);
-  EXPECT_TRUE(xd.allFinite());
+  for (const DrillStringModel model : {DrillStringModel::Rigid, DrillStringModel::Elastic}) {
+    RigParams p;
+    p.friction_enabled = true;
+    p.ahc.params.enabled = true;
+    p.string_model = model;  // elastic: 200 segments, 402 string states after the rig's
+    Rig rig(p);
+    RigOde ode(rig);
+    Eigen::VectorXd x = rig.initialState(), xd(x.size());
+    const int ahc_force = ode.stringOffset() - 1;
+    x[ahc_force] = 1e4;
+    if (model == DrillStringModel::Elastic) x[ode.stringOffset()] = 1e-3, x[ode.stringOffset() + 1] = 1e-2;
+    ode.rhs(0.0, x.data(), xd.data());  // warm-up
+    const long before = allocations();
+    for (int k = 0; k < 100; ++k) ode.rhs(70.0 + 0.01 * k, x.data(), xd.data());
+    EXPECT_EQ(allocations() - before, 0);
+    EXPECT_TRUE(xd.allFinite());
+  }
 }
 
 TEST(Rig, ParameterErrorsNameTheField) {
-  auto expectError = [](RigParams p, const std::string& field, const std::string& text) {
-    try {
-      Rig rig(p);
-      ADD_FAILURE() << "no error for " << field;
-    } catch (const RigParameterError& e) {
-      EXPECT_EQ(e.field, field);
-      EXPECT_NE(e.message.find(text), std::string::npos) << e.what();
-    }
-  };
+  const auto expectError = testutil::expectRigError;
   RigParams p;
   p.masses.crown_block = -1.0;
   expectError(p, "masses.crown_block", "expected a mass > 0 kg, got -1");

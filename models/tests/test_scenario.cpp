@@ -141,3 +141,43 @@ TEST(Scenario, ErrorsNameFileLineColumnAndKey) {
   EXPECT_NE(errorOf("platform: {mode: hydrodynamic}\n").find("platform.mode: expected prescribed"), std::string::npos);
   EXPECT_NE(errorOf("waves: [\n").find("s.yaml:"), std::string::npos);  // YAML syntax error
 }
+
+TEST(Scenario, ElasticDrillStringKeysAreReadAndCheckedAtTheKey) {
+  const Scenario s = loadScenarioString(
+      "drill_string:\n  model: elastic\n  elastic: {segments: 50, drill_line_damping: 1e4, rayleigh_beta: 1e-4, "
+      "bottom: on_bottom, weight_on_bit: 1e5}\nintegrator: {linear_solver: klu}\n",
+      "s.yaml");
+  EXPECT_EQ(s.rig.string_model, DrillStringModel::Elastic);
+  EXPECT_EQ(s.rig.elastic_string.segments, 50);
+  EXPECT_EQ(s.rig.elastic_string.drill_line_damping, 1e4);
+  EXPECT_EQ(s.rig.elastic_string.rayleigh_beta, 1e-4);
+  EXPECT_EQ(s.rig.elastic_string.bottom, StringBottom::OnBottom);
+  EXPECT_EQ(s.rig.elastic_string.weight_on_bit, 1e5);
+  EXPECT_EQ(s.integrator.linear_solver, LinearSolver::Klu);
+  // the elastic scenario round-trips through its YAML too
+  EXPECT_EQ(scenarioYaml(loadScenarioString(scenarioYaml(s), "again.yaml")), scenarioYaml(s));
+
+  const std::string e1 = errorOf("drill_string:\n  model: flexible\n");
+  EXPECT_NE(e1.find("s.yaml:2:10: drill_string.model: expected one of"), std::string::npos) << e1;
+  const std::string e2 = errorOf("drill_string:\n  model: elastic\n  elastic:\n    segmentz: 3\n");
+  EXPECT_NE(e2.find("s.yaml:4:5: drill_string.elastic.segmentz: unknown key"), std::string::npos) << e2;
+  const std::string e3 = errorOf("drill_string:\n  model: elastic\n  elastic:\n    segments: 2.5\n");
+  EXPECT_NE(e3.find("s.yaml:4:15: drill_string.elastic.segments: expected an integer"), std::string::npos) << e3;
+  const std::string e4 = errorOf("drill_string:\n  model: elastic\n  elastic:\n    segments: 2\n");
+  EXPECT_NE(e4.find("s.yaml:4:15: drill_string.elastic.segments: expected an integer number of segments in [3, "
+                    "100000] (at least one per non-empty section), got 2"),
+            std::string::npos)
+      << e4;
+  const std::string e5 = errorOf("drill_string:\n  model: elastic\n  elastic: {drill_line_stiffness: 0}\n");
+  EXPECT_NE(e5.find("drill_string.elastic.drill_line_stiffness: expected a stiffness > 0 N/m, got 0"), std::string::npos)
+      << e5;
+  const std::string e6 =
+      errorOf("drill_string:\n  model: elastic\n  elastic: {bottom: on_bottom, weight_on_bit: 1e8}\n");
+  EXPECT_NE(e6.find("drill_string.elastic.weight_on_bit: expected a weight on bit below the buoyed string weight"),
+            std::string::npos)
+      << e6;
+  const std::string e7 = errorOf("drill_string:\n  elastic: {bottom: sideways}\n");
+  EXPECT_NE(e7.find("drill_string.elastic.bottom: expected one of"), std::string::npos) << e7;
+  const std::string e8 = errorOf("integrator: {linear_solver: lapack}\n");
+  EXPECT_NE(e8.find("integrator.linear_solver: expected one of"), std::string::npos) << e8;
+}
