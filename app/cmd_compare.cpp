@@ -1,11 +1,15 @@
-// heavesim compare [SCENARIO.yaml] --integrators rk4,cvode-adams,cvode-bdf --tolerances 1e-4,1e-6,1e-8
-//                  [--rk4-steps 0.02,0.01,0.005] [--reference-rtol 1e-11] [--out DIR]
+// heavesim compare [SCENARIO.yaml] --integrators rk4,cvode-adams,cvode-bdf,cvode-bdf-klu
+//                  --tolerances 1e-4,1e-6,1e-8 [--rk4-steps 0.02,0.01,0.005] [--rk4-stable-fractions 1,0.5]
+//                  [--reference cvode-bdf|cvode-bdf-klu] [--reference-rtol 1e-11] [--out DIR]
 // The integrator comparison: every integrator at every tolerance (RK4 at every step) on the same
-// rig scenario, error of the crown-block heave and the hook load against a tight reference run,
-// steps, RHS and Jacobian evaluations, wall time; a table on the terminal and in
-// DIR/compare.csv, and a work-precision plot (DIR/work_precision.png/.svg).
+// rig scenario (rigid or elastic drill string), error of the crown-block heave and the hook load
+// against a tight reference run, steps, RHS and Jacobian evaluations, linear solves, wall and CPU
+// time; a table on the terminal and in DIR/compare.csv, and a work-precision plot
+// (DIR/work_precision.png/.svg). cvode-bdf = BDF with dense LU and CVODE's difference-quotient
+// Jacobian; cvode-bdf-klu = BDF with KLU on the rig's sparse pattern and colored differences.
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
@@ -32,13 +36,41 @@ struct Trace {
   RigRunSummary summary;
 };
 
-Trace runOnce(const Scenario& sc, const IntegratorOptions& opt) {
+double threadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+/// An integrator of the comparison: a method and, for BDF, its linear solver.
+struct IntegratorChoice {
+  std::string name;
+  Method method = Method::CvodeBdf;
+  LinearSolver linear_solver = LinearSolver::Dense;
+};
+
+IntegratorChoice parseIntegratorChoice(const std::string& name) {
+  if (name == "cvode-bdf-klu") return {name, Method::CvodeBdf, LinearSolver::Klu};
+  return {name, parseMethod(name), LinearSolver::Dense};
+}
+
+IntegratorOptions optionsFor(const Scenario& sc, const IntegratorChoice& c) {
+  IntegratorOptions o = sc.integrator;
+  o.method = c.method;
+  o.linear_solver = c.linear_solver;
+  o.jacobian = JacobianSource::Auto;  // dense: CVODE's difference quotient; KLU: colored differences
+  return o;
+}
+
+Trace runOnce(const Scenario& sc, const IntegratorOptions& opt, double* cpu_seconds = nullptr) {
   Rig rig(sc.rig);
   Trace tr;
+  const double c0 = threadCpuSeconds();
   tr.summary = runRig(rig, opt, sc.duration, sc.output_step, sc.analysis_start, [&](double, const RigOutputs& o) {
     tr.crown.push_back(o.crown_heave);
     tr.hook.push_back(o.hook_load);
   });
+  if (cpu_seconds) *cpu_seconds = threadCpuSeconds() - c0;
   return tr;
 }
 
@@ -73,11 +105,18 @@ int cmdCompare(int argc, char** argv) {
       "Options");
   opts.add_options()("help,h", "show this help")
       ("integrators", po::value<std::string>()->default_value("rk4,cvode-adams,cvode-bdf"),
-       "comma-separated: rk4, cvode-adams, cvode-bdf")
+       "comma-separated: rk4, cvode-adams, cvode-bdf (dense LU), cvode-bdf-klu (KLU, sparse pattern, colored "
+       "differences)")
       ("tolerances", po::value<std::string>()->default_value("1e-4,1e-6,1e-8"),
        "CVODE tolerances (rtol = atol), comma-separated")
       ("rk4-steps", po::value<std::string>()->default_value("0.02,0.01,0.005"), "RK4 steps, s, comma-separated")
-      ("reference-rtol", po::value<double>()->default_value(1e-11), "tolerance of the CVODE BDF reference run")
+      ("rk4-stable-fractions", po::value<std::string>(),
+       "also RK4 at these fractions (-) of its stable step 2.78 / spectral radius (s), estimated at the initial "
+       "state, comma-separated (e.g. 1,0.5)")
+      ("reference", po::value<std::string>(),
+       "integrator of the reference run: cvode-bdf or cvode-bdf-klu (default: cvode-bdf-klu with the elastic "
+       "string, cvode-bdf otherwise)")
+      ("reference-rtol", po::value<double>()->default_value(1e-11), "tolerance (rtol = atol) of the reference run")
       ("set", po::value<std::vector<std::string>>()->composing(), "override a scenario key (repeatable)")
       ("out,o", po::value<std::string>(), "write compare.csv and the work-precision plot here")
       ("no-plots", "skip the plot")
@@ -89,19 +128,44 @@ int cmdCompare(int argc, char** argv) {
   const std::string path = vm.count("scenario") ? vm["scenario"].as<std::string>() : std::string();
   const Scenario sc = loadScenario(vm.count("scenario") ? &path : nullptr, sets);
 
-  std::vector<Method> methods;
+  std::vector<IntegratorChoice> methods;
   for (const auto& m : splitList(vm["integrators"].as<std::string>())) {
     if (m == "ida")
       throw UsageError("--integrators: ida is not available for the rig yet (the rig runs as an ODE with "
                        "constraint stabilisation; IDA is used for the seven-body DAE)");
     try {
-      methods.push_back(parseMethod(m));
+      methods.push_back(parseIntegratorChoice(m));
     } catch (const std::invalid_argument& e) {
-      throw UsageError(std::string("--integrators: ") + e.what());
+      throw UsageError(std::string("--integrators: ") + e.what() + " (or cvode-bdf-klu)");
     }
   }
   const Eigen::VectorXd tols = parseNumberList(vm["tolerances"].as<std::string>(), "--tolerances");
-  const Eigen::VectorXd steps = parseNumberList(vm["rk4-steps"].as<std::string>(), "--rk4-steps");
+  Eigen::VectorXd steps = parseNumberList(vm["rk4-steps"].as<std::string>(), "--rk4-steps");
+  const bool elastic = sc.rig.string_model == DrillStringModel::Elastic;
+  const int states = [&] {
+    Rig rig(sc.rig);
+    return RigOde(rig).size();
+  }();
+  std::string ref_name = elastic ? "cvode-bdf-klu" : "cvode-bdf";
+  if (vm.count("reference")) {
+    ref_name = vm["reference"].as<std::string>();
+    if (ref_name != "cvode-bdf" && ref_name != "cvode-bdf-klu")
+      throw UsageError("--reference: expected cvode-bdf or cvode-bdf-klu, got '" + ref_name + "'");
+  }
+  double rk4_stable = 0.0, spectral_radius = 0.0;
+  if (vm.count("rk4-stable-fractions")) {
+    const Eigen::VectorXd fr = parseNumberList(vm["rk4-stable-fractions"].as<std::string>(), "--rk4-stable-fractions");
+    for (double f : fr)
+      if (!(f > 0.0)) throw UsageError("--rk4-stable-fractions: expected positive fractions");
+    Rig rig(sc.rig);
+    RigOde ode(rig);
+    spectral_radius = estimateSpectralRadius(ode, 0.0, rig.initialState(), 300);
+    if (!(spectral_radius > 0.0)) throw std::runtime_error("the spectral radius estimate for RK4 failed");
+    rk4_stable = kRk4StabilityRadius / spectral_radius;
+    Eigen::VectorXd all(steps.size() + fr.size());
+    all << steps, fr * rk4_stable;
+    steps = all;
+  }
   for (double t : tols)
     if (!(t > 0.0)) throw UsageError("--tolerances: expected positive numbers");
   for (double h : steps)
@@ -114,8 +178,7 @@ int cmdCompare(int argc, char** argv) {
     makeOutputDirectory(out);
   }
 
-  IntegratorOptions ref_opt = sc.integrator;
-  ref_opt.method = Method::CvodeBdf;
+  IntegratorOptions ref_opt = optionsFor(sc, parseIntegratorChoice(ref_name));
   ref_opt.rtol = ref_opt.atol = ref_tol;
   const Trace ref = runOnce(sc, ref_opt);
   if (!ref.summary.error.empty()) throw std::runtime_error("the reference run failed: " + ref.summary.error);
@@ -123,39 +186,50 @@ int cmdCompare(int argc, char** argv) {
 
   std::ostringstream csv;
   csv << "integrator,tolerance,rk4_step_s,crown_heave_error_m,crown_heave_relative_error,hook_load_error_N,"
-         "hook_load_relative_error,efficiency,steps,rhs_evaluations,jacobian_evaluations,wall_time_s,error\n";
+         "hook_load_relative_error,efficiency,steps,rhs_evaluations,jacobian_evaluations,wall_time_s,"
+         "jacobian_rhs_evaluations,linear_solver_setups,linear_solves,cpu_time_s,states,error\n";
   const bool quiet = vm.count("quiet") > 0;
   if (!quiet)
-    std::cout << "reference: cvode-bdf rtol = atol = " << ref_tol << ", " << ref.summary.stats.steps << " steps, "
+    std::cout << (elastic ? "elastic drill string, " + std::to_string(sc.rig.elastic_string.segments) + " segments, "
+                          : std::string("rigid drill string, "))
+              << states << " states"
+              << (rk4_stable > 0.0 ? ", RK4 stable step " + std::to_string(rk4_stable) + " s (spectral radius " +
+                                         std::to_string(spectral_radius) + " 1/s)"
+                                   : std::string())
+              << "\nreference: " << ref_name << " rtol = atol = " << ref_tol << ", " << ref.summary.stats.steps << " steps, "
               << ref.summary.wall_time << " s wall, efficiency " << ref.summary.efficiency << "\n"
-              << std::left << std::setw(13) << "integrator" << std::setw(10) << "tol/step" << std::right << std::setw(12)
+              << std::left << std::setw(15) << "integrator" << std::setw(10) << "tol/step" << std::right << std::setw(12)
               << "crown err" << std::setw(12) << "hook err" << std::setw(10) << "steps" << std::setw(10) << "RHS"
-              << std::setw(8) << "Jac" << std::setw(11) << "wall s" << "\n";
-  for (Method m : methods) {
-    const bool rk4 = m == Method::RK4;
+              << std::setw(8) << "Jac" << std::setw(10) << "lin.solv" << std::setw(11) << "wall s" << std::setw(11)
+              << "CPU s" << "\n";
+  for (const IntegratorChoice& m : methods) {
+    const bool rk4 = m.method == Method::RK4;
     const Eigen::VectorXd& values = rk4 ? steps : tols;
     for (double value : values) {
-      IntegratorOptions o = sc.integrator;
-      o.method = m;
+      IntegratorOptions o = optionsFor(sc, m);
       if (rk4)
         o.dt = value;
       else
         o.rtol = o.atol = value;
-      const Trace tr = runOnce(sc, o);
+      double cpu = 0.0;
+      const Trace tr = runOnce(sc, o, &cpu);
       const double ec = maxAbsDiff(tr.crown, ref.crown), eh = maxAbsDiff(tr.hook, ref.hook);
       const auto& st = tr.summary.stats;
-      csv << methodName(m) << "," << (rk4 ? "" : std::to_string(value)) << "," << (rk4 ? std::to_string(value) : "")
+      csv << m.name << "," << (rk4 ? "" : std::to_string(value)) << "," << (rk4 ? std::to_string(value) : "")
           << "," << ec << "," << ec / crown_scale << "," << eh << "," << eh / hook_scale << "," << tr.summary.efficiency
           << "," << st.steps << "," << st.rhs_evaluations << "," << st.jacobian_evaluations << ","
-          << tr.summary.wall_time << ",\"" << tr.summary.error << "\"\n";
+          << tr.summary.wall_time << "," << st.jacobian_rhs_evaluations << "," << st.linear_solver_setups << ","
+          << st.linear_solves << "," << cpu << "," << states << ",\""
+          << tr.summary.error << "\"\n";
       if (!quiet) {
         char tag[32];
         std::snprintf(tag, sizeof tag, "%.3g%s", value, rk4 ? " s" : "");
-        std::cout << std::left << std::setw(13) << methodName(m) << std::setw(10) << tag << std::right
+        std::cout << std::left << std::setw(15) << m.name << std::setw(10) << tag << std::right
                   << std::setprecision(3) << std::scientific << std::setw(12) << ec << std::setw(12) << eh
                   << std::defaultfloat << std::setw(10) << st.steps << std::setw(10) << st.rhs_evaluations
-                  << std::setw(8) << st.jacobian_evaluations << std::setw(11) << std::setprecision(4)
-                  << tr.summary.wall_time << (tr.summary.error.empty() ? "" : "  FAILED: " + tr.summary.error) << "\n";
+                  << std::setw(8) << st.jacobian_evaluations << std::setw(10) << st.linear_solves << std::setw(11)
+                  << std::setprecision(4) << tr.summary.wall_time << std::setw(11) << cpu
+                  << (tr.summary.error.empty() ? "" : "  FAILED: " + tr.summary.error) << "\n";
       }
     }
   }
@@ -178,8 +252,8 @@ int cmdCompare(int argc, char** argv) {
             << "set ylabel 'max |crown-block heave error| (m)'\nplot ";
           for (size_t k = 0; k < methods.size(); ++k)
             s << (k ? ", " : "") << "'" << (out / "compare.csv").string() << "' every ::1 using "
-              << "(strcol(1) eq '" << methodName(methods[k]) << "' ? $12 : 1/0):4 with linespoints pt 7 title '"
-              << methodName(methods[k]) << "'";
+              << "(strcol(1) eq '" << methods[k].name << "' ? $12 : 1/0):4 with linespoints pt 7 title '"
+              << methods[k].name << "'";
           s << "\n";
           s.close();
           if (std::system(("gnuplot '" + gp.string() + "' > /dev/null 2>&1").c_str()) != 0)

@@ -71,6 +71,34 @@ TEST(CliCompare, TableErrorsShrinkWithTolerance) {
   fs::remove_all(dir);
 }
 
+TEST(CliCompare, ElasticStringWithKluAgreesWithDenseAndReportsLinearSolves) {
+  const auto dir = tempDir("compare_elastic");
+  const auto r = run(std::string("compare ") + kShort +
+                     " --set drill_string.model=elastic --set drill_string.elastic.segments=20"
+                     " --set drill_string.elastic.rayleigh_beta=0.01 --integrators cvode-bdf,cvode-bdf-klu,rk4"
+                     " --tolerances 1e-8 --rk4-steps 0.01 --rk4-stable-fractions 0.5 --reference-rtol 1e-11"
+                     " --no-plots --out " + dir.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("elastic drill string, 20 segments, 62 states, RK4 stable step"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("reference: cvode-bdf-klu"), std::string::npos) << r.output;
+  const auto rows = readCsv(dir / "compare.csv");
+  ASSERT_EQ(rows.size(), 5u);  // header + dense + KLU + 2 RK4
+  const int name = column(rows[0], "integrator"), err = column(rows[0], "crown_heave_relative_error"),
+            solves = column(rows[0], "linear_solves"), jrhs = column(rows[0], "jacobian_rhs_evaluations");
+  ASSERT_GE(err, 0);
+  ASSERT_GE(solves, 0);
+  ASSERT_GE(jrhs, 0);
+  EXPECT_EQ(rows[1][name], "cvode-bdf");
+  EXPECT_EQ(rows[2][name], "cvode-bdf-klu");
+  for (int k = 1; k <= 4; ++k) EXPECT_LT(std::stod(rows[k][err]), 1e-4) << rows[k][name];
+  EXPECT_GT(std::stol(rows[2][solves]), 0);
+  // colored differences: far fewer RHS per Jacobian than the dense difference quotient (one per state)
+  EXPECT_LT(std::stod(rows[2][jrhs]), 0.5 * std::stod(rows[1][jrhs]));
+  EXPECT_EQ(run("compare --reference rk4").code, 2);
+  fs::remove_all(dir);
+}
+
 TEST(CliSweep, KilledSweepResumesAndShardsMerge) {
   const auto dir = tempDir("sweep");
   const std::string args = std::string("sweep ") + kShort +
