@@ -59,6 +59,8 @@ IntegratorOptions optionsFor(const Scenario& sc, const IntegratorChoice& c) {
   o.method = c.method;
   o.linear_solver = c.linear_solver;
   o.jacobian = JacobianSource::Auto;  // dense: CVODE's difference quotient; KLU: colored differences
+  if (c.method != Method::CvodeBdf) o.stability_limit_detection = false;  // a BDF option (scenario key)
+  if (c.method == Method::CvodeBdf && o.max_order > 5) o.max_order = 5;
   return o;
 }
 

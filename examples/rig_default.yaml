@@ -93,6 +93,8 @@ integrator:
   rk4_step: 0.001           # s
   max_step: 0              # CVODE maximum step, s (0: unlimited)
   linear_solver: dense        # CVODE BDF Newton solver: dense | klu (sparse, colored differences)
+  max_order: 0             # CVODE maximum order (0: 5 BDF, 12 Adams)
+  stability_limit_detection: false  # CVODE BDF: lower the order on weakly damped oscillatory modes
   baumgarte_alpha: 2       # constraint stabilisation, 1/s
   baumgarte_beta: 2        # 1/s
 outputs:

@@ -196,7 +196,8 @@ Scenario parseScenario(const InputNode& root) {
     if (auto c = n->optional("analysis_start")) s.analysis_start = c->asDouble(0.0, 1e300);
   }
   if (auto n = section(root, "integrator")) {
-    n->checkKeys({"method", "rtol", "atol", "rk4_step", "max_step", "linear_solver", "baumgarte_alpha", "baumgarte_beta"});
+    n->checkKeys({"method", "rtol", "atol", "rk4_step", "max_step", "linear_solver", "max_order", "stability_limit_detection",
+                  "baumgarte_alpha", "baumgarte_beta"});
     if (auto c = n->optional("method")) s.integrator.method = parseMethod(c->asChoice({"rk4", "cvode-adams", "cvode-bdf"}));
     if (auto c = n->optional("rtol")) s.integrator.rtol = c->asPositive();
     if (auto c = n->optional("atol")) s.integrator.atol = c->asPositive();
@@ -204,6 +205,12 @@ Scenario parseScenario(const InputNode& root) {
     if (auto c = n->optional("max_step")) s.integrator.max_step = c->asDouble(0.0, 1e300);
     if (auto c = n->optional("linear_solver"))
       s.integrator.linear_solver = c->asChoice({"dense", "klu"}) == "klu" ? LinearSolver::Klu : LinearSolver::Dense;
+    if (auto c = n->optional("max_order")) s.integrator.max_order = static_cast<int>(c->asInt(0, 12));
+    get(*n, "stability_limit_detection", s.integrator.stability_limit_detection);
+    if (s.integrator.stability_limit_detection && s.integrator.method != Method::CvodeBdf)
+      (*n)["stability_limit_detection"].failMessage(std::string("expected false with integrator.method ") +
+                                                    methodName(s.integrator.method) +
+                                                    " (stability limit detection is a CVODE BDF option), got true");
     get(*n, "baumgarte_alpha", r.baumgarte_alpha);
     get(*n, "baumgarte_beta", r.baumgarte_beta);
   }
@@ -394,6 +401,9 @@ std::string scenarioYaml(const Scenario& s) {
        "  max_step: " << fmt(s.integrator.max_step) << "              # CVODE maximum step, s (0: unlimited)\n"
        "  linear_solver: " << (s.integrator.linear_solver == LinearSolver::Klu ? "klu" : "dense")
     << "        # CVODE BDF Newton solver: dense | klu (sparse, colored differences)\n"
+       "  max_order: " << s.integrator.max_order << "             # CVODE maximum order (0: 5 BDF, 12 Adams)\n"
+       "  stability_limit_detection: " << b(s.integrator.stability_limit_detection)
+    << "  # CVODE BDF: lower the order on weakly damped oscillatory modes\n"
        "  baumgarte_alpha: " << fmt(r.baumgarte_alpha) << "       # constraint stabilisation, 1/s\n"
        "  baumgarte_beta: " << fmt(r.baumgarte_beta) << "        # 1/s\n"
        "outputs:\n"

@@ -178,6 +178,15 @@ TEST(Scenario, ElasticDrillStringKeysAreReadAndCheckedAtTheKey) {
       << e6;
   const std::string e7 = errorOf("drill_string:\n  elastic: {bottom: sideways}\n");
   EXPECT_NE(e7.find("drill_string.elastic.bottom: expected one of"), std::string::npos) << e7;
+  const std::string e9 = errorOf("integrator:\n  method: rk4\n  stability_limit_detection: true\n");
+  EXPECT_NE(e9.find("s.yaml:3:30: integrator.stability_limit_detection: expected false with integrator.method rk4"),
+            std::string::npos)
+      << e9;
+  const std::string e10 = errorOf("integrator: {max_order: 13}\n");
+  EXPECT_NE(e10.find("integrator.max_order: expected an integer"), std::string::npos) << e10;
+  const Scenario bdf = loadScenarioString("integrator: {max_order: 2, stability_limit_detection: true}\n", "s.yaml");
+  EXPECT_EQ(bdf.integrator.max_order, 2);
+  EXPECT_TRUE(bdf.integrator.stability_limit_detection);
   const std::string e8 = errorOf("integrator: {linear_solver: lapack}\n");
   EXPECT_NE(e8.find("integrator.linear_solver: expected one of"), std::string::npos) << e8;
 }
