@@ -217,7 +217,9 @@ int cmdCompare(int argc, char** argv) {
       const Trace tr = runOnce(sc, o, &cpu);
       const double ec = maxAbsDiff(tr.crown, ref.crown), eh = maxAbsDiff(tr.hook, ref.hook);
       const auto& st = tr.summary.stats;
-      csv << m.name << "," << (rk4 ? "" : std::to_string(value)) << "," << (rk4 ? std::to_string(value) : "")
+      std::ostringstream v;
+      v << std::setprecision(10) << value;  // to_string would print 1e-7 as 0.000000
+      csv << m.name << "," << (rk4 ? "" : v.str()) << "," << (rk4 ? v.str() : "")
           << "," << ec << "," << ec / crown_scale << "," << eh << "," << eh / hook_scale << "," << tr.summary.efficiency
           << "," << st.steps << "," << st.rhs_evaluations << "," << st.jacobian_evaluations << ","
           << tr.summary.wall_time << "," << st.jacobian_rhs_evaluations << "," << st.linear_solver_setups << ","
@@ -250,11 +252,11 @@ int cmdCompare(int argc, char** argv) {
           s << "set datafile separator ','\nset logscale xy\nset format y '%.0e'\nset grid\nset key below noenhanced\n"
             << (std::string(ext) == "png" ? "set terminal pngcairo size 900,600\n" : "set terminal svg size 900,600\n")
             << "set output '" << (out / "work_precision.").string() << ext << "'\n"
-            << "set title 'work-precision: crown-block heave' noenhanced\nset xlabel 'wall time (s)'\n"
+            << "set title 'work-precision: crown-block heave' noenhanced\nset xlabel 'CPU time (s)'\n"
             << "set ylabel 'max |crown-block heave error| (m)'\nplot ";
           for (size_t k = 0; k < methods.size(); ++k)
             s << (k ? ", " : "") << "'" << (out / "compare.csv").string() << "' every ::1 using "
-              << "(strcol(1) eq '" << methods[k].name << "' ? $12 : 1/0):4 with linespoints pt 7 title '"
+              << "(strcol(1) eq '" << methods[k].name << "' ? $16 : 1/0):4 with linespoints pt 7 title '"
               << methods[k].name << "'";
           s << "\n";
           s.close();
