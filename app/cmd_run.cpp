@@ -148,6 +148,10 @@ int cmdRun(int argc, char** argv) {
   s["rtol"] = sc.integrator.rtol;
   s["atol"] = sc.integrator.atol;
   if (sc.integrator.method == Method::RK4) s["rk4_step_s"] = sc.integrator.dt;
+  if (sc.integrator.method == Method::CvodeBdf)
+    s["linear_solver"] = sc.integrator.linear_solver == LinearSolver::Klu ? "klu" : "dense";
+  s["drill_string_model"] = sc.rig.string_model == DrillStringModel::Elastic ? "elastic" : "rigid";
+  if (const ElasticString* es = rig.elasticString()) s["drill_string_segments"] = es->segments();
   s["duration_s"] = sc.duration;
   s["t_end_s"] = r.t_end;
   s["steps"] = r.stats.steps;

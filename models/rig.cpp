@@ -443,6 +443,7 @@ Eigen::VectorXd Rig::initialState() {
 RigLinearResponse linearResponse(const RigParams& p, double wave_period) {
   RigParams q = p;
   q.initial_stroke = 0.0;
+  q.string_model = DrillStringModel::Rigid;  // elastic string: its quasi-static (rigid) limit
   Rig rig(q);
   const Rig::Statics st = rig.statics(0.0);
   RigLinearResponse r;

@@ -13,7 +13,8 @@
 //                          to the derrick from mid-stroke = the compensator STROKE (m)
 //   crown_block            fixed to the AHC rod (the AHC guides the crown block vertically)
 //   travelling_block, top_drive, drill_string   fixed below the crown block (rigid string, the
-//                          rocker arms keep the drill-line length constant)
+//                          rocker arms keep the drill-line length constant); absent with the
+//                          elastic string (drill_string.model: elastic, see DrillStringModel)
 //   cylinder_tube_{l,r}    revolute (y) to the derrick at (+-(c + d), -y_ref)
 //   cylinder_rod_{l,r}     prismatic along the tube axis: q = extension x from mid-stroke (m)
 //   rocker_lower_{l,r}     revolute (y) to the derrick at (+-a_x, a_z)
@@ -26,8 +27,9 @@
 // Forces (one AppliedForces element, RigForces): gas spring on the two rod coordinates (one
 // shared circuit, V = V_G0 + A_C (x_l + x_r)), Stribeck seal friction on each rod coordinate,
 // end stops on the stroke s, AHC force on s (its controller state z and actuator force F are
-// integrator states of RigOde), buoyancy of the drill string in the (earth-fixed) mud.
-// The full state is x = (q, v, z_ahc, F_ahc).
+// integrator states of RigOde), buoyancy of the drill string in the (earth-fixed) mud; with the
+// elastic string instead the drill-line tension on the stroke coordinate.
+// The full state is x = (q, v, z_ahc, F_ahc[, elastic string states]).
 #pragma once
 
 #include <memory>
@@ -196,7 +198,8 @@ class Rig {
   const AhcParams& ahc() const { return ahc_; }
   const DrillStringLoad& drillString() const { return load_; }
   double referencePressure() const { return gas_.reference_pressure; }
-  double movingMass() const { return moving_mass_; }   ///< effective mass at mid-stroke, kg
+  /// Effective mass at mid-stroke, kg (elastic string: plus the string and blocks, for the AHC tuning).
+  double movingMass() const { return moving_mass_; }
   double buoyancy() const { return buoyancy_; }         ///< N (upward on the drill string)
   const RedundancyReport& redundancy() const { return redundancy_; }
   /// The elastic string (nullptr with the rigid string).
@@ -241,7 +244,8 @@ class Rig {
 
 /// Linearised passive response at mid-stroke (no friction, no AHC): effective mass m, forcing
 /// mass m_f, stiffness k; crown-block / platform heave amplitude ratio at angular frequency w,
-/// |k - (m - m_f) w^2| / |k - m w^2|, and efficiency 1 - ratio.
+/// |k - (m - m_f) w^2| / |k - m w^2|, and efficiency 1 - ratio. An elastic string is taken in its
+/// quasi-static limit (as the rigid string).
 struct RigLinearResponse {
   double stiffness = 0.0, effective_mass = 0.0, forcing_mass = 0.0;  ///< N/m, kg, kg
   double natural_period = 0.0;  ///< s (infinite if k <= 0)
