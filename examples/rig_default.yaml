@@ -56,12 +56,27 @@ ahc:                       # active heave compensator on the earth-fixed crown-b
   feedforward_velocity_gain: 0      # N s/m
   feedforward_acceleration_gain: 0  # kg
   anti_windup_time: 0       # s (0: off)
-drill_string:              # rigid string in mud below the hook
+drill_string:              # string in mud below the hook
+  model: rigid            # rigid: bodies fixed below the crown block | elastic: axial lumped masses on the drill line
   drill_pipe: {length: 1200, linear_mass: 35, steel_area: 0.003403}
   heavy_weight_pipe: {length: 200, linear_mass: 73.4, steel_area: 0.008107}
   drill_collars: {length: 100, linear_mass: 223, steel_area: 0.02842}
   steel_density: 7850      # kg/m^3
   mud_density: 1438        # kg/m^3
+  elastic:                 # used with model: elastic
+    segments: 200           # N lumped segments (>= 1 per non-empty section)
+    youngs_modulus: 2e+11   # steel E, Pa
+    drill_line_stiffness: 29000000  # crown block to travelling block, N/m
+    drill_line_damping: 0      # N s/m
+    linear_drag: 5            # mud drag, N s/m per m of string
+    quadratic_drag: 1.4       # N s^2/m^2 per m of string
+    rayleigh_alpha: 0         # mass-proportional damping, 1/s
+    rayleigh_beta: 0          # Kelvin-Voigt (stiffness-proportional) damping, s
+    bottom: off_bottom        # off_bottom (free bit) | on_bottom (bit-rock contact)
+    bottom_mass: 0            # tip mass at the bit, kg
+    weight_on_bit: 0          # static weight on bit (on_bottom), N
+    contact_stiffness: 50000000  # bit-rock contact, N/m
+    contact_damping: 0        # N s/m
 masses:                    # kg
   crown_block: 34000
   ahc_rod: 2000
@@ -82,9 +97,11 @@ integrator:
   rk4_step: 0.001           # s
   max_step: 0              # CVODE / IDA maximum step, s (0: unlimited)
   max_steps: 1000000         # CVODE / IDA maximum internal steps per output interval
-  linear_solver: dense      # Newton-matrix solver: dense | klu (klu: ida only)
+  linear_solver: dense      # Newton-matrix solver of cvode-bdf and ida: dense | klu (sparse pattern, colored differences)
   multiplier_atol: 1      # ida: absolute tolerance of the multipliers lambda (N, N m) and mu (m, rad)
   nonlinear_convergence: 0.03  # ida: Newton convergence coefficient, -
+  max_order: 0             # CVODE maximum order (0: 5 BDF, 12 Adams)
+  stability_limit_detection: false  # CVODE BDF: lower the order on weakly damped oscillatory modes
   baumgarte_alpha: 2       # constraint stabilisation, 1/s
   baumgarte_beta: 2        # 1/s
 outputs:

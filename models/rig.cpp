@@ -27,6 +27,47 @@ void requireNonNegative(const std::string& field, double v, const char* what) {
   if (!(v >= 0.0) || !std::isfinite(v)) throw RigParameterError(field, std::string("expected ") + what + ", got " + num(v));
 }
 
+/// Elastic drill string part of the parameter checks (drill_string.model: elastic).
+void validateElasticString(const RigParams& p) {
+  const ElasticStringParams& e = p.elastic_string;
+  const DrillStringParams& d = p.drill_string;
+  const std::string b = "drill_string.elastic.";
+  int nonempty = 0;
+  for (const DrillStringSection* s : {&d.drill_pipe, &d.heavy_weight_pipe, &d.drill_collars})
+    nonempty += s->length > 0.0 ? 1 : 0;
+  if (nonempty == 0)
+    throw RigParameterError("drill_string.drill_pipe", "expected a string of length > 0 m with drill_string.model "
+                                                       "elastic, got all three sections of length 0");
+  if (e.segments < nonempty || e.segments > kMaxStringSegments)
+    throw RigParameterError(b + "segments", "expected an integer number of segments in [" + std::to_string(nonempty) +
+                                                ", " + std::to_string(kMaxStringSegments) +
+                                                "] (at least one per non-empty section), got " +
+                                                std::to_string(e.segments));
+  requirePositive(b + "youngs_modulus", e.youngs_modulus, "a modulus > 0 Pa");
+  requirePositive(b + "drill_line_stiffness", e.drill_line_stiffness, "a stiffness > 0 N/m");
+  requireNonNegative(b + "drill_line_damping", e.drill_line_damping, "a damping >= 0 N s/m");
+  requireNonNegative(b + "linear_drag", e.linear_drag, "a drag coefficient >= 0 N s/m per m of string");
+  requireNonNegative(b + "quadratic_drag", e.quadratic_drag, "a drag coefficient >= 0 N s^2/m^2 per m of string");
+  requireNonNegative(b + "rayleigh_alpha", e.rayleigh_alpha, "a mass-proportional damping >= 0 1/s");
+  requireNonNegative(b + "rayleigh_beta", e.rayleigh_beta, "a stiffness-proportional damping >= 0 s");
+  requireNonNegative(b + "bottom_mass", e.bottom_mass, "a mass >= 0 kg");
+  requirePositive(b + "contact_stiffness", e.contact_stiffness, "a stiffness > 0 N/m");
+  requireNonNegative(b + "contact_damping", e.contact_damping, "a damping >= 0 N s/m");
+  requireNonNegative(b + "weight_on_bit", e.weight_on_bit, "a force >= 0 N");
+  if (!(d.top_drive_mass + d.travelling_block_mass > 0.0))
+    throw RigParameterError("masses.top_drive", "expected a top drive + travelling block mass > 0 kg (node 0 of the "
+                                                "elastic string hangs from the drill line), got " +
+                                                    num(d.top_drive_mass + d.travelling_block_mass));
+  if (e.bottom == StringBottom::OnBottom) {
+    const DrillStringLoad load = drillStringLoad(d);
+    const double buoyed = load.buoyed_weight + load.buoyancy_factor * e.bottom_mass * d.gravity;
+    if (!(e.weight_on_bit < buoyed))
+      throw RigParameterError(b + "weight_on_bit", "expected a weight on bit below the buoyed string weight " +
+                                                       num(buoyed) + " N (the hook would push), got " +
+                                                       num(e.weight_on_bit));
+  }
+}
+
 Mat3 rotY(double a) { return axisAngle(Vec3::UnitY(), a); }
 Mat3 rotX(double a) { return axisAngle(Vec3::UnitX(), a); }
 
@@ -167,6 +208,13 @@ void validate(const RigParams& p) {
   }
   requireNonNegative("integrator.baumgarte_alpha", p.baumgarte_alpha, "a rate >= 0 1/s");
   requireNonNegative("integrator.baumgarte_beta", p.baumgarte_beta, "a rate >= 0 1/s");
+  if (p.string_model == DrillStringModel::Elastic) {
+    if (p.hydrodynamic.enabled)
+      throw RigParameterError("drill_string.model",
+                              "expected rigid with platform.mode: hydrodynamic (the elastic string is coupled to the "
+                              "prescribed platform only), got elastic");
+    validateElasticString(p);
+  }
 
   // The mechanism must assemble over the whole stroke.
   if (!(g.cylinder_height + es.lower_limit > 0.0))
@@ -201,6 +249,8 @@ void validate(const RigParams& p) {
 struct RigForceInputs {
   double ahc_force = 0.0;
   bool gas = true;
+  bool elastic_string = false;  ///< the crown block carries string_load (elastic string)
+  double string_load = 0.0;     ///< drill-line tension on the crown block, N (down)
 };
 
 class RigForces : public AppliedForces {
@@ -222,6 +272,7 @@ class RigForces : public AppliedForces {
       tau[r1] += sealFriction(fr_, v[r1]);
     }
     tau[s] += endStop(stops_, q[l_.q_stroke], v[s]).force + in_.ahc_force;
+    if (in_.elastic_string) tau[s] -= in_.string_load;  // elastic string: the drill line pulls the crown block down
     if (buoyancy_ != 0.0) f_ext[l_.string] += pointForceToBody(data, l_.string, com_, Vec3(0.0, 0.0, buoyancy_));
   }
 
@@ -258,14 +309,17 @@ Built buildModel(const RigParams& p, const DrillStringLoad& load, const RigPlatf
   const int ahc_tube = m.addBody(derrick, Joint::fixed(), block(1000.0, Vec3(0, 0, -2.0)), "ahc_tube");
   L.ahc_rod = m.addBody(ahc_tube, Joint::prismatic(Vec3::UnitZ()), block(ms.ahc_rod, Vec3(0, 0, -2.0)), "ahc_rod");
   L.crown = m.addBody(L.ahc_rod, Joint::fixed(), block(ms.crown_block, Vec3::Zero()), "crown_block");
-  m.addBody(L.crown, Joint::fixed(), block(p.drill_string.travelling_block_mass, Vec3(0, 0, -kTravellingBlockDrop)),
-            "travelling_block");
-  m.addBody(L.crown, Joint::fixed(), block(p.drill_string.top_drive_mass, Vec3(0, 0, -kTopDriveDrop)), "top_drive");
-  // hydrodynamic platform: the string's mass at the hook (rig.hpp)
-  b.string_com = Vec3(0, 0, -kStringTopDrop - (platform ? 0.0 : 0.5 * load.string_length));
-  L.string = m.addBody(L.crown, Joint::fixed(),
-                       rigidInertia(load.string_mass, b.string_com, (load.string_mass * Mat3::Identity()).eval()),
-                       "drill_string");
+  L.string = -1;
+  if (p.string_model == DrillStringModel::Rigid) {  // elastic: blocks and string are the ElasticString
+    m.addBody(L.crown, Joint::fixed(), block(p.drill_string.travelling_block_mass, Vec3(0, 0, -kTravellingBlockDrop)),
+              "travelling_block");
+    m.addBody(L.crown, Joint::fixed(), block(p.drill_string.top_drive_mass, Vec3(0, 0, -kTopDriveDrop)), "top_drive");
+    // hydrodynamic platform: the string's mass at the hook (rig.hpp)
+    b.string_com = Vec3(0, 0, -kStringTopDrop - (platform ? 0.0 : 0.5 * load.string_length));
+    L.string = m.addBody(L.crown, Joint::fixed(),
+                         rigidInertia(load.string_mass, b.string_com, (load.string_mass * Mat3::Identity()).eval()),
+                         "drill_string");
+  }
   L.v_stroke = m.idx_v[L.ahc_rod];
   L.q_stroke = m.idx_q[L.ahc_rod];
 
@@ -309,7 +363,9 @@ Rig::~Rig() = default;
 Rig::Rig(const RigParams& params) : params_(params) {
   validate(params_);
   load_ = drillStringLoad(params_.drill_string);
-  buoyancy_ = stringBuoyancy(load_);
+  const bool elastic = params_.string_model == DrillStringModel::Elastic;
+  buoyancy_ = elastic ? 0.0 : stringBuoyancy(load_);
+  if (elastic) string_ = makeElasticString(params_);
   const RigGas& rg = params_.gas;
   gas_.piston_area = rg.piston_area;
   gas_.cylinders = 2;
@@ -327,16 +383,17 @@ Rig::Rig(const RigParams& params) : params_(params) {
   string_com_ = b.string_com;
   inputs_ = std::make_shared<RigForceInputs>();
   RigForceInputs* inputs = inputs_.get();
+  inputs->elastic_string = elastic;
   forces_ = std::make_shared<RigForces>(layout_, gas_, friction_, params_.friction_enabled, params_.end_stops, buoyancy_,
                                         b.string_com, *inputs);
   std::vector<std::shared_ptr<const AppliedForces>> elements{forces_};
   if (platform_) elements.push_back(platform_->forceElement(layout_.platform));
   sys_ = std::make_unique<ConstrainedMultibody>(std::move(b.model), std::move(b.closures), std::move(elements));
-  if (platform_) {
-    extra_layout_.radiation = extra_layout_.ahc + kAhcStates;
-    extra_layout_.radiation_states = platform_->radiationStates();
-    extra_layout_.size = extra_layout_.radiation + extra_layout_.radiation_states;
-  }
+  extra_layout_.radiation = extra_layout_.ahc + kAhcStates;
+  extra_layout_.radiation_states = platform_ ? platform_->radiationStates() : 0;
+  extra_layout_.string = extra_layout_.radiation + extra_layout_.radiation_states;
+  extra_layout_.string_states = string_ ? string_->stateSize() : 0;
+  extra_layout_.size = extra_layout_.string + extra_layout_.string_states;
   extras_ = std::make_unique<RigExtras>(*this);
   const Model& m = sys_->model();
   held_ = {layout_.v_stroke};
@@ -370,6 +427,7 @@ Rig::Rig(const RigParams& params) : params_(params) {
   }
   sys_->dynamicsTerms(0.0, r.q, Eigen::VectorXd::Zero(m.nv));
   moving_mass_ = r.v.dot(sys_->massMatrix() * r.v);
+  if (string_) moving_mass_ += string_->nodeMass().sum();  // the string and blocks follow at the AHC bandwidth
 
   friction_ = makeSealFriction(params_.friction, gas_.piston_area * gas_.reference_pressure);
   ahc_ = params_.ahc.params;
@@ -416,6 +474,7 @@ std::unique_ptr<RigPlatform> Rig::makePlatform() const {
 
 double Rig::computeForceAtRest(const Eigen::VectorXd& q, const Eigen::VectorXd& tangent) {
   inputs_->ahc_force = 0.0;
+  if (string_) inputs_->string_load = string_->staticHookLoad();  // the string at its static equilibrium
   sys_->data().base_acceleration.setZero();
   sys_->dynamicsTerms(0.0, q, Eigen::VectorXd::Zero(sys_->model().nv));
   return tangent.dot(sys_->forces());
@@ -459,6 +518,7 @@ RigLinearResponse linearResponse(const RigParams& p, double wave_period) {
   RigParams q = p;
   q.initial_stroke = 0.0;
   q.hydrodynamic.enabled = false;  // the mechanism's response to the derrick's heave
+  q.string_model = DrillStringModel::Rigid;  // elastic string: its quasi-static (rigid) limit
   Rig rig(q);
   const Rig::Statics st = rig.statics(0.0);
   RigLinearResponse r;
@@ -539,6 +599,7 @@ void RigExtras::evaluate(double t, const ConstVecRef& q, const ConstVecRef& v, c
   const AhcOutput ahc = activeHeaveCompensator(rig_.ahc_, in, e + X.ahc);
   rig_.inputs_->ahc_force = ahc.force;
   for (int k = 0; k < kAhcStates; ++k) e_rate[X.ahc + k] = ahc.state_rate[static_cast<size_t>(k)];
+  stringPart(t, q, v, e, e_rate);  // elastic drill string: its rates and the drill-line load
   // further extra states: their rates into e_rate at their RigExtraLayout offset, the force
   // inputs they drive into *rig_.inputs_ (read by RigForces::apply)
 }
@@ -586,6 +647,7 @@ void RigExtras::jacobianPattern(int nq, int nv, int oq, int ov, int oe, std::vec
     for (int j = 0; j < kAhcStates; ++j) p.emplace_back(row, oe + X.ahc + j);
   }
   for (int j = 0; j < kAhcStates; ++j) p.emplace_back(ov + L.v_stroke, oe + X.ahc + j);
+  stringJacobianPattern(nv, oq, ov, oe, p);
 }
 
 std::string RigExtras::componentName(int k) const {
@@ -594,6 +656,8 @@ std::string RigExtras::componentName(int k) const {
   if (k == X.ahc + 1) return "ahc actuator force F (N)";
   if (k >= X.radiation && k < X.radiation + X.radiation_states)
     return "platform radiation state " + std::to_string(k - X.radiation);
+  if (rig_.string_ && k >= X.string && k < X.string + X.string_states)
+    return "drill string " + rig_.string_->componentName(k - X.string);
   return "e[" + std::to_string(k) + "]";
 }
 
@@ -622,6 +686,62 @@ double RigOde::hydroHeaveAcceleration(const double* x, const double* xdot) const
   const int qp = m.idx_q[rig_.layout_.platform], vp = m.idx_v[rig_.layout_.platform];
   return RigPlatform::heaveAcceleration(x + qp, x + nq_ + vp, xdot + nq_ + vp);
 }
+
+// ---- elastic string part (string states in e, crown-block load, Jacobian patterns) ----
+
+TopPoint RigExtras::stringTop(const ConstVecRef& q, const ConstVecRef& v, double t) const {
+  // the crown block, earth frame, from its initial position (prescribed platform; validate()
+  // rejects the elastic string on the hydrodynamic platform)
+  const RigLayout& L = rig_.layout_;
+  const PlatformState ps = platformHeave(rig_.params_.platform, t);
+  TopPoint top;
+  top.z = ps.z + q[L.q_stroke] - rig_.params_.initial_stroke;
+  top.v = ps.zd + v[L.v_stroke];
+  top.a = 0.0;  // not used by the drill-line top
+  return top;
+}
+
+void RigExtras::stringPart(double t, const ConstVecRef& q, const ConstVecRef& v, const double* e, double* e_rate) {
+  const ElasticString* str = rig_.string_.get();
+  if (!str) return;
+  const RigExtraLayout& X = rig_.extra_layout_;
+  const TopPoint top = stringTop(q, v, t);
+  rig_.inputs_->string_load = str->topForce(top, e + X.string);
+  str->rhs(top, e + X.string, e_rate + X.string);
+}
+
+void RigExtras::stringJacobianPattern(int nv, int oq, int ov, int oe, std::vector<std::pair<int, int>>& p) const {
+  const ElasticString* str = rig_.string_.get();
+  if (!str) return;
+  const RigLayout& L = rig_.layout_;
+  const int u0 = oe + rig_.extra_layout_.string, v0 = u0 + 1;
+  for (int r = ov; r < ov + nv; ++r) p.emplace_back(r, u0), p.emplace_back(r, v0);  // accelerations <- line tension
+  p.emplace_back(v0, oq + L.q_stroke), p.emplace_back(v0, ov + L.v_stroke);        // top node <- crown-block heave
+  JacobianPattern band;
+  str->appendJacobianPattern(u0, band);
+  for (size_t k = 0; k < band.size(); ++k) p.emplace_back(band.rows[k], band.cols[k]);
+}
+
+JacobianPattern RigOde::jacobianPattern() const {
+  // rig block (q, v, AHC and radiation states) dense, then the string's couplings and band
+  JacobianPattern p;
+  const int nr = stringOffset();
+  for (int c = 0; c < nr; ++c)
+    for (int r = 0; r < nr; ++r) p.add(r, c);
+  std::vector<std::pair<int, int>> s;
+  rig_.extras_->stringJacobianPattern(nv_, 0, nq_, nq_ + nv_, s);
+  for (const auto& [r, c] : s) p.add(r, c);
+  return p;
+}
+
+std::unique_ptr<ElasticString> makeElasticString(const RigParams& p) {
+  ElasticStringParams e = p.elastic_string;
+  e.string = p.drill_string;
+  e.top = StringTop::DrillLine;
+  return std::make_unique<ElasticString>(e);
+}
+
+// ---- end of the elastic string part ----
 
 std::string RigOde::componentName(int k) const {
   if (k < nq_) return rig_.sys_->coordinateName(k);
@@ -666,7 +786,10 @@ RigOutputs RigOde::outputs(double t, const Eigen::VectorXd& x) {
   const double g = r.params_.drill_string.gravity;
   ConstrainedMultibody& sys = rig_.system();
   const Model& m = sys.model();
-  if (r.platform_) {  // the string's earth-frame vertical acceleration from the kinematics
+  if (r.string_) {  // the drill-line tension
+    o.hook_load = r.string_->topForce(r.extras_->stringTop(x.head(nq_), x.segment(nq_, nv_), t),
+                                      x.data() + nq_ + nv_ + r.extra_layout_.string);
+  } else if (r.platform_) {  // the string's earth-frame vertical acceleration from the kinematics
     forwardKinematics(m, sys.data(), x.head(nq_), x.segment(nq_, nv_), xdot_.segment(nq_, nv_));
     o.hook_load = r.load_.string_mass * (g + pointAcceleration(sys.data(), L.string, r.string_com_).z()) - r.buoyancy_;
   } else {
@@ -675,7 +798,8 @@ RigOutputs RigOde::outputs(double t, const Eigen::VectorXd& x) {
   o.constraint_residual = sys.positionResidual(x.head(nq_));
   forwardKinematics(m, sys.data(), x.head(nq_), x.segment(nq_, nv_));
   o.kinetic_energy = kineticEnergy(m, sys.data());
-  o.potential_energy = potentialEnergy(m, sys.data()) - r.buoyancy_ * sys.data().X_world_body[L.string].p.z();
+  o.potential_energy = potentialEnergy(m, sys.data());
+  if (L.string >= 0) o.potential_energy -= r.buoyancy_ * sys.data().X_world_body[L.string].p.z();
   return o;
 }
 

@@ -13,7 +13,8 @@
 //                          to the derrick from mid-stroke = the compensator STROKE (m)
 //   crown_block            fixed to the AHC rod (the AHC guides the crown block vertically)
 //   travelling_block, top_drive, drill_string   fixed below the crown block (rigid string, the
-//                          rocker arms keep the drill-line length constant)
+//                          rocker arms keep the drill-line length constant); absent with the
+//                          elastic string (drill_string.model: elastic, see DrillStringModel)
 //   cylinder_tube_{l,r}    revolute (y) to the derrick at (+-(c + d), -y_ref)
 //   cylinder_rod_{l,r}     prismatic along the tube axis: q = extension x from mid-stroke (m)
 //   rocker_lower_{l,r}     revolute (y) to the derrick at (+-a_x, a_z)
@@ -26,14 +27,16 @@
 // Forces (one AppliedForces element, RigForces): gas spring on the two rod coordinates (one
 // shared circuit, V = V_G0 + A_C (x_l + x_r)), Stribeck seal friction on each rod coordinate,
 // end stops on the stroke s, AHC force on s (its controller state z and actuator force F are
-// integrator states), buoyancy of the drill string in the (earth-fixed) mud.
+// integrator states), buoyancy of the drill string in the (earth-fixed) mud; with the elastic
+// string (drill_string.model: elastic) instead the drill-line tension on the stroke coordinate.
 //
 // Two formulations share ONE evaluation of everything that is not multibody dynamics (RigExtras:
 // platform input, AHC controller, force inputs, rates of the extra states e, layout RigExtraLayout):
 //   RigOde  x = (q, v, e) for RK4 / CVODE, closures by Baumgarte stabilisation;
 //   RigDae  y = (q, v, e, lambda, mu) for IDA: ConstrainedDae (stabilised index 2, g = 0 and
 //           G v = 0 exactly) with the rig's RigExtras.
-// e = (z_ahc, F_ahc[, radiation states of the hydrodynamic platform]).
+// e = (z_ahc, F_ahc[, radiation states of the hydrodynamic platform][, elastic string states
+// u_0, v_0, ..., u_N, v_N]); RigExtraLayout gives the offsets.
 //
 // Hydrodynamic platform (RigParams::hydrodynamic.enabled, scenario platform.mode: hydrodynamic;
 // models/rig_platform.hpp): the platform is body 1 with a free joint from the EARTH frame, the
@@ -52,6 +55,7 @@
 
 #include "models/drill_string.hpp"
 #include "models/rig_platform.hpp"
+#include "models/elastic_string.hpp"
 #include "pneumatics/active_compensator.hpp"
 #include "pneumatics/end_stop.hpp"
 #include "pneumatics/gas_spring.hpp"
@@ -118,6 +122,17 @@ struct RigAhc {
   double damping_ratio = 0.7;          ///< for the tuning, -
 };
 
+/// Drill-string model of the rig (scenario drill_string.model).
+///   Rigid: the string, travelling block and top drive are bodies fixed below the crown block
+///     (the rig issue's model; buoyancy as a force on the string body).
+///   Elastic: the string is the axial lumped-mass ElasticString (models/elastic_string.hpp) in
+///     mud, hanging with the travelling block and top drive (its node 0) from the crown block
+///     through the drill line. Its 2(N + 1) states (earth-frame displacements from static
+///     equilibrium) follow the rig states in RigOde's state vector; the drill line's upper end
+///     follows the crown block's EARTH-frame heave z_p + s - s(0); the line tension acts on the
+///     crown block (down, along the stroke) instead of the rigid bodies.
+enum class DrillStringModel { Rigid, Elastic };
+
 struct RigParams {
   RigGeometry geometry;
   RigMasses masses;
@@ -127,12 +142,20 @@ struct RigParams {
   EndStopParams end_stops;             ///< on the stroke s (default +-3.81 m: 7.62 m stroke)
   RigAhc ahc;
   DrillStringParams drill_string;
+  DrillStringModel string_model = DrillStringModel::Rigid;
+  /// Elastic string (string_model Elastic): segments, E, drill line, drag, damping, bottom. Its
+  /// `string` (sections, densities, block masses, gravity) and `top` (the drill line) are set from
+  /// drill_string by the rig; the values here are ignored.
+  ElasticStringParams elastic_string;
   PlatformMotion platform;
   HydroPlatformSpec hydrodynamic;      ///< enabled: the hydrodynamic platform replaces the prescribed heave
   double initial_stroke = 0.0;         ///< s(0), m (inside the end stops)
   double baumgarte_alpha = 2.0;        ///< 1/s
   double baumgarte_beta = 2.0;         ///< 1/s
 };
+
+/// Largest number of elastic string segments (drill_string.elastic.segments).
+inline constexpr int kMaxStringSegments = 100000;
 
 /// Problem in the rig parameters: `field` is the scenario key path relative to the rig
 /// (e.g. "geometry.cylinder_height"), `message` is "expected ..., got ...".
@@ -170,6 +193,8 @@ struct RigExtraLayout {
   int ahc = 0;             ///< [ahc, ahc + kAhcStates): AHC integral state z (m s), actuator force F (N)
   int radiation = kAhcStates;  ///< [radiation, radiation + radiation_states): platform radiation states
   int radiation_states = 0;    ///< hydrodynamic mode: PlatformHydrodynamics::radiationStates(), else 0
+  int string = kAhcStates;     ///< [string, string + string_states): elastic drill string (u_0, v_0, ..., u_N, v_N)
+  int string_states = 0;       ///< elastic string: ElasticString::stateSize(), else 0
   int size = kAhcStates;   ///< number of extra states
 };
 
@@ -190,7 +215,16 @@ class RigExtras : public ExtraStates {
   void jacobianPattern(int nq, int nv, int oq, int ov, int oe, std::vector<std::pair<int, int>>& p) const override;
   std::string componentName(int k) const override;
 
+  /// Elastic string (no-op with the rigid string): the drill line's top point (the crown block,
+  /// earth frame, from its initial position), the string's rates into e_rate and the drill-line
+  /// tension as the crown-block load (RigForceInputs::string_load).
+  TopPoint stringTop(const ConstVecRef& q, const ConstVecRef& v, double t) const;
+  /// Couplings of the elastic string (offsets oq, ov, oe of q, v, e): its band, the top node on
+  /// the stroke, the rig accelerations on the top node (line tension).
+  void stringJacobianPattern(int nv, int oq, int ov, int oe, std::vector<std::pair<int, int>>& p) const;
+
  private:
+  void stringPart(double t, const ConstVecRef& q, const ConstVecRef& v, const double* e, double* e_rate);
   /// Hydrodynamic mode: AHC measurements (earth-frame crown and platform heave) from the free joint.
   AhcInput hydroAhcInput(const ConstVecRef& q, const ConstVecRef& v) const;
   Rig& rig_;
@@ -208,7 +242,9 @@ struct RigOutputs {
   double friction_force = 0.0;          ///< sum of both cylinders' seal friction along their axes, N
   double end_stop_force = 0.0;          ///< along +s, N
   double ahc_force = 0.0;               ///< on the crown block, + up, N
-  double hook_load = 0.0;               ///< force in the hook carrying the drill string (weight in mud + inertia), N
+  /// Rigid string: force in the hook carrying the drill string (weight in mud + inertia), N.
+  /// Elastic string: the drill-line tension (string, travelling block and top drive), N.
+  double hook_load = 0.0;
   double constraint_residual = 0.0;     ///< max |g|, m or rad
   /// J (platform frame; potential incl. buoyancy). Hydrodynamic mode: earth frame, all bodies
   /// including the platform and its added inertia, no hydrostatic energy.
@@ -217,6 +253,8 @@ struct RigOutputs {
 
 class RigForces;
 struct RigForceInputs;
+/// The rig's elastic string (sections etc. from p.drill_string, drill-line top); p validated.
+std::unique_ptr<ElasticString> makeElasticString(const RigParams& p);
 
 /// The assembled rig: multibody system with closures, force element, derived constants.
 class Rig {
@@ -234,11 +272,14 @@ class Rig {
   const AhcParams& ahc() const { return ahc_; }
   const DrillStringLoad& drillString() const { return load_; }
   double referencePressure() const { return gas_.reference_pressure; }
-  double movingMass() const { return moving_mass_; }   ///< effective mass at mid-stroke, kg
+  /// Effective mass at mid-stroke, kg (elastic string: plus the string and blocks, for the AHC tuning).
+  double movingMass() const { return moving_mass_; }
   double buoyancy() const { return buoyancy_; }         ///< N (upward on the drill string)
   const RedundancyReport& redundancy() const { return redundancy_; }
   bool hydrodynamic() const { return platform_ != nullptr; }
   const RigPlatform* platform() const { return platform_.get(); }  ///< null in prescribed mode
+  /// The elastic string (nullptr with the rigid string).
+  const ElasticString* elasticString() const { return string_.get(); }
 
   /// Assembled configuration at stroke s (m), the tangent dq/ds, all at rest.
   struct Statics {
@@ -255,7 +296,8 @@ class Rig {
   /// Effective vertical stiffness -dF/ds at stroke s, N/m (central difference, h in m).
   double stiffness(double s, double h = 1e-3);
 
-  /// Initial state x0 = (q, v, e) at rest at the initial stroke (assembled, e = 0).
+  /// Initial state x0 = (q, v, e) at rest at the initial stroke (assembled, e = 0: the elastic
+  /// string at its static equilibrium, zero displacements).
   Eigen::VectorXd initialState();
   /// The shared non-mechanical part (extra states e, inputs); see RigExtras.
   RigExtras& extras() { return *extras_; }
@@ -281,13 +323,15 @@ class Rig {
   Vec3 string_com_ = Vec3::Zero();
   std::vector<int> held_;  ///< coordinates held in the assembly: the stroke (and the platform's six)
   Eigen::VectorXd q_ref_;
+  std::unique_ptr<ElasticString> string_;  // elastic string part (nullptr: rigid)
   double computeForceAtRest(const Eigen::VectorXd& q, const Eigen::VectorXd& tangent);
   std::unique_ptr<RigPlatform> makePlatform() const;
 };
 
 /// Linearised passive response at mid-stroke (no friction, no AHC): effective mass m, forcing
 /// mass m_f, stiffness k; crown-block / platform heave amplitude ratio at angular frequency w,
-/// |k - (m - m_f) w^2| / |k - m w^2|, and efficiency 1 - ratio.
+/// |k - (m - m_f) w^2| / |k - m w^2|, and efficiency 1 - ratio. An elastic string is taken in its
+/// quasi-static limit (as the rigid string).
 struct RigLinearResponse {
   double stiffness = 0.0, effective_mass = 0.0, forcing_mass = 0.0;  ///< N/m, kg, kg
   double natural_period = 0.0;  ///< s (infinite if k <= 0)
@@ -315,9 +359,15 @@ class RigOde : public OdeSystem {
   int size() const override { return nq_ + nv_ + ne_; }
   void rhs(double t, const double* x, double* xdot) override;
   std::string componentName(int k) const override;
+  /// Structural pattern of df/dx: the rig block (q, v, AHC states) dense; with the elastic string
+  /// also its band, the dependence of the rig accelerations on the top node (u_0, v_0) through the
+  /// line tension and of the top node's acceleration on the stroke (q_s, v_s) through the drill
+  /// line. Gives CVODE BDF + KLU with colored differences (no analytic Jacobian).
+  JacobianPattern jacobianPattern() const override;
   /// Output quantities at (t, x) (evaluates the right-hand side once; not for the hot path).
   /// Also for the DAE form: x = the first nq + nv + ne entries of its y.
   RigOutputs outputs(double t, const Eigen::VectorXd& x);
+  int stringOffset() const { return nq_ + nv_ + rig_.extraLayout().string; }  ///< index of u_0 of the elastic string
 
  private:
   // hydrodynamic platform: the platform's heave acceleration from the solved accelerations

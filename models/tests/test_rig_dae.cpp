@@ -90,18 +90,16 @@ TEST(RigDae, ResidualVanishesAtConsistentInitialValuesAndMatchesTheOdeForm) {
   EXPECT_GT(maxAbs(res.segment(nq, nv)), 1.0);
 }
 
-TEST(RigDae, JacobianPatternCoversTheFiniteDifferenceJacobian) {
-  MovingDae md;
-  Rig& rig = md.rig;
-  RigDae& dae = md.dae;
-  const MovingState& s = md.s;
-  Eigen::VectorXd &y = md.y, &yp = md.yp;
-  y.tail(rig.system().nc()).setConstant(1e-3);  // mu != 0: the G^T mu term of the q rows
+namespace {
+/// Every entry of dF/dy and dF/dy' (central differences at (t, y, y'), significant above 1e-6 of
+/// its row's largest) lies in the DAE's structural pattern; returns dF/dy.
+Eigen::MatrixXd expectPatternCoversFiniteDifferences(RigDae& dae, double t, Eigen::VectorXd& y, Eigen::VectorXd& yp,
+                                                     double max_fill) {
   const int n = dae.size();
   std::set<std::pair<int, int>> pattern;
   for (const auto& ij : dae.jacobianPattern()) pattern.insert(ij);
   for (int k = 0; k < n; ++k) pattern.insert({k, k});  // integrateDae adds the diagonal
-  EXPECT_LT(pattern.size(), static_cast<size_t>(n) * n * 3 / 5) << "the pattern is not dense";
+  EXPECT_LT(static_cast<double>(pattern.size()), max_fill * n * n) << "the pattern is not dense";
   // dF/dy and dF/dy' by central differences; an entry counts as nonzero above 1e-6 of its row's largest
   Eigen::MatrixXd Jy(n, n), Jyp(n, n);
   Eigen::VectorXd rp(n), rm(n);
@@ -110,9 +108,9 @@ TEST(RigDae, JacobianPatternCoversTheFiniteDifferenceJacobian) {
       Eigen::VectorXd& z = which == 0 ? y : yp;
       const double h = 1e-6 * (1.0 + std::abs(z[j])), z0 = z[j];
       z[j] = z0 + h;
-      dae.residual(s.t, y.data(), yp.data(), rp.data());
+      dae.residual(t, y.data(), yp.data(), rp.data());
       z[j] = z0 - h;
-      dae.residual(s.t, y.data(), yp.data(), rm.data());
+      dae.residual(t, y.data(), yp.data(), rm.data());
       z[j] = z0;
       (which == 0 ? Jy : Jyp).col(j) = (rp - rm) / (2.0 * h);
     }
@@ -131,6 +129,16 @@ TEST(RigDae, JacobianPatternCoversTheFiniteDifferenceJacobian) {
     }
   }
   EXPECT_GT(nonzeros, n);
+  return Jy;
+}
+}  // namespace
+
+TEST(RigDae, JacobianPatternCoversTheFiniteDifferenceJacobian) {
+  MovingDae md;
+  Rig& rig = md.rig;
+  RigDae& dae = md.dae;
+  md.y.tail(rig.system().nc()).setConstant(1e-3);  // mu != 0: the G^T mu term of the q rows
+  const Eigen::MatrixXd Jy = expectPatternCoversFiniteDifferences(dae, md.s.t, md.y, md.yp, 0.6);
   // the AHC actuator force F acts on the stroke's v row
   const int v_stroke = rig.system().model().nq + rig.layout().v_stroke;
   EXPECT_NE(Jy(v_stroke, dae.extraOffset() + rig.extraLayout().ahc + 1), 0.0);
@@ -284,4 +292,35 @@ TEST(RigDae, HydrodynamicPlatformMatchesTheOdeFormIncludingFeedForward) {
   EXPECT_GT(std::abs(res[ahc + 1] - res0[ahc + 1]), 1.0);  // N/s
   EXPECT_EQ(res.segment(nq + nv + rig.extraLayout().radiation, rig.extraLayout().radiation_states),
             res0.segment(nq + nv + rig.extraLayout().radiation, rig.extraLayout().radiation_states));
+}
+
+// The elastic drill string in the DAE form: its states are extra states of RigExtras (rates and the
+// drill-line load on the crown block), the same x' as the ODE form at a moving state with a
+// deformed string, and the DAE pattern (string band, top node <- stroke, accelerations <- line
+// tension) covers the finite-difference Jacobian.
+TEST(RigDae, ElasticStringMatchesTheOdeFormAndItsPatternCoversTheJacobian) {
+  RigParams p = activeRig();
+  p.string_model = DrillStringModel::Elastic;
+  p.elastic_string.segments = 6;
+  p.elastic_string.rayleigh_beta = 0.01;
+  Rig rig(p);
+  RigDae dae(rig);
+  const Model& m = rig.system().model();
+  const RigExtraLayout& X = rig.extraLayout();
+  ASSERT_EQ(X.string_states, rig.elasticString()->stateSize());
+  MovingState s = movingState(rig);
+  for (int k = 0; k < X.string_states; ++k) s.e[X.string + k] = 1e-3 * std::cos(0.7 * k);  // m, m/s
+  Eigen::VectorXd y, yp, res(dae.size());
+  dae.initialValues(s.t, s.q, s.v, s.e, y, yp);
+  dae.residual(s.t, y.data(), yp.data(), res.data());
+  const int oe = m.nq + m.nv;
+  EXPECT_LT(maxAbs(res.segment(oe, X.size)), 1e-12 * (1.0 + maxAbs(yp.segment(oe, X.size))));
+  RigOde ode(rig);
+  Eigen::VectorXd x = dae.odeState(y), xd(ode.size());
+  ode.rhs(s.t, x.data(), xd.data());
+  EXPECT_LT(maxAbs(xd - yp.head(ode.size())), 1e-9 * (1.0 + maxAbs(xd)));
+  EXPECT_GT(maxAbs(xd.segment(oe + X.string, X.string_states)), 1e-3) << "the string rates are exercised";
+  const Eigen::MatrixXd Jy = expectPatternCoversFiniteDifferences(dae, s.t, y, yp, 0.6);
+  // the line tension (top node u_0) acts on the stroke's acceleration row
+  EXPECT_NE(Jy(m.nq + rig.layout().v_stroke, oe + X.string), 0.0);
 }
