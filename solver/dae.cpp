@@ -6,6 +6,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "solver/sparse_jacobian.hpp"
+
 #include <ida/ida.h>
 #include <ida/ida_ls.h>
 #include <nvector/nvector_serial.h>
@@ -42,8 +44,12 @@ struct IdaContext {
   std::string last_message;
   // sparse finite-difference Jacobian: CSC pattern, residual evaluations spent on it
   std::vector<sunindextype> colptr, rowind;
+  // Curtis-Powell-Reid groups of structurally orthogonal columns: one residual per group
+  std::vector<int> group_start, group_cols;
+  std::vector<double> inc;                               // increment of each column
   N_Vector ewt = nullptr;
   long fd_residuals = 0;
+  long jacobian_groups = 0;
 };
 
 int residualCallback(realtype t, N_Vector y, N_Vector yp, N_Vector r, void* user_data) {
@@ -61,7 +67,8 @@ int residualCallback(realtype t, N_Vector y, N_Vector yp, N_Vector r, void* user
   return 0;
 }
 
-// J = dF/dy + c_j dF/dy' by forward differences, one column at a time, into the CSC pattern.
+// J = dF/dy + c_j dF/dy' by forward differences into the CSC pattern, all columns of one
+// Curtis-Powell-Reid group perturbed together (they share no row): one residual per group.
 int sparseJacobianCallback(realtype t, realtype cj, N_Vector y, N_Vector yp, N_Vector r, SUNMatrix J,
                            void* user_data, N_Vector tmp1, N_Vector tmp2, N_Vector tmp3) {
   auto* c = static_cast<IdaContext*>(user_data);
@@ -84,21 +91,30 @@ int sparseJacobianCallback(realtype t, realtype cj, N_Vector y, N_Vector yp, N_V
     const double srur = std::sqrt(std::numeric_limits<double>::epsilon());
     for (int j = 0; j <= c->n; ++j) colptr[j] = c->colptr[static_cast<size_t>(j)];
     for (size_t k = 0; k < c->rowind.size(); ++k) rowind[k] = c->rowind[k];
-    for (int j = 0; j < c->n; ++j) {
-      // IDA's own difference-quotient increment (idaLsDenseDQJac): 1/w is not scaled by srur
-      // (otherwise components near 0 get increments ~ 1e-8 atol, lost in round-off)
-      double inc = std::max(srur * std::max(std::abs(yv[j]), std::abs(h * ypv[j])), 1.0 / w[j]);
-      if (h * ypv[j] < 0.0) inc = -inc;
-      inc = (yv[j] + inc) - yv[j];
-      y1[j] = yv[j] + inc;
-      yp1[j] = ypv[j] + cj * inc;
+    const int ngroups = static_cast<int>(c->group_start.size()) - 1;
+    for (int g = 0; g < ngroups; ++g) {
+      for (int k = c->group_start[static_cast<size_t>(g)]; k < c->group_start[static_cast<size_t>(g) + 1]; ++k) {
+        const int j = c->group_cols[static_cast<size_t>(k)];
+        // IDA's own difference-quotient increment (idaLsDenseDQJac): 1/w is not scaled by srur
+        // (otherwise components near 0 get increments ~ 1e-8 atol, lost in round-off)
+        double inc = std::max(srur * std::max(std::abs(yv[j]), std::abs(h * ypv[j])), 1.0 / w[j]);
+        if (h * ypv[j] < 0.0) inc = -inc;
+        inc = (yv[j] + inc) - yv[j];
+        c->inc[static_cast<size_t>(j)] = inc;
+        y1[j] = yv[j] + inc;
+        yp1[j] = ypv[j] + cj * inc;
+      }
       c->sys->residual(t, y1, yp1, r1);
       ++c->fd_residuals;
-      y1[j] = yv[j];
-      yp1[j] = ypv[j];
-      for (sunindextype k = colptr[j]; k < colptr[j + 1]; ++k) {
-        const auto i = static_cast<int>(rowind[k]);
-        val[k] = (r1[i] - rv[i]) / inc;
+      for (int k = c->group_start[static_cast<size_t>(g)]; k < c->group_start[static_cast<size_t>(g) + 1]; ++k) {
+        const int j = c->group_cols[static_cast<size_t>(k)];
+        y1[j] = yv[j];
+        yp1[j] = ypv[j];
+        const double inc = c->inc[static_cast<size_t>(j)];
+        for (sunindextype e = colptr[j]; e < colptr[j + 1]; ++e) {
+          const auto i = static_cast<int>(rowind[e]);
+          val[e] = (r1[i] - rv[i]) / inc;
+        }
       }
     }
   } catch (...) {
@@ -131,8 +147,11 @@ IntegratorStats collectStats(void* mem, const IdaContext& c) {
   IDAGetNumLinSolvSetups(mem, &s.linear_solver_setups);
   IDAGetNumErrTestFails(mem, &s.error_test_failures);
   IDAGetNumNonlinSolvConvFails(mem, &s.nonlinear_failures);
+  IDAGetNumNonlinSolvIters(mem, &s.linear_solves);  // a direct linear solver: one solve per Newton iteration
   IDAGetLastStep(mem, &s.last_step);
   s.rhs_evaluations = nre + nre_ls + c.fd_residuals;
+  s.jacobian_rhs_evaluations = nre_ls + c.fd_residuals;
+  s.jacobian_groups = c.jacobian_groups;
   return s;
 }
 
@@ -232,6 +251,22 @@ IntegratorStats integrateDae(DaeSystem& system, const Eigen::VectorXd& y0, const
       ++c.colptr[static_cast<size_t>(pattern[k].second) + 1];
     }
     for (int j = 0; j < n; ++j) c.colptr[static_cast<size_t>(j) + 1] += c.colptr[static_cast<size_t>(j)];
+    {  // column groups for the colored differences (the pattern is sorted and has the diagonal)
+      CscPattern csc;
+      csc.n = n;
+      csc.colptr.assign(c.colptr.begin(), c.colptr.end());
+      csc.rowind.assign(c.rowind.begin(), c.rowind.end());
+      int groups = 0;
+      const std::vector<int> group = groupColumns(csc, groups);
+      c.group_start.assign(static_cast<size_t>(groups) + 1, 0);
+      for (int j = 0; j < n; ++j) ++c.group_start[static_cast<size_t>(group[static_cast<size_t>(j)]) + 1];
+      for (int g = 0; g < groups; ++g) c.group_start[static_cast<size_t>(g) + 1] += c.group_start[static_cast<size_t>(g)];
+      c.group_cols.resize(static_cast<size_t>(n));
+      std::vector<int> fill(c.group_start.begin(), c.group_start.end() - 1);
+      for (int j = 0; j < n; ++j) c.group_cols[static_cast<size_t>(fill[static_cast<size_t>(group[static_cast<size_t>(j)])]++)] = j;
+      c.inc.assign(static_cast<size_t>(n), 0.0);
+      c.jacobian_groups = groups;
+    }
     A.reset(SUNSparseMatrix(n, n, static_cast<sunindextype>(pattern.size()), CSC_MAT, ctx.get()));
     if (!A) throw std::runtime_error("SUNSparseMatrix failed");
     LS.reset(SUNLinSol_KLU(y.get(), A.get(), ctx.get()));

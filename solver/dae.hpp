@@ -3,7 +3,8 @@
 // Algebraic components (id = 0) can be excluded from the local error test (suppressed
 // algebraic error, the usual treatment of index-2 multipliers). The Newton matrix
 // dF/dy + c_j dF/dy' is formed by finite differences: IDA's own difference quotients with the
-// dense solver, column-wise differences into the system's structural pattern with KLU.
+// dense solver, Curtis-Powell-Reid colored differences (one residual per group of structurally orthogonal
+// columns) into the system's structural pattern with KLU.
 // Consistent initial values come from the caller (or IDACalcIC for the algebraic part).
 #pragma once
 

@@ -241,7 +241,7 @@ TEST(RigDae, IdaKeepsTheConstraintsWithoutDrift) {
 }
 
 TEST(RigDae, KluAndDenseIdaAgree) {
-  // KLU factors the Newton matrix on RigDae::jacobianPattern (column-wise differences): the same
+  // KLU factors the Newton matrix on RigDae::jacobianPattern (colored differences): the same
   // trajectory as IDA's dense difference quotients, to well within the tolerance
   IntegratorOptions o = tolerances(Method::Ida, 1e-8);
   const Trace dense = runFor(RigParams{}, o, 30.0);
@@ -251,6 +251,13 @@ TEST(RigDae, KluAndDenseIdaAgree) {
   ASSERT_EQ(klu.crown.size(), dense.crown.size());
   EXPECT_LT(maxDiff(klu.crown, dense.crown), 1e-7);
   EXPECT_GT(klu.summary.stats.jacobian_evaluations, 0);
+  // colored differences: fewer residuals per Jacobian than the DAE has columns
+  Rig rig{RigParams{}};
+  const long columns = RigDae(rig).size();
+  EXPECT_GT(klu.summary.stats.jacobian_groups, 0);
+  EXPECT_LT(klu.summary.stats.jacobian_groups, columns);
+  EXPECT_EQ(klu.summary.stats.jacobian_rhs_evaluations,
+            klu.summary.stats.jacobian_groups * klu.summary.stats.jacobian_evaluations);
 }
 
 // The hydrodynamic platform in the DAE form: the radiation states are extra states written by the
