@@ -18,5 +18,8 @@ methods = 'rk4 cvode-adams cvode-bdf cvode-bdf-klu'
 sel(name) = (strcol(1) eq name) ? $16 : 1/0
 set yrange [1e-9:1e-2]
 # colour: integrator; point type: string model / N
+# IDA runs (dense and KLU) are in separate files ida_<case>.csv
 plot for [i=1:4] for [j=1:4] d.word(cases, i).'.csv' every ::1 using (sel(word(methods, j))):5 \
-     with linespoints lc j pt (2 * i + 3) ps 1.3 title word(cases, i).' '.word(methods, j)
+     with linespoints lc j pt (2 * i + 3) ps 1.3 title word(cases, i).' '.word(methods, j), \
+     for [i=1:4] for [j=1:2] d.'ida_'.word(cases, i).'.csv' every ::1 using (sel(word('ida ida-klu', j))):5 \
+     with linespoints lc (6 + j) pt (2 * i + 3) ps 1.3 title word(cases, i).' '.word('ida ida-klu', j)
