@@ -208,13 +208,7 @@ void validate(const RigParams& p) {
   }
   requireNonNegative("integrator.baumgarte_alpha", p.baumgarte_alpha, "a rate >= 0 1/s");
   requireNonNegative("integrator.baumgarte_beta", p.baumgarte_beta, "a rate >= 0 1/s");
-  if (p.string_model == DrillStringModel::Elastic) {
-    if (p.hydrodynamic.enabled)
-      throw RigParameterError("drill_string.model",
-                              "expected rigid with platform.mode: hydrodynamic (the elastic string is coupled to the "
-                              "prescribed platform only), got elastic");
-    validateElasticString(p);
-  }
+  if (p.string_model == DrillStringModel::Elastic) validateElasticString(p);
 
   // The mechanism must assemble over the whole stroke.
   if (!(g.cylinder_height + es.lower_limit > 0.0))
@@ -272,7 +266,10 @@ class RigForces : public AppliedForces {
       tau[r1] += sealFriction(fr_, v[r1]);
     }
     tau[s] += endStop(stops_, q[l_.q_stroke], v[s]).force + in_.ahc_force;
-    if (in_.elastic_string) tau[s] -= in_.string_load;  // elastic string: the drill line pulls the crown block down
+    // elastic string: the drill line pulls the crown block down (earth vertical, an external force:
+    // with the hydrodynamic platform the string's weight loads the hull through the mechanism)
+    if (in_.elastic_string)
+      f_ext[l_.crown] += pointForceToBody(data, l_.crown, Vec3::Zero(), Vec3(0.0, 0.0, -in_.string_load));
     if (buoyancy_ != 0.0) f_ext[l_.string] += pointForceToBody(data, l_.string, com_, Vec3(0.0, 0.0, buoyancy_));
   }
 
@@ -437,12 +434,20 @@ Rig::Rig(const RigParams& params) : params_(params) {
 }
 
 namespace {
-/// Mass of the rig's bodies (everything but the platform), kg.
+/// Mass the platform carries (everything but the platform), kg: the rig's bodies, and with the
+/// elastic string its static hook load / g (blocks, top drive and the mud-buoyed string hang from the
+/// crown block through the drill line; no body of the tree).
 double rigBodiesMass(const RigParams& p, const DrillStringLoad& load) {
   const Built pre = buildModel(p, load, nullptr);
   double m = 0.0;
   for (int i = 1; i < pre.model.nbodies(); ++i) m += pre.model.mass[i];
+  if (p.string_model == DrillStringModel::Elastic) m += makeElasticString(p)->staticHookLoad() / p.drill_string.gravity;
   return m;
+}
+/// Upward buoyancy on the string that the budget credits (N): the rigid string's; the elastic
+/// string's is already in its static hook load.
+double budgetStringBuoyancy(const RigParams& p, const DrillStringLoad& load) {
+  return p.string_model == DrillStringModel::Elastic ? 0.0 : stringBuoyancy(load);
 }
 [[noreturn]] void platformError(const std::exception& e) {
   throw RigParameterError("platform.mode", std::string("expected a usable hydrodynamic platform, got: ") + e.what());
@@ -454,8 +459,8 @@ void validateHydrodynamicPlatform(const RigParams& p) {
   try {
     const HydroDatabase db = loadWamitDatabase(bundledHydroDatabase());
     const PlatformParams drilling = volturnusDrillingPlatform(db);
-    RigPlatform::massBudget(db, drilling, drilling.displaced_volume, rigBodiesMass(p, load), stringBuoyancy(load),
-                            p.drill_string.gravity);
+    RigPlatform::massBudget(db, drilling, drilling.displaced_volume, rigBodiesMass(p, load),
+                            budgetStringBuoyancy(p, load), p.drill_string.gravity);
   } catch (const std::exception& e) {
     platformError(e);
   }
@@ -465,7 +470,7 @@ std::unique_ptr<RigPlatform> Rig::makePlatform() const {
   const PlatformMotion& w = params_.platform;
   try {
     return std::make_unique<RigPlatform>(params_.hydrodynamic, w.waves ? w.amplitude : 0.0, w.period, w.phase,
-                                         w.ramp_duration, rigBodiesMass(params_, load_), buoyancy_,
+                                         w.ramp_duration, rigBodiesMass(params_, load_), budgetStringBuoyancy(params_, load_),
                                          params_.drill_string.gravity);
   } catch (const std::exception& e) {
     platformError(e);
@@ -635,8 +640,17 @@ void RigExtras::jacobianPattern(int nq, int nv, int oq, int ov, int oe, std::vec
   const RigExtraLayout& X = rig_.extra_layout_;
   if (rig_.platform_) {
     // hydrodynamic platform: the AHC measures earth-frame motion (platform q, v and v'), the
-    // radiation states follow the platform velocity and load the platform: dense couplings
-    ExtraStates::jacobianPattern(nq, nv, oq, ov, oe, p);
+    // radiation states follow the platform velocity and load the platform: dense couplings of the
+    // AHC and radiation states (the string's below)
+    const int nd = X.radiation + X.radiation_states;  // [0, nd): AHC and radiation states
+    for (int k = oe; k < oe + nd; ++k) {
+      for (int j = oq; j < oq + nq; ++j) p.emplace_back(k, j);
+      for (int j = ov; j < ov + nv; ++j) p.emplace_back(k, j);
+      for (int j = oe; j < oe + nd; ++j) p.emplace_back(k, j);
+    }
+    for (int i = ov; i < ov + nv; ++i)
+      for (int j = oe; j < oe + nd; ++j) p.emplace_back(i, j);
+    stringJacobianPattern(nq, nv, oq, ov, oe, p);
     return;
   }
   // AHC: (z, F)' from the crown heave (q, v of the stroke) and (z, F); F acts on the stroke
@@ -647,7 +661,7 @@ void RigExtras::jacobianPattern(int nq, int nv, int oq, int ov, int oe, std::vec
     for (int j = 0; j < kAhcStates; ++j) p.emplace_back(row, oe + X.ahc + j);
   }
   for (int j = 0; j < kAhcStates; ++j) p.emplace_back(ov + L.v_stroke, oe + X.ahc + j);
-  stringJacobianPattern(nv, oq, ov, oe, p);
+  stringJacobianPattern(nq, nv, oq, ov, oe, p);
 }
 
 std::string RigExtras::componentName(int k) const {
@@ -690,13 +704,18 @@ double RigOde::hydroHeaveAcceleration(const double* x, const double* xdot) const
 // ---- elastic string part (string states in e, crown-block load, Jacobian patterns) ----
 
 TopPoint RigExtras::stringTop(const ConstVecRef& q, const ConstVecRef& v, double t) const {
-  // the crown block, earth frame, from its initial position (prescribed platform; validate()
-  // rejects the elastic string on the hydrodynamic platform)
+  // the crown block, earth frame, from its initial position
   const RigLayout& L = rig_.layout_;
-  const PlatformState ps = platformHeave(rig_.params_.platform, t);
   TopPoint top;
-  top.z = ps.z + q[L.q_stroke] - rig_.params_.initial_stroke;
-  top.v = ps.zd + v[L.v_stroke];
+  if (rig_.platform_) {
+    const AhcInput k = hydroAhcInput(q, v);
+    top.z = k.crown_heave - rig_.params_.initial_stroke;
+    top.v = k.crown_heave_rate;
+  } else {
+    const PlatformState ps = platformHeave(rig_.params_.platform, t);
+    top.z = ps.z + q[L.q_stroke] - rig_.params_.initial_stroke;
+    top.v = ps.zd + v[L.v_stroke];
+  }
   top.a = 0.0;  // not used by the drill-line top
   return top;
 }
@@ -710,13 +729,20 @@ void RigExtras::stringPart(double t, const ConstVecRef& q, const ConstVecRef& v,
   str->rhs(top, e + X.string, e_rate + X.string);
 }
 
-void RigExtras::stringJacobianPattern(int nv, int oq, int ov, int oe, std::vector<std::pair<int, int>>& p) const {
+void RigExtras::stringJacobianPattern(int nq, int nv, int oq, int ov, int oe,
+                                      std::vector<std::pair<int, int>>& p) const {
   const ElasticString* str = rig_.string_.get();
   if (!str) return;
   const RigLayout& L = rig_.layout_;
   const int u0 = oe + rig_.extra_layout_.string, v0 = u0 + 1;
   for (int r = ov; r < ov + nv; ++r) p.emplace_back(r, u0), p.emplace_back(r, v0);  // accelerations <- line tension
-  p.emplace_back(v0, oq + L.q_stroke), p.emplace_back(v0, ov + L.v_stroke);        // top node <- crown-block heave
+  // top node <- crown-block earth-frame heave: the stroke, and the platform's pose and twist
+  if (rig_.platform_) {
+    for (int j = 0; j < nq; ++j) p.emplace_back(v0, oq + j);
+    for (int j = 0; j < nv; ++j) p.emplace_back(v0, ov + j);
+  } else {
+    p.emplace_back(v0, oq + L.q_stroke), p.emplace_back(v0, ov + L.v_stroke);
+  }
   JacobianPattern band;
   str->appendJacobianPattern(u0, band);
   for (size_t k = 0; k < band.size(); ++k) p.emplace_back(band.rows[k], band.cols[k]);
@@ -729,7 +755,7 @@ JacobianPattern RigOde::jacobianPattern() const {
   for (int c = 0; c < nr; ++c)
     for (int r = 0; r < nr; ++r) p.add(r, c);
   std::vector<std::pair<int, int>> s;
-  rig_.extras_->stringJacobianPattern(nv_, 0, nq_, nq_ + nv_, s);
+  rig_.extras_->stringJacobianPattern(nq_, nv_, 0, nq_, nq_ + nv_, s);
   for (const auto& [r, c] : s) p.add(r, c);
   return p;
 }

@@ -220,8 +220,9 @@ class RigExtras : public ExtraStates {
   /// tension as the crown-block load (RigForceInputs::string_load).
   TopPoint stringTop(const ConstVecRef& q, const ConstVecRef& v, double t) const;
   /// Couplings of the elastic string (offsets oq, ov, oe of q, v, e): its band, the top node on
-  /// the stroke, the rig accelerations on the top node (line tension).
-  void stringJacobianPattern(int nv, int oq, int ov, int oe, std::vector<std::pair<int, int>>& p) const;
+  /// the stroke (hydrodynamic platform: also on the platform's q and v), the rig accelerations on
+  /// the top node (line tension).
+  void stringJacobianPattern(int nq, int nv, int oq, int ov, int oe, std::vector<std::pair<int, int>>& p) const;
 
  private:
   void stringPart(double t, const ConstVecRef& q, const ConstVecRef& v, const double* e, double* e_rate);

@@ -2,6 +2,7 @@
 // platform.mode: hydrodynamic): static balance in calm water, and the coupled platform's heave
 // in a regular wave against the frequency-domain RAO (solveRao) of the same platform with the
 // rig's bodies rigidly attached. Table in validation/README.md ("Rig on the hydrodynamic platform").
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -59,6 +60,35 @@ TEST(RigHydroValidation, StaticBalanceInCalmWaterFor600s) {
   EXPECT_LT(crown, 1e-3);
   EXPECT_LT(platform, 1e-3);
   EXPECT_LT(pitch, 1e-5);
+}
+
+// (a') Calm water with the elastic drill string: the string, blocks and top drive hang from the
+// crown block through the drill line (no bodies of the tree), so the mass budget counts their
+// static hook load (4 MN here) and the line tension must load the hull through the mechanism; an
+// error in either shows as the platform sinking or rising (4 MN on 20,600 t: metres).
+TEST(RigHydroValidation, ElasticStringStaticBalanceInCalmWater) {
+  RigParams p = hydroRig();
+  p.platform.waves = false;
+  p.string_model = DrillStringModel::Elastic;
+  p.elastic_string.segments = 6;
+  Rig rig(p);
+  const double hook_static = rig.elasticString()->staticHookLoad();
+  ASSERT_GT(hook_static, 1e6);  // N
+  double crown = 0.0, platform = 0.0, hook = 0.0;
+  IntegratorOptions io = scenarioIntegrator();
+  io.method = Method::CvodeAdams;  // exact rest: see (a)
+  const RigRunSummary s = runRig(rig, io, 120.0, 1.0, 0.0, [&](double, const RigOutputs& o) {
+    crown = std::max(crown, std::abs(o.crown_heave));
+    platform = std::max(platform, o.platform_displacement.head<3>().cwiseAbs().maxCoeff());
+    hook = std::max(hook, std::abs(o.hook_load - hook_static));
+  });
+  ASSERT_TRUE(s.error.empty()) << s.error;
+  std::printf("[ elastic string on the hydrodynamic platform, calm water: max |crown heave| %.3g m, "
+              "max |platform x, y, z| %.3g m, max |hook load - static| %.3g N ]\n",
+              crown, platform, hook);
+  EXPECT_LT(crown, 1e-6);
+  EXPECT_LT(platform, 1e-6);
+  EXPECT_LT(hook, 1e-3 * hook_static * 1e-3);  // 4 N of 4 MN
 }
 
 // (b) Regular wave 1 m, T = 10 s, heading 0: the coupled platform's heave amplitude (first

@@ -305,11 +305,16 @@ TEST(RigDae, HydrodynamicPlatformMatchesTheOdeFormIncludingFeedForward) {
 // drill-line load on the crown block), the same x' as the ODE form at a moving state with a
 // deformed string, and the DAE pattern (string band, top node <- stroke, accelerations <- line
 // tension) covers the finite-difference Jacobian.
+// With the hydrodynamic platform too: the top node then follows the crown block's earth-frame heave
+// from the platform's free joint, and the line tension loads the hull through the mechanism.
 TEST(RigDae, ElasticStringMatchesTheOdeFormAndItsPatternCoversTheJacobian) {
+  for (const bool hydro : {false, true}) {
+  SCOPED_TRACE(hydro ? "hydrodynamic platform" : "prescribed platform");
   RigParams p = activeRig();
   p.string_model = DrillStringModel::Elastic;
   p.elastic_string.segments = 6;
   p.elastic_string.rayleigh_beta = 0.01;
+  p.hydrodynamic.enabled = hydro;
   Rig rig(p);
   RigDae dae(rig);
   const Model& m = rig.system().model();
@@ -327,7 +332,11 @@ TEST(RigDae, ElasticStringMatchesTheOdeFormAndItsPatternCoversTheJacobian) {
   ode.rhs(s.t, x.data(), xd.data());
   EXPECT_LT(maxAbs(xd - yp.head(ode.size())), 1e-9 * (1.0 + maxAbs(xd)));
   EXPECT_GT(maxAbs(xd.segment(oe + X.string, X.string_states)), 1e-3) << "the string rates are exercised";
-  const Eigen::MatrixXd Jy = expectPatternCoversFiniteDifferences(dae, s.t, y, yp, 0.6);
+  const Eigen::MatrixXd Jy = expectPatternCoversFiniteDifferences(dae, s.t, y, yp, hydro ? 0.9 : 0.6);
   // the line tension (top node u_0) acts on the stroke's acceleration row
   EXPECT_NE(Jy(m.nq + rig.layout().v_stroke, oe + X.string), 0.0);
+  if (hydro) {  // ... and on the platform's heave acceleration row (free joint: linear z is v index 5)
+    EXPECT_NE(Jy(m.nq + m.idx_v[rig.layout().platform] + 5, oe + X.string), 0.0);
+  }
+  }
 }

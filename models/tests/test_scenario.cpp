@@ -117,10 +117,6 @@ TEST(Scenario, ErrorsNameFileLineColumnAndKey) {
                       "cvode-bdf or ida), got klu"),
             std::string::npos)
       << errorOf("integrator:\n  method: cvode-adams\n  linear_solver: klu\n");
-  EXPECT_NE(errorOf("platform: {mode: hydrodynamic}\ndrill_string: {model: elastic}\n")
-                .find("drill_string.model: expected rigid with platform.mode: hydrodynamic"),
-            std::string::npos)
-      << errorOf("platform: {mode: hydrodynamic}\ndrill_string: {model: elastic}\n");
   EXPECT_NE(errorOf("integrator: {method: ida, linear_solver: lu}\n").find("integrator.linear_solver: expected one of"),
             std::string::npos);
   EXPECT_NE(errorOf("integrator: {method: ida, nonlinear_convergence: 2}\n").find("integrator.nonlinear_convergence: expected"),
