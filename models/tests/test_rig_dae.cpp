@@ -154,6 +154,34 @@ TEST(RigDae, ResidualDoesNotAllocate) {
   EXPECT_TRUE(res.allFinite());
 }
 
+// The hydrodynamic platform with the elastic string: radiation and string states, the platform's
+// force element bound and released per evaluation, the feed-forward pass: still no allocation, in
+// the DAE residual and in the ODE right-hand side.
+TEST(RigDae, ResidualAndRhsDoNotAllocateOnTheHydrodynamicPlatformWithTheElasticString) {
+  RigParams p = activeRig();
+  p.hydrodynamic.enabled = true;
+  p.string_model = DrillStringModel::Elastic;
+  p.elastic_string.segments = 20;
+  Rig rig(p);
+  RigDae dae(rig);
+  const MovingState s = movingState(rig);
+  Eigen::VectorXd y, yp, res(dae.size());
+  dae.initialValues(s.t, s.q, s.v, s.e, y, yp);
+  dae.residual(s.t, y.data(), yp.data(), res.data());  // warm-up
+  const long before = testutil::allocationCount();
+  for (int k = 0; k < 100; ++k) dae.residual(s.t + 0.01 * k, y.data(), yp.data(), res.data());
+  EXPECT_EQ(testutil::allocationCount() - before, 0);
+  EXPECT_TRUE(res.allFinite());
+  // and the ODE form's right-hand side
+  RigOde ode(rig);
+  Eigen::VectorXd x = dae.odeState(y), xd(ode.size());
+  ode.rhs(s.t, x.data(), xd.data());
+  const long before_ode = testutil::allocationCount();
+  for (int k = 0; k < 100; ++k) ode.rhs(s.t + 0.01 * k, x.data(), xd.data());
+  EXPECT_EQ(testutil::allocationCount() - before_ode, 0);
+  EXPECT_TRUE(xd.allFinite());
+}
+
 namespace {
 struct Trace {
   std::vector<double> t, crown, stroke, g;
