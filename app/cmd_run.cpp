@@ -88,6 +88,7 @@ int cmdRun(int argc, char** argv) {
                      "friction_force_N,end_stop_force_N,ahc_force_N,hook_load_N,constraint_residual_m,"
                      "kinetic_energy_J,potential_energy_J,gas_energy_J"
                   << (rig.hydrodynamic() ? ",platform_surge_m,platform_sway_m,platform_roll_rad,platform_pitch_rad,platform_yaw_rad" : "")
+                  << (rig.elasticString() ? ",string_kinetic_energy_J,string_elastic_energy_J" : "")
                   << "\n"
                   << std::setprecision(10);
   }
@@ -125,6 +126,8 @@ int cmdRun(int argc, char** argv) {
                                      csv->stream() << ',' << e(0) << ',' << e(1) << ',' << e(3) << ',' << e(4) << ','
                                                    << e(5);
                                    }
+                                   if (rig.elasticString())
+                                     csv->stream() << ',' << o.string_kinetic_energy << ',' << o.string_elastic_energy;
                                    csv->stream() << '\n';
                                  });
   if (csv) csv->commit();

@@ -813,8 +813,12 @@ RigOutputs RigOde::outputs(double t, const Eigen::VectorXd& x) {
   ConstrainedMultibody& sys = rig_.system();
   const Model& m = sys.model();
   if (r.string_) {  // the drill-line tension
-    o.hook_load = r.string_->topForce(r.extras_->stringTop(x.head(nq_), x.segment(nq_, nv_), t),
-                                      x.data() + nq_ + nv_ + r.extra_layout_.string);
+    const TopPoint top = r.extras_->stringTop(x.head(nq_), x.segment(nq_, nv_), t);
+    const double* xs = x.data() + nq_ + nv_ + r.extra_layout_.string;
+    o.hook_load = r.string_->topForce(top, xs);
+    const StringEnergy en = r.string_->energy(top, xs);
+    o.string_kinetic_energy = en.kinetic;
+    o.string_elastic_energy = en.elastic;
   } else if (r.platform_) {  // the string's earth-frame vertical acceleration from the kinematics
     forwardKinematics(m, sys.data(), x.head(nq_), x.segment(nq_, nv_), xdot_.segment(nq_, nv_));
     o.hook_load = r.load_.string_mass * (g + pointAcceleration(sys.data(), L.string, r.string_com_).z()) - r.buoyancy_;

@@ -250,6 +250,11 @@ struct RigOutputs {
   /// J (platform frame; potential incl. buoyancy). Hydrodynamic mode: earth frame, all bodies
   /// including the platform and its added inertia, no hydrostatic energy.
   double kinetic_energy = 0.0, potential_energy = 0.0, gas_energy = 0.0;
+  /// Elastic string: kinetic and dynamic strain energy (segments, drill line, contact) relative to
+  /// its static equilibrium, J; 0 with the rigid string. With the static hook load W acting on the
+  /// crown block, E = kinetic + potential + gas + W (z_crown - z_crown(0)) + string energies is
+  /// conserved when nothing dissipates.
+  double string_kinetic_energy = 0.0, string_elastic_energy = 0.0;
 };
 
 class RigForces;

@@ -206,3 +206,38 @@ TEST(RigElastic, ParameterErrorsNameTheField) {
   p.elastic_string.segments = 0;
   EXPECT_NO_THROW(Rig{p});
 }
+
+// Energy balance of the coupled rig with damping off (no drag, no structural or drill-line
+// damping, no friction, no AHC, waves off), started 0.5 m off mid-stroke: the mechanism's kinetic,
+// potential and gas energies, the static hook load's work on the crown block and the string's
+// dynamic energies (kinetic + strain of segments and drill line, about its static equilibrium)
+// add up to a constant. A wrong sign or point of the line tension, or a string top that does not
+// follow the crown block, breaks it.
+TEST(RigElastic, CoupledEnergyIsConservedWithDampingOff) {
+  RigParams p = elastic(10);
+  p.platform.waves = false;
+  p.initial_stroke = 0.5;
+  p.elastic_string.linear_drag = 0.0;
+  p.elastic_string.quadratic_drag = 0.0;
+  Rig rig(p);
+  const double W = rig.elasticString()->staticHookLoad();
+  IntegratorOptions opt;
+  opt.linear_solver = LinearSolver::Klu;
+  opt.rtol = 1e-10, opt.atol = 1e-12;
+  std::vector<double> E;
+  double ke_max = 0.0, string_max = 0.0;
+  const RigRunSummary s = runRig(rig, opt, 20.0, 0.05, 10.0, [&](double, const RigOutputs& o) {
+    E.push_back(o.kinetic_energy + o.potential_energy + o.gas_energy + W * (o.crown_heave - p.initial_stroke) +
+                o.string_kinetic_energy + o.string_elastic_energy);
+    ke_max = std::max(ke_max, o.kinetic_energy + o.string_kinetic_energy);
+    string_max = std::max(string_max, o.string_kinetic_energy + o.string_elastic_energy);
+  });
+  ASSERT_TRUE(s.error.empty()) << s.error;
+  double worst = 0.0;
+  for (double e : E) worst = std::max(worst, std::abs(e - E.front()));
+  std::printf("[ coupled energy, damping off: max |E - E(0)| %.3g J, max kinetic %.4g J, max string energy %.4g J ]\n",
+              worst, ke_max, string_max);
+  EXPECT_GT(ke_max, 100.0);    // J: the rig does move
+  EXPECT_GT(string_max, 10.0); // J: and excites the string
+  EXPECT_LT(worst, 1e-4 * ke_max);
+}
