@@ -147,7 +147,9 @@ TEST(CliSweep, KilledSweepResumesAndShardsMerge) {
   const int eff = column(rows[0], "efficiency"), fac = column(rows[0], "dsc.apv_factor");
   ASSERT_GE(eff, 0);
   for (size_t k = 2; k < rows.size(); ++k)
-    if (rows[k][fac] == rows[1][fac]) EXPECT_NEAR(std::stod(rows[k][eff]), std::stod(rows[1][eff]), 2e-3) << k;
+    if (rows[k][fac] == rows[1][fac]) {
+      EXPECT_NEAR(std::stod(rows[k][eff]), std::stod(rows[1][eff]), 2e-3) << k;
+    }
   // shards of the same sweep merge into the same table
   const auto s1 = tempDir("shard1"), s2 = tempDir("shard2"), merged = tempDir("merged");
   ASSERT_EQ(run(args + " --shard 1/2 --out " + s1.string()).code, 0);
@@ -161,8 +163,9 @@ TEST(CliSweep, KilledSweepResumesAndShardsMerge) {
   EXPECT_EQ(mrows[0], rows[0]);
   for (size_t k = 1; k < rows.size(); ++k)
     for (size_t c = 0; c < rows[k].size(); ++c)
-      if (static_cast<int>(c) != wall && static_cast<int>(c) != scen)
+      if (static_cast<int>(c) != wall && static_cast<int>(c) != scen) {
         EXPECT_EQ(mrows[k][c], rows[k][c]) << "row " << k << " column " << rows[0][c];
+      }
   for (const auto& d : {dir, s1, s2, merged}) fs::remove_all(d);
 }
 

@@ -123,7 +123,9 @@ TEST(Retardation, VolturnusFitIsStableAccuratePassive) {
     EXPECT_GE(f.r2_kernel, 0.99);
     EXPECT_LE(f.order, 20);
     for (const Complex& pole : f.poles) EXPECT_LT(pole.real(), 0.0);
-    if (f.i == f.j) EXPECT_TRUE(f.passive) << f.min_real_part;
+    if (f.i == f.j) {
+      EXPECT_TRUE(f.passive) << f.min_real_part;
+    }
     // Ogilvie consistency of the WAMIT damping/added mass with a 60 s kernel: a few percent
     EXPECT_LT(fit.ogilvie_error[p], 0.06);
   }

@@ -242,7 +242,9 @@ TEST(RigDae, IdaAgreesWithCvodeBdfWithinTheTolerance) {
     std::printf("tolerance %g: IDA - CVODE BDF over 60 s: crown heave %.3g m, stroke %.3g m\n", tol, dc, ds);
     EXPECT_LT(dc, 1e3 * tol * amplitude) << tol;
     EXPECT_LT(ds, 1e3 * tol * amplitude) << tol;
-    if (previous > 0.0) EXPECT_LT(dc, 0.1 * previous) << "100x tighter tolerance, a much smaller difference";
+    if (previous > 0.0) {
+      EXPECT_LT(dc, 0.1 * previous) << "100x tighter tolerance, a much smaller difference";
+    }
     previous = dc;
   }
 }
