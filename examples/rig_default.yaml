@@ -56,6 +56,7 @@ ahc:                       # active heave compensator on the earth-fixed crown-b
   feedforward_velocity_gain: 0      # N s/m
   feedforward_acceleration_gain: 0  # kg
   anti_windup_time: 0       # s (0: off)
+  friction_compensation: 0  # gain on the seal friction model, - (0: off, 1: cancelled)
 drill_string:              # string in mud below the hook
   model: rigid            # rigid: bodies fixed below the crown block | elastic: axial lumped masses on the drill line
   drill_pipe: {length: 1200, linear_mass: 35, steel_area: 0.003403}

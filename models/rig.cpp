@@ -173,6 +173,11 @@ void validate(const RigParams& p) {
   requireNonNegative("ahc.derivative_gain", a.derivative_gain, "a gain >= 0 N s/m");
   requireNonNegative("ahc.bandwidth", p.ahc.bandwidth_hz, "a frequency >= 0 Hz");
   requirePositive("ahc.damping_ratio", p.ahc.damping_ratio, "a damping ratio > 0");
+  requireNonNegative("ahc.friction_compensation", a.friction_compensation, "a gain >= 0");
+  if (a.friction_compensation > 0.0 && !p.friction_enabled)
+    throw RigParameterError("ahc.friction_compensation",
+                            "expected 0 with friction.enabled false (it cancels the seal friction model), got " +
+                                num(a.friction_compensation));
   const DrillStringParams& d = p.drill_string;
   const std::pair<const char*, const DrillStringSection*> sections[] = {
       {"drill_pipe", &d.drill_pipe}, {"heavy_weight_pipe", &d.heavy_weight_pipe}, {"drill_collars", &d.drill_collars}};
@@ -427,6 +432,7 @@ Rig::Rig(const RigParams& params) : params_(params) {
   if (string_) moving_mass_ += string_->nodeMass().sum();  // the string and blocks follow at the AHC bandwidth
 
   friction_ = makeSealFriction(params_.friction, gas_.piston_area * gas_.reference_pressure);
+  for (int k = 0; k < 2; ++k) friction_tangent_[k] = r.v[layout_.v_rod[k]];
   ahc_ = params_.ahc.params;
   if (params_.ahc.bandwidth_hz > 0.0)
     ahc_ = withPdTuning(ahc_, moving_mass_, params_.ahc.bandwidth_hz, params_.ahc.damping_ratio);
@@ -475,6 +481,12 @@ std::unique_ptr<RigPlatform> Rig::makePlatform() const {
   } catch (const std::exception& e) {
     platformError(e);
   }
+}
+
+double Rig::frictionEstimate(double stroke_rate) const {
+  double f = 0.0;
+  for (double t : friction_tangent_) f += t * sealFriction(friction_, t * stroke_rate);
+  return f;
 }
 
 double Rig::computeForceAtRest(const Eigen::VectorXd& q, const Eigen::VectorXd& tangent) {
@@ -598,6 +610,7 @@ void RigExtras::evaluate(double t, const ConstVecRef& q, const ConstVecRef& v, c
     in.platform_heave_rate = ps.zd;
     in.platform_heave_acceleration = ps.zdd;
   }
+  if (rig_.ahc_.friction_compensation > 0.0) in.friction_estimate = rig_.frictionEstimate(v[L.v_stroke]);
   // AHC controller: e[ahc, ahc + kAhcStates), force on the stroke. The force is its state F
   // (independent of the measurements), so the hydrodynamic mode's feed-forward acceleration
   // enters only the state rates, which finish() re-evaluates with the solved acceleration.
@@ -632,6 +645,7 @@ AhcInput RigExtras::hydroAhcInput(const ConstVecRef& q, const ConstVecRef& v) co
   in.crown_heave_rate = k.crown_zd;
   in.platform_heave = k.eta(2);
   in.platform_heave_rate = k.u(2);
+  if (rig_.ahc_.friction_compensation > 0.0) in.friction_estimate = rig_.frictionEstimate(v[L.v_stroke]);
   return in;
 }
 

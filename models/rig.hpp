@@ -282,6 +282,9 @@ class Rig {
   double movingMass() const { return moving_mass_; }
   double buoyancy() const { return buoyancy_; }         ///< N (upward on the drill string)
   const RedundancyReport& redundancy() const { return redundancy_; }
+  /// The AHC's estimate of the seal friction along the stroke at stroke rate sdot (m/s), N (+ up):
+  /// sum of t_i F(t_i sdot) over both cylinders, F the seal friction law, t_i = dl_i/ds at mid-stroke.
+  double frictionEstimate(double stroke_rate) const;
   bool hydrodynamic() const { return platform_ != nullptr; }
   const RigPlatform* platform() const { return platform_.get(); }  ///< null in prescribed mode
   /// The elastic string (nullptr with the rigid string).
@@ -319,6 +322,7 @@ class Rig {
   AhcParams ahc_;
   DrillStringLoad load_;
   double moving_mass_ = 0.0, buoyancy_ = 0.0;
+  double friction_tangent_[2]{};  ///< dl_i/ds of each cylinder at mid-stroke: the AHC's friction model
   std::shared_ptr<RigForceInputs> inputs_;
   std::shared_ptr<RigForces> forces_;
   std::unique_ptr<RigPlatform> platform_;

@@ -157,7 +157,7 @@ Scenario parseScenario(const InputNode& root) {
   if (auto n = section(root, "ahc")) {
     n->checkKeys({"enabled", "force_limit", "actuator_time_constant", "bandwidth", "damping_ratio", "proportional_gain",
                   "integral_gain", "derivative_gain", "feedforward_position_gain", "feedforward_velocity_gain",
-                  "feedforward_acceleration_gain", "anti_windup_time"});
+                  "feedforward_acceleration_gain", "anti_windup_time", "friction_compensation"});
     AhcParams& a = r.ahc.params;
     get(*n, "enabled", a.enabled);
     get(*n, "force_limit", a.force_limit);
@@ -171,6 +171,7 @@ Scenario parseScenario(const InputNode& root) {
     get(*n, "feedforward_velocity_gain", a.feedforward_velocity_gain);
     get(*n, "feedforward_acceleration_gain", a.feedforward_acceleration_gain);
     get(*n, "anti_windup_time", a.anti_windup_time);
+    get(*n, "friction_compensation", a.friction_compensation);
   }
   if (auto n = section(root, "drill_string")) {
     n->checkKeys({"model", "drill_pipe", "heavy_weight_pipe", "drill_collars", "steel_density", "mud_density", "elastic"});
@@ -384,6 +385,7 @@ std::string scenarioYaml(const Scenario& s) {
        "  feedforward_velocity_gain: " << fmt(a.feedforward_velocity_gain) << "      # N s/m\n"
        "  feedforward_acceleration_gain: " << fmt(a.feedforward_acceleration_gain) << "  # kg\n"
        "  anti_windup_time: " << fmt(a.anti_windup_time) << "       # s (0: off)\n"
+       "  friction_compensation: " << fmt(a.friction_compensation) << "  # gain on the seal friction model, - (0: off, 1: cancelled)\n"
        "drill_string:              # string in mud below the hook\n"
        "  model: " << (r.string_model == DrillStringModel::Elastic ? "elastic" : "rigid")
     << "            # rigid: bodies fixed below the crown block | elastic: axial lumped masses on the drill line\n"

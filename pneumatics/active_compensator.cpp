@@ -27,6 +27,7 @@ void validate(const AhcParams& p) {
   requireFinite("feedforward_velocity_gain", p.feedforward_velocity_gain);
   requireFinite("feedforward_acceleration_gain", p.feedforward_acceleration_gain);
   requireNonNegative(kModel, "anti_windup_time", p.anti_windup_time, "s");
+  requireNonNegative(kModel, "friction_compensation", p.friction_compensation, "");
 }
 
 AhcParams withPdTuning(AhcParams base, double mass, double natural_frequency_hz, double damping_ratio) {
@@ -47,7 +48,8 @@ AhcOutput activeHeaveCompensator(const AhcParams& p, const AhcInput& in, const d
   const double force = states[1];
   out.command = p.proportional_gain * out.error + p.integral_gain * z - p.derivative_gain * in.crown_heave_rate +
                 p.feedforward_position_gain * in.platform_heave + p.feedforward_velocity_gain * in.platform_heave_rate +
-                p.feedforward_acceleration_gain * in.platform_heave_acceleration;
+                p.feedforward_acceleration_gain * in.platform_heave_acceleration -
+                p.friction_compensation * in.friction_estimate;
   out.saturated_command = p.force_limit * std::tanh(out.command / p.force_limit);
   out.force = force;
   double zdot = out.error;

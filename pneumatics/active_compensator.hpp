@@ -5,7 +5,10 @@
 // Controller (PID with derivative on the measurement, plus feed-forward from the platform motion
 // reference unit):
 //   e = y_sp - y_c
-//   u = Kp e + Ki z - Kd ydot_c + Kff_p y_p + Kff_v ydot_p + Kff_a yddot_p,      dz/dt = e
+//   u = Kp e + Ki z - Kd ydot_c + Kff_p y_p + Kff_v ydot_p + Kff_a yddot_p - k_f F_f,   dz/dt = e
+// with optional model-based friction compensation: F_f is the controller's estimate of the seal
+// friction force along the crown block's stroke (from its friction model and the measured stroke
+// rate; + up), k_f its gain (0: off, 1: the model's friction cancelled).
 // Smooth force limit:  u_sat = F_max tanh(u / F_max)
 // First-order actuator lag (hydraulic cylinder + servo valve):  tau dF/dt = u_sat - F
 // Optional back-calculation anti-windup (T_t > 0, Ki > 0): dz/dt = e + (u_sat - u) / (Ki T_t).
@@ -33,6 +36,7 @@ struct AhcParams {
   double feedforward_velocity_gain = 0.0;     ///< Kff_v on platform heave rate, N s/m
   double feedforward_acceleration_gain = 0.0; ///< Kff_a on platform heave acceleration, N s^2/m (= kg)
   double anti_windup_time = 0.0;              ///< T_t, back-calculation time constant, s (0 = off)
+  double friction_compensation = 0.0;         ///< k_f, gain on the friction estimate F_f, - (>= 0; 0 = off)
 };
 
 /// Throws std::invalid_argument naming the field for physically impossible parameters.
@@ -49,6 +53,7 @@ struct AhcInput {
   double platform_heave_rate = 0.0;          ///< ydot_p, m/s
   double platform_heave_acceleration = 0.0;  ///< yddot_p, m/s^2
   double setpoint = 0.0;                     ///< y_sp, desired crown-block heave, m
+  double friction_estimate = 0.0;            ///< F_f, estimated seal friction on the crown block along its stroke, + up, N
 };
 
 struct AhcOutput {

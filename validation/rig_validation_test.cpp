@@ -169,3 +169,41 @@ TEST(RigValidation, CalibratedGeometryReproducesTheNote) {
   std::printf("[ figure ] calibrated, 1 m: platform %.5f m, crown %.6f m, efficiency %.4f %%\n", s.platform.amplitude,
               s.crown.amplitude, 100.0 * s.efficiency);
 }
+
+// Study 6 with model-based friction compensation (ahc.friction_compensation = 1): the AHC's
+// friction estimate (the seal friction law at the cylinders' mid-stroke ratio dl/ds, from the
+// measured stroke rate) cancels the seal friction up to the actuator lag tau, through which the
+// compensation passes: the crown block moves as with frictionless seals under the same AHC, the
+// difference falling like tau (first order); without the compensation it does not. The force limit
+// is raised so that the smooth tanh limit stays linear. The frictionless amplitude does not depend on
+// the lag (1.903627e-4 m at 1e-3 s, 1.903623e-4 m at 1e-5 s), so it is run at 1e-3 s (cheaper:
+// without friction's damping a 1e-5 s lag takes CVODE BDF 500,000 steps).
+TEST(RigValidation, AhcFrictionCompensationCancelsTheSealFriction) {
+  RigParams p;
+  p.platform.amplitude = 1.0;
+  p.ahc.params.enabled = true;
+  p.ahc.params.force_limit = 2e7;  // N: tanh(u / F_max) linear to 1e-6 at the 40 kN of friction
+  IntegratorOptions o;
+  o.rtol = 1e-8;
+  o.atol = 1e-9;
+  const auto crown = [&](bool friction, double compensation, double tau) {
+    RigParams q = p;
+    q.friction_enabled = friction;
+    q.ahc.params.friction_compensation = compensation;
+    q.ahc.params.actuator_time_constant = tau;
+    Rig rig(q);
+    const RigRunSummary s = runRig(rig, o, 300.0, 0.05, 120.0);
+    EXPECT_TRUE(s.error.empty()) << s.error;
+    return s.crown.amplitude;
+  };
+  const double frictionless = crown(false, 0.0, 1e-3), uncompensated = crown(true, 0.0, 1e-3);
+  const double comp_4 = crown(true, 1.0, 1e-4), comp_5 = crown(true, 1.0, 1e-5);
+  std::printf("[ figure ] AHC PD 0.5 Hz, 1 m waves: crown %.6e m frictionless; friction compensated %.6e m "
+              "(lag 1e-4 s), %.6e m (1e-5 s); uncompensated %.4e m\n",
+              frictionless, comp_4, comp_5, uncompensated);
+  EXPECT_GT(uncompensated, 10.0 * frictionless);
+  const double e4 = std::abs(comp_4 / frictionless - 1.0), e5 = std::abs(comp_5 / frictionless - 1.0);
+  EXPECT_LT(e5, 2e-3);
+  EXPECT_GT(e4 / e5, 5.0) << "first order in the lag: 10x per decade";
+  EXPECT_LT(e4 / e5, 20.0) << "first order in the lag: 10x per decade";
+}

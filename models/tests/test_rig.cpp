@@ -101,6 +101,7 @@ TEST(Rig, RightHandSideDoesNotAllocate) {
     RigParams p;
     p.friction_enabled = true;
     p.ahc.params.enabled = true;
+    p.ahc.params.friction_compensation = 1.0;
     p.string_model = model;  // elastic: 200 segments, 402 string states after the rig's
     Rig rig(p);
     RigOde ode(rig);
@@ -160,6 +161,7 @@ TEST(RigHydro, RightHandSideDoesNotAllocate) {
   p.friction_enabled = true;
   p.ahc.params.enabled = true;
   p.ahc.params.feedforward_acceleration_gain = 1e4;
+  p.ahc.params.friction_compensation = 1.0;
   Rig rig(p);
   RigOde ode(rig);
   ASSERT_GT(rig.platform()->radiationStates(), 0);

@@ -21,6 +21,7 @@ RigParams activeRig() {
   RigParams p;
   p.friction_enabled = true;
   p.ahc.params.enabled = true;
+  p.ahc.params.friction_compensation = 0.8;  // the AHC's rates depend on the stroke rate through it too
   return p;
 }
 

@@ -53,7 +53,7 @@ TEST(Scenario, ExampleFileEqualsTheBuiltInDefault) {
 TEST(Scenario, ValuesAreRead) {
   const Scenario s = loadScenarioString(
       "waves: {amplitude: 8, period: 12}\ndsc: {apv_factor: 1.4, vessel_volumes: [8, 8.55]}\n"
-      "friction: {enabled: true}\nahc: {enabled: true, bandwidth: 0.3}\n"
+      "friction: {enabled: true}\nahc: {enabled: true, bandwidth: 0.3, friction_compensation: 0.9}\n"
       "integrator: {method: rk4, rk4_step: 0.002}\nsimulation: {duration: 30, analysis_start: 10}\n",
       "s.yaml");
   EXPECT_EQ(s.rig.platform.amplitude, 8.0);
@@ -63,6 +63,7 @@ TEST(Scenario, ValuesAreRead) {
   EXPECT_TRUE(s.rig.friction_enabled);
   EXPECT_TRUE(s.rig.ahc.params.enabled);
   EXPECT_EQ(s.rig.ahc.bandwidth_hz, 0.3);
+  EXPECT_EQ(s.rig.ahc.params.friction_compensation, 0.9);
   EXPECT_EQ(s.integrator.method, Method::RK4);
   EXPECT_EQ(s.integrator.dt, 0.002);
   EXPECT_EQ(s.duration, 30.0);
@@ -136,6 +137,14 @@ TEST(Scenario, ErrorsNameFileLineColumnAndKey) {
             std::string::npos);
   EXPECT_NE(errorOf("dsc: {reference_pressure: -1}\n").find("dsc.reference_pressure: expected an absolute pressure"),
             std::string::npos);
+  EXPECT_NE(errorOf("ahc: {friction_compensation: -1}\n").find("ahc.friction_compensation: expected a gain >= 0, got -1"),
+            std::string::npos)
+      << errorOf("ahc: {friction_compensation: -1}\n");
+  EXPECT_NE(errorOf("friction: {enabled: false}\nahc:\n  friction_compensation: 1\n")
+                .find("s.yaml:3:26: ahc.friction_compensation: expected 0 with friction.enabled false (it cancels "
+                      "the seal friction model), got 1"),
+            std::string::npos)
+      << errorOf("friction: {enabled: false}\nahc:\n  friction_compensation: 1\n");
   EXPECT_NE(errorOf("waves: {period: 0}\n").find("waves.period: expected a period > 0 s, got 0"), std::string::npos);
   EXPECT_NE(errorOf("drill_string: {mud_density: 9000}\n").find("drill_string.mud_density: expected a density below"),
             std::string::npos);

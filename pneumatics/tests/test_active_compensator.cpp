@@ -49,6 +49,19 @@ TEST(ActiveCompensator, PidPlusFeedForwardLawAndLag) {
   EXPECT_NEAR(o.state_rate[1], (o.saturated_command - 1.2e4) / 0.05, 1e-7);
 }
 
+TEST(ActiveCompensator, FrictionCompensationOpposesTheEstimate) {
+  AhcParams p = gains();
+  AhcInput in = input();
+  const double x[kAhcStates] = {0.004, 1.2e4};
+  const double u0 = activeHeaveCompensator(p, in, x).command;
+  in.friction_estimate = -3.4e4;  // N: friction on the crown block while it rises
+  EXPECT_EQ(activeHeaveCompensator(p, in, x).command, u0) << "off by default";
+  p.friction_compensation = 0.8;
+  EXPECT_NEAR(activeHeaveCompensator(p, in, x).command, u0 + 0.8 * 3.4e4, 1e-9);
+  p.enabled = false;
+  EXPECT_EQ(activeHeaveCompensator(p, in, x).force, 0.0);
+}
+
 TEST(ActiveCompensator, SmoothSaturationBoundsTheForce) {
   AhcParams p = gains();
   AhcInput in;
@@ -141,4 +154,7 @@ TEST(ActiveCompensator, ImpossibleParametersNameTheField) {
   p = ok;
   p.anti_windup_time = -1.0;
   expectInvalid(p, "anti_windup_time");
+  p = ok;
+  p.friction_compensation = -0.5;
+  expectInvalid(p, "friction_compensation");
 }
