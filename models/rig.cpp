@@ -610,7 +610,7 @@ void RigExtras::evaluate(double t, const ConstVecRef& q, const ConstVecRef& v, c
     in.platform_heave_rate = ps.zd;
     in.platform_heave_acceleration = ps.zdd;
   }
-  if (rig_.ahc_.friction_compensation > 0.0) in.friction_estimate = rig_.frictionEstimate(v[L.v_stroke]);
+  in.friction_estimate = ahcFrictionEstimate(v);
   // AHC controller: e[ahc, ahc + kAhcStates), force on the stroke. The force is its state F
   // (independent of the measurements), so the hydrodynamic mode's feed-forward acceleration
   // enters only the state rates, which finish() re-evaluates with the solved acceleration.
@@ -630,6 +630,7 @@ void RigExtras::finish(double, const ConstVecRef& q, const ConstVecRef& v, const
   const Model& m = rig_.sys_->model();
   const int qp = m.idx_q[rig_.layout_.platform], vp = m.idx_v[rig_.layout_.platform];
   AhcInput in = hydroAhcInput(q, v);
+  in.friction_estimate = ahcFrictionEstimate(v);
   in.platform_heave_acceleration = RigPlatform::heaveAcceleration(q.data() + qp, v.data() + vp, vdot.data() + vp);
   const AhcOutput ahc = activeHeaveCompensator(rig_.ahc_, in, e + X.ahc);
   for (int k = 0; k < kAhcStates; ++k) e_rate[X.ahc + k] = ahc.state_rate[static_cast<size_t>(k)];
@@ -645,8 +646,11 @@ AhcInput RigExtras::hydroAhcInput(const ConstVecRef& q, const ConstVecRef& v) co
   in.crown_heave_rate = k.crown_zd;
   in.platform_heave = k.eta(2);
   in.platform_heave_rate = k.u(2);
-  if (rig_.ahc_.friction_compensation > 0.0) in.friction_estimate = rig_.frictionEstimate(v[L.v_stroke]);
   return in;
+}
+
+double RigExtras::ahcFrictionEstimate(const ConstVecRef& v) const {
+  return rig_.ahc_.friction_compensation > 0.0 ? rig_.frictionEstimate(v[rig_.layout_.v_stroke]) : 0.0;
 }
 
 void RigExtras::jacobianPattern(int nq, int nv, int oq, int ov, int oe, std::vector<std::pair<int, int>>& p) const {

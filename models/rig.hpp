@@ -228,6 +228,8 @@ class RigExtras : public ExtraStates {
   void stringPart(double t, const ConstVecRef& q, const ConstVecRef& v, const double* e, double* e_rate);
   /// Hydrodynamic mode: AHC measurements (earth-frame crown and platform heave) from the free joint.
   AhcInput hydroAhcInput(const ConstVecRef& q, const ConstVecRef& v) const;
+  /// The AHC's friction estimate at the state's stroke rate (0 with the compensation off).
+  double ahcFrictionEstimate(const ConstVecRef& v) const;
   Rig& rig_;
 };
 
