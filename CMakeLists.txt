@@ -73,3 +73,5 @@ endforeach()
 
 # The layering rule (solver <- hydro, pneumatics <- models <- app) is a test.
 add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/scripts/check_layering.cmake)
+# No include cycle between the project's files (a .cpp and its .hpp are one unit).
+add_test(NAME include_cycles COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/scripts/check_include_cycles.cmake)

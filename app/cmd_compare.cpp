@@ -21,7 +21,7 @@
 #include "app/commands.hpp"
 #include "app/common.hpp"
 #include "app/plot.hpp"
-#include "models/rig_run.hpp"
+#include "models/rig/run.hpp"
 #include "models/scenario.hpp"
 
 namespace po = boost::program_options;

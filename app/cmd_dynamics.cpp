@@ -8,7 +8,7 @@
 
 #include "app/commands.hpp"
 #include "app/common.hpp"
-#include "models/model_file.hpp"
+#include "models/input/model_file.hpp"
 #include "solver/algorithms.hpp"
 
 namespace po = boost::program_options;

@@ -15,6 +15,7 @@
 #include "hydro/io/rao_table.hpp"
 #include "hydro/io/wamit.hpp"
 #include "hydro/platform.hpp"
+#include "models/vessel/volturnus.hpp"
 #include "hydro/retardation.hpp"
 
 namespace po = boost::program_options;

@@ -12,6 +12,7 @@
 #include "app/commands.hpp"
 #include "app/common.hpp"
 #include "models/scenario.hpp"
+#include "models/rig/statics.hpp"
 
 namespace po = boost::program_options;
 

@@ -1,5 +1,5 @@
 // heavesim run [SCENARIO.yaml] --out DIR [--set key=value ...]
-// Runs the heave compensation rig (models/rig.hpp) for a scenario (default: the built-in note's
+// Runs the heave compensation rig (models/rig/) for a scenario (default: the built-in note's
 // case) and writes DIR/timeseries.csv and DIR/summary.json.
 #include <cmath>
 #include <iomanip>
@@ -12,7 +12,8 @@
 #include "app/common.hpp"
 #include "app/plot.hpp"
 #include "app/vtk.hpp"
-#include "models/rig_run.hpp"
+#include "models/rig/run.hpp"
+#include "models/rig/statics.hpp"
 #include "models/scenario.hpp"
 
 namespace po = boost::program_options;

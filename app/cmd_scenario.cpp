@@ -5,7 +5,7 @@
 
 #include "app/commands.hpp"
 #include "app/common.hpp"
-#include "models/rig.hpp"
+#include "models/rig/rig.hpp"
 #include "models/scenario.hpp"
 
 namespace po = boost::program_options;

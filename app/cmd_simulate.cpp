@@ -9,7 +9,7 @@
 
 #include "app/commands.hpp"
 #include "app/common.hpp"
-#include "models/model_file.hpp"
+#include "models/input/model_file.hpp"
 #include "solver/multibody_system.hpp"
 
 namespace po = boost::program_options;

@@ -14,7 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/common.hpp"
-#include "models/seven_body.hpp"
+#include "models/seven_body/seven_body.hpp"
 
 namespace po = boost::program_options;
 namespace fs = std::filesystem;

@@ -9,7 +9,7 @@
 #include "app/commands.hpp"
 #include "app/common.hpp"
 #include "hydro/errors.hpp"
-#include "models/yaml_input.hpp"
+#include "models/input/yaml_input.hpp"
 #include "solver/integrator.hpp"
 
 namespace {

@@ -16,9 +16,13 @@
 #include "app/common.hpp"
 #include "hydro/io/wamit.hpp"
 #include "hydro/platform.hpp"
-#include "models/rig_run.hpp"
+#include "models/rig/attached_rao.hpp"
+#include "models/rig/run.hpp"
+#include "models/rig/statics.hpp"
 #include "models/scenario.hpp"
-#include "models/seven_body.hpp"
+#include "models/seven_body/seven_body.hpp"
+#include "models/vessel/vessel_ode.hpp"
+#include "models/vessel/volturnus.hpp"
 
 namespace fs = std::filesystem;
 

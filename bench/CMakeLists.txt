@@ -8,7 +8,7 @@ target_link_libraries(bench_string PRIVATE heavesim_elastic_string)
 
 # Hydrodynamics (issue 4): radiation state space vs convolution, nonlinear hydrostatics.
 add_executable(bench_hydro bench_hydro.cpp)
-target_link_libraries(bench_hydro PRIVATE heavesim_hydro benchmark::benchmark)
+target_link_libraries(bench_hydro PRIVATE heavesim_hydro heavesim_vessel benchmark::benchmark)
 target_compile_definitions(bench_hydro PRIVATE HEAVESIM_DEFAULT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Closed loops (issue 3): seven-body RHS, DAE residual, constraint evaluation, whole runs.

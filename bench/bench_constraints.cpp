@@ -4,7 +4,7 @@
 //   build/bench/bench_constraints --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
-#include "models/seven_body.hpp"
+#include "models/seven_body/seven_body.hpp"
 
 using namespace heavesim;
 

@@ -2,7 +2,8 @@
 // of the default 600 s run per integrator. See bench/README.md ("Heave compensation rig").
 #include <benchmark/benchmark.h>
 
-#include "models/rig_run.hpp"
+#include "models/rig/dae.hpp"
+#include "models/rig/run.hpp"
 #include "pneumatics/active_compensator.hpp"
 #include "pneumatics/end_stop.hpp"
 #include "pneumatics/gas_spring.hpp"

@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "models/elastic_string.hpp"
+#include "models/string/elastic_string.hpp"
 
 using namespace heavesim;
 

@@ -19,17 +19,6 @@ constexpr double kPi = std::numbers::pi;
   throw HydroInputError("platform", 0, field, msg);
 }
 
-Mat3 zyx(double roll, double pitch, double yaw) {
-  return axisAngle(Vec3::UnitZ(), yaw) * axisAngle(Vec3::UnitY(), pitch) * axisAngle(Vec3::UnitX(), roll);
-}
-
-// Natural frequency of one DOF with frequency-dependent added mass: w = sqrt(C / (M + A(w))).
-double naturalFrequency(const HydroDatabase& db, int i, double M, double C) {
-  double w = std::sqrt(C / (M + db.A_inf(i, i)));
-  for (int it = 0; it < 50; ++it) w = std::sqrt(C / (M + db.addedMass(w)(i, i)));
-  return w;
-}
-
 }  // namespace
 
 void validatePlatformParams(const PlatformParams& p) {
@@ -49,41 +38,6 @@ void validatePlatformParams(const PlatformParams& p) {
                                                    {"c_surge", p.c_surge}, {"c_sway", p.c_sway}, {"c_yaw", p.c_yaw}};
   for (const auto& [name, v] : nonneg)
     if (!(v >= 0.0)) bad(name, "must be >= 0");
-}
-
-PlatformParams volturnusDrillingPlatform(const HydroDatabase& db) {
-  PlatformParams p;
-  const double V = 20132.0;  // WAMIT VOLZ, m^3
-  const double m_hull = 1.7838e7, z_hull = -14.4;
-  const Mat3 I_hull = Vec3(1.2507e10, 1.2507e10, 2.3667e10).asDiagonal();
-  const double m_eq = db.rho * V - m_hull, z_eq = 25.0;  // drilling equipment as a point mass
-  p.mass = m_hull + m_eq;
-  p.com = Vec3(0, 0, (m_hull * z_hull + m_eq * z_eq) / p.mass);
-  const double dh = z_hull - p.com.z(), de = z_eq - p.com.z();
-  p.inertia_com = I_hull;
-  p.inertia_com(0, 0) += m_hull * dh * dh + m_eq * de * de;
-  p.inertia_com(1, 1) += m_hull * dh * dh + m_eq * de * de;
-  p.displaced_volume = V;
-  // 5 % of critical (viscous) damping in heave, roll and pitch
-  const Mat6 C = totalRestoring(db, p);
-  const double M_dof[6] = {p.mass, p.mass, p.mass, p.inertia_com(0, 0) + p.mass * p.com.z() * p.com.z(),
-                           p.inertia_com(1, 1) + p.mass * p.com.z() * p.com.z(), p.inertia_com(2, 2)};
-  for (int i : {2, 3, 4}) {
-    const double wn = naturalFrequency(db, i, M_dof[i], C(i, i));
-    p.B_linear(i, i) = 2.0 * 0.05 * (M_dof[i] + db.addedMass(wn)(i, i)) * wn;
-  }
-  // station keeping: 120 s surge/sway, 80 s yaw, 10 % of critical
-  auto spring = [&](int i, double M, double T, double& k, double& c) {
-    const double w = 2.0 * kPi / T;
-    const double Mt = M + db.addedMass(w)(i, i);
-    k = Mt * w * w;
-    c = 2.0 * 0.1 * Mt * w;
-  };
-  spring(0, p.mass, 120.0, p.k_surge, p.c_surge);
-  spring(1, p.mass, 120.0, p.k_sway, p.c_sway);
-  spring(5, p.inertia_com(2, 2), 80.0, p.k_yaw, p.c_yaw);
-  validatePlatformParams(p);
-  return p;
 }
 
 Mat6 rigidBodyMassMatrix(const PlatformParams& p) {
@@ -194,68 +148,6 @@ Force PlatformHydrodynamics::bodyForce(double t, const SE3& X_world_body, const 
   f_ref.head<3>().noalias() = R.transpose() * F.tail<3>();
   f_ref.tail<3>().noalias() = R.transpose() * F.head<3>();
   return opt_.X_body_ref.actForce(f_ref);
-}
-
-namespace {
-Model platformModel(const HydroDatabase& db, const PlatformParams& p, const PlatformHydrodynamics& h) {
-  Model m;
-  m.gravity = Vec3(0.0, 0.0, -db.g);
-  const int b = m.addBody(0, Joint::free(), rigidInertia(p.mass, p.com, p.inertia_com), "platform");
-  m.addAddedInertia(b, h.addedInertia());
-  return m;
-}
-}  // namespace
-
-FloatingPlatform::FloatingPlatform(const HydroDatabase& db, const PlatformParams& params, const RadiationFit& fit,
-                                   PlatformOptions options)
-    : MultibodySystem(platformModel(db, params, PlatformHydrodynamics(db, params, fit, options))),
-      hydro_(db, params, fit, std::move(options)) {
-  if (!hydro_.options().X_body_ref.p.isZero() || !hydro_.options().X_body_ref.R.isIdentity())
-    throw HydroInputError("platform", 0, "X_body_ref", "FloatingPlatform puts its body origin at the reference point");
-  scratch_.assign(hydro_.radiationStates() + 1, 0.0);
-}
-
-Eigen::VectorXd FloatingPlatform::initialState(const Vec6& eta, const Vec6& u) const {
-  Eigen::VectorXd q = model_.neutralConfiguration(), v = Eigen::VectorXd::Zero(model_.nv);
-  const Mat3 R = zyx(eta(3), eta(4), eta(5));
-  const Quat quat(R);
-  q.head<3>() = eta.head<3>();
-  q(3) = quat.w();
-  q(4) = quat.x();
-  q(5) = quat.y();
-  q(6) = quat.z();
-  v.head<3>() = R.transpose() * u.tail<3>();
-  v.tail<3>() = R.transpose() * u.head<3>();
-  return state(q, v);
-}
-
-void FloatingPlatform::setSteadyRadiation(Eigen::VectorXd& x, double w, const Vec6c& u_hat, double t0) {
-  hydro_.setSteadyRadiation(x.data() + model_.nq + model_.nv, w, u_hat, t0);
-}
-
-Vec6 FloatingPlatform::displacement(const Eigen::VectorXd& x) const {
-  const Quat quat(x(3), x(4), x(5), x(6));
-  return platformDisplacement(SE3(quat.normalized().toRotationMatrix(), x.head<3>()));
-}
-
-Vec6 FloatingPlatform::velocity(const Eigen::VectorXd& x) const {
-  const Quat quat(x(3), x(4), x(5), x(6));
-  const SE3 X(quat.normalized().toRotationMatrix(), x.head<3>());
-  return platformVelocity(X, x.segment<6>(model_.nq));
-}
-
-void FloatingPlatform::recordAccepted(double t, const Eigen::VectorXd& x) { hydro_.recordAccepted(t, velocity(x)); }
-
-Vec6 FloatingPlatform::hydroForce(double t, const Eigen::VectorXd& x) {
-  const Eigen::Map<const Eigen::VectorXd> q(x.data(), model_.nq), v(x.data() + model_.nq, model_.nv);
-  forwardKinematics(model_, data_, q, v);
-  return hydro_.wrench(t, data_.X_world_body[kBody], data_.v[kBody], x.data() + model_.nq + model_.nv,
-                       scratch_.data());
-}
-
-void FloatingPlatform::appliedForces(double t, const ConstVecRef&, const ConstVecRef&, const double* extra, VecRef,
-                                     Force* f_ext, double* extra_dot) {
-  f_ext[kBody] += hydro_.bodyForce(t, data_.X_world_body[kBody], data_.v[kBody], extra, extra_dot);
 }
 
 Vec6c solveRao(const HydroDatabase& db, const Mat6& M, const Mat6& C, const Mat6& B_add, double w, double beta) {

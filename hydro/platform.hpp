@@ -39,13 +39,6 @@ struct PlatformParams {
 /// damping, or a B_linear that is not positive semi-definite.
 void validatePlatformParams(const PlatformParams& p);
 
-/// The documented drilling-platform variant of the VolturnUS-S hull (hydro/README.md): hull
-/// and ballast 1.7838e7 kg at z = -14.4 m (OpenFAST deck inertias), plus drilling equipment
-/// 2.797e6 kg at z = +25 m so that the total mass balances the buoyancy rho V = 2.0635e7 kg
-/// (V = 20132 m^3); 5 % of critical linear heave damping and station keeping with natural
-/// periods of 120 s in surge/sway and 80 s in yaw at 10 % of critical damping.
-PlatformParams volturnusDrillingPlatform(const HydroDatabase& db);
-
 /// Rigid-body mass matrix about the reference point, WAMIT order.
 Mat6 rigidBodyMassMatrix(const PlatformParams& p);
 /// Total linear restoring for frequency-domain analysis: C_buoyancy + gravity terms + springs.
@@ -70,9 +63,9 @@ Vec6 platformDisplacement(const SE3& X_world_body);
 /// WAMIT-ordered world velocity [v; omega] of the reference point from the body twist.
 Vec6 platformVelocity(const SE3& X_world_body, const Motion& v_body);
 
-/// The platform's hydrodynamic force element, reusable in any multibody model (models/ attaches
-/// it to the platform body of the full rig): constant data built once, evaluation allocation-
-/// free. Its radiation states (state-space model) are extra states of the owning system.
+/// The platform's hydrodynamic force element, reusable in any multibody model (models/vessel/
+/// assembles it on the vessel's body, alone or in the rig): constant data built once, evaluation
+/// allocation-free. Its radiation states (state-space model) are extra states of the owning system.
 /// `X_body_ref` (in PlatformOptions) places the WAMIT reference point in the body frame.
 class PlatformHydrodynamics {
  public:
@@ -114,47 +107,6 @@ class PlatformHydrodynamics {
   RadiationStateSpace ss_;
   std::unique_ptr<ConvolutionRadiation> conv_;
   WaveExcitation excitation_;
-};
-
-/// A floating platform on its own: one free-joint body (rigid inertia from PlatformParams plus
-/// A_inf) with a PlatformHydrodynamics force element. State x = (q (7), v (6), radiation states).
-class FloatingPlatform : public MultibodySystem {
- public:
-  FloatingPlatform(const HydroDatabase& db, const PlatformParams& params, const RadiationFit& fit,
-                   PlatformOptions options);
-
-  static constexpr int kBody = 1;  ///< the platform's body index
-
-  /// State for a platform displaced by eta (WAMIT order, rad for angles) moving with the WAMIT
-  /// velocity u; radiation states zero (or set by setSteadyRadiation).
-  Eigen::VectorXd initialState(const Vec6& eta, const Vec6& u) const;
-  /// Periodic steady state of the radiation states (state-space model) and history
-  /// (convolution) for the platform velocity Re(u_hat e^{i w t}), at time t0.
-  void setSteadyRadiation(Eigen::VectorXd& x, double w, const Vec6c& u_hat, double t0);
-
-  Vec6 displacement(const Eigen::VectorXd& x) const;  ///< WAMIT order
-  Vec6 velocity(const Eigen::VectorXd& x) const;      ///< WAMIT order, world axes
-
-  /// Convolution model: record an accepted output point (call from the integrator observer;
-  /// outputs must be spaced exactly historyStep()). No effect for the state-space model.
-  void recordAccepted(double t, const Eigen::VectorXd& x);
-  double historyStep() const { return hydro_.historyStep(); }
-  const RadiationStateSpace& stateSpace() const { return hydro_.stateSpace(); }
-  const PlatformHydrodynamics& hydrodynamics() const { return hydro_; }
-
-  /// Hydrodynamic wrench (WAMIT order, world axes, about the reference point) at the given
-  /// state, for output and tests (not for the RHS path: it computes kinematics itself).
-  Vec6 hydroForce(double t, const Eigen::VectorXd& x);
-
- protected:
-  int extraStates() const override { return hydro_.radiationStates(); }
-  bool needsKinematics() const override { return true; }
-  void appliedForces(double t, const ConstVecRef& q, const ConstVecRef& v, const double* extra, VecRef tau,
-                     Force* f_ext, double* extra_dot) override;
-
- private:
-  PlatformHydrodynamics hydro_;
-  std::vector<double> scratch_;  // dummy derivative storage for hydroForce()
 };
 
 /// Frequency-domain response per unit wave amplitude (WAMIT order, m/m and rad/m):

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "models/rig.hpp"
-#include "models/yaml_input.hpp"
+#include "models/rig/rig.hpp"
+#include "models/input/yaml_input.hpp"
 #include "solver/integrator.hpp"
 
 namespace heavesim {

@@ -1,13 +1,24 @@
 # Fails when a lower layer includes a higher one.
 #   solver/            : Eigen and SUNDIALS only, no file I/O
 #   hydro/, pneumatics/: solver/ (hydro/io and pneumatics/io may read files)
-#   models/            : solver/, hydro/, pneumatics/
+#   models/            : solver/, hydro/, pneumatics/; its rooms, lowest first:
+#     models/input/      : solver/ (readers only)
+#     models/string/     : solver/
+#     models/seven_body/ : solver/
+#     models/vessel/     : solver/, hydro/ (knows nothing of the rig)
+#     models/rig/        : all of the above
+#     models/scenario    : all of the above
 #   app/               : everything
 set(rules
   "solver|hydro/|pneumatics/|models/|app/|yaml-cpp|nlohmann|fstream|iostream|cstdio"
   "hydro|pneumatics/|models/|app/"
   "pneumatics|hydro/|models/|app/"
-  "models|app/")
+  "models|app/"
+  "models/input|hydro/|pneumatics/|models/string/|models/seven_body/|models/vessel/|models/rig/|models/scenario"
+  "models/string|hydro/|pneumatics/|models/input/|models/seven_body/|models/vessel/|models/rig/|models/scenario"
+  "models/seven_body|hydro/|pneumatics/|models/input/|models/string/|models/vessel/|models/rig/|models/scenario"
+  "models/vessel|pneumatics/|models/input/|models/string/|models/seven_body/|models/rig/|models/scenario"
+  "models/rig|models/seven_body/|models/scenario")
 set(bad "")
 foreach(rule IN LISTS rules)
   string(REPLACE "|" ";" parts "${rule}")
@@ -23,7 +34,10 @@ foreach(rule IN LISTS rules)
           list(APPEND bad "${f}: ${l}")
         endif()
       elseif(l MATCHES "[<\"](${forbidden})")
-        list(APPEND bad "${f}: ${l}")
+        # the unit tests of a room of models/ may use the test helpers of the layers below it
+        if(NOT (dir MATCHES "^models/" AND f MATCHES "/tests/" AND l MATCHES "[<\"](solver|hydro|pneumatics)/tests/"))
+          list(APPEND bad "${f}: ${l}")
+        endif()
       endif()
     endforeach()
   endforeach()

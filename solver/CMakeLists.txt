@@ -2,6 +2,7 @@
 add_library(heavesim_solver STATIC
   model.cpp
   algorithms.cpp
+  ode_system.cpp
   integrator.cpp
   sparse_jacobian.cpp
   multibody_system.cpp

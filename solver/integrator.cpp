@@ -48,10 +48,6 @@ const char* jacobianSourceName(JacobianSource s) {
   return "?";
 }
 
-void OdeSystem::jacobian(double, const double*, const double*, double*) {
-  throw std::logic_error("OdeSystem::jacobian called on a system without an analytic Jacobian");
-}
-
 IntegrationError::IntegrationError(double t_, std::string component_, std::string reason_)
     : std::runtime_error("integration failed at t = " + std::to_string(t_) + " s" +
                          (component_.empty() ? "" : " (component " + component_ + ")") + ": " + reason_),

@@ -13,29 +13,10 @@
 
 #include <Eigen/Core>
 
+#include "solver/ode_system.hpp"
 #include "solver/sparse_jacobian.hpp"
 
 namespace heavesim {
-
-/// A first-order ODE system x' = f(t, x).
-class OdeSystem {
- public:
-  virtual ~OdeSystem() = default;
-  virtual int size() const = 0;
-  /// xdot = f(t, x). Must not allocate. May throw; integrators catch exceptions inside
-  /// SUNDIALS callbacks, stop cleanly and rethrow them as IntegrationError.
-  virtual void rhs(double t, const double* x, double* xdot) = 0;
-  /// Name of state component k, for failure reports (e.g. "q[3] body 'crown' revolute").
-  virtual std::string componentName(int k) const { return "x[" + std::to_string(k) + "]"; }
-  /// Structural nonzeros of df/dx (empty = unknown, i.e. dense). Needed for KLU; gives colored
-  /// finite differences when there is no analytic Jacobian. Called once per integration.
-  virtual JacobianPattern jacobianPattern() const { return {}; }
-  /// True if jacobian() is implemented.
-  virtual bool hasJacobian() const { return false; }
-  /// df/dx at (t, x) (f = f(t, x) given): one value per entry of jacobianPattern(), in its
-  /// order. Must not allocate. May throw (handled like rhs()).
-  virtual void jacobian(double t, const double* x, const double* f, double* values);
-};
 
 /// Ida: SUNDIALS IDA on a DAE form of the system (integrateDae, solver/dae.hpp; daeOptions()
 /// maps these options); integrate() rejects it.

@@ -6,7 +6,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "solver/integrator.hpp"
 
 namespace heavesim {
 

@@ -8,21 +8,10 @@
 
 #include <Eigen/Core>
 
+#include "solver/ode_system.hpp"
+
 namespace heavesim {
 
-class OdeSystem;
-
-/// Structural nonzeros (row, col) of df/dx, in a fixed order. An analytic Jacobian writes one
-/// value per entry in that order; repeated entries are summed.
-struct JacobianPattern {
-  std::vector<int> rows, cols;
-  void add(int row, int col) {
-    rows.push_back(row);
-    cols.push_back(col);
-  }
-  size_t size() const { return rows.size(); }
-  bool empty() const { return rows.empty(); }
-};
 
 /// A JacobianPattern in compressed sparse column form with rows sorted in each column,
 /// duplicates merged and the diagonal added; `position[k]` is where entry k of the source

@@ -20,11 +20,11 @@ target_compile_definitions(validation_cli PRIVATE HEAVESIM_VERSION="${PROJECT_VE
 # Floating platform hydrodynamics (issue 4).
 heavesim_add_tests(validation_hydro
   SOURCES hydro_platform_validation.cpp
-  LIBS heavesim_hydro)
+  LIBS heavesim_hydro heavesim_vessel)
 # `heavesim hydro fit|rao` (app/cmd_hydro.cpp) called in-process
 heavesim_add_tests(validation_hydro_cli
   SOURCES hydro_cli_test.cpp ${PROJECT_SOURCE_DIR}/app/cmd_hydro.cpp ${PROJECT_SOURCE_DIR}/app/common.cpp
-  LIBS heavesim_hydro Boost::program_options nlohmann_json::nlohmann_json)
+  LIBS heavesim_hydro heavesim_vessel Boost::program_options nlohmann_json::nlohmann_json)
 target_compile_definitions(validation_hydro_cli PRIVATE HEAVESIM_VERSION="${PROJECT_VERSION}")
 # work-precision table of validation/README.md (a program, not a test)
 add_executable(seven_body_work_precision seven_body_work_precision.cpp)

@@ -13,7 +13,7 @@
 
 #include "hydro/errors.hpp"
 #include "hydro/io/wamit.hpp"
-#include "models/model_file.hpp"
+#include "models/input/model_file.hpp"
 #include "models/scenario.hpp"
 
 namespace fs = std::filesystem;

@@ -15,6 +15,7 @@
 #include "app/common.hpp"
 #include "hydro/io/rao_table.hpp"
 #include "hydro/io/wamit.hpp"
+#include "models/vessel/volturnus.hpp"
 
 namespace heavesim::app {
 int cmdHydro(int argc, char** argv);

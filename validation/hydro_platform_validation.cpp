@@ -9,6 +9,8 @@
 
 #include "hydro/io/wamit.hpp"
 #include "hydro/platform.hpp"
+#include "models/vessel/vessel_ode.hpp"
+#include "models/vessel/volturnus.hpp"
 
 using namespace heavesim;
 

@@ -11,7 +11,8 @@
 #include <gtest/gtest.h>
 
 #include "hydro/platform.hpp"
-#include "models/rig_run.hpp"
+#include "models/rig/attached_rao.hpp"
+#include "models/rig/run.hpp"
 #include "solver/algorithms.hpp"
 
 using namespace heavesim;

@@ -7,7 +7,8 @@
 
 #include <gtest/gtest.h>
 
-#include "models/rig_run.hpp"
+#include "models/rig/run.hpp"
+#include "models/rig/statics.hpp"
 #include "solver/algorithms.hpp"
 
 using namespace heavesim;

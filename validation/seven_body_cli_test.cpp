@@ -12,7 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/common.hpp"
-#include "models/seven_body.hpp"
+#include "models/seven_body/seven_body.hpp"
 
 namespace heavesim::app {
 int cmdValidate(int argc, char** argv);

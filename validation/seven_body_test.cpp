@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "models/seven_body.hpp"
+#include "models/seven_body/seven_body.hpp"
 #include "validation/seven_body_closed_form.hpp"
 
 using namespace heavesim;

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "models/seven_body.hpp"
+#include "models/seven_body/seven_body.hpp"
 
 using namespace heavesim;
 

@@ -1,6 +1,6 @@
 // The hydrodynamic right-hand-side path allocates nothing: radiation (state space and
-// convolution), excitation, hydrostatics and the whole platform RHS run under a counting
-// global operator new.
+// convolution), excitation and hydrostatics run under a counting global operator new (the whole
+// platform RHS: models/vessel/tests/test_vessel_no_alloc.cpp).
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -19,15 +19,11 @@ namespace {
 using Counting = heavesim::testutil::AllocationWindow;
 }  // namespace
 
-TEST(HydroNoAllocation, RadiationExcitationHydrostaticsAndPlatformRhs) {
+TEST(HydroNoAllocation, RadiationExcitationAndHydrostatics) {
   const HydroDatabase db = loadWamitDatabase(test::volturnus1());
   const RadiationFit fit = fitRadiation(db);
   const TriMesh hull = closeAboveWaterline(readGdf(test::volturnus("IEA-15-240-RWT.gdf")), 15.0);
-  const PlatformParams params = volturnusDrillingPlatform(db);
   const WaveField waves = irregularWave(makeSpectrum(4.0, 10.0, 3.3), 50, 0.2, 2.0, 7, 0.3, 0.0, 20.0);
-  Vec6 eta = Vec6::Zero();
-  eta(2) = 0.3;
-  eta(4) = 0.02;
   const Vec6 u = Vec6::Constant(0.05);
 
   const RadiationStateSpace ss = makeRadiationStateSpace(fit);
@@ -44,21 +40,5 @@ TEST(HydroNoAllocation, RadiationExcitationHydrostaticsAndPlatformRhs) {
                                                     9.80665, &waves, 3.0);
     F(0) += h.force.x();
     EXPECT_EQ(c.count(), 0);
-  }
-  for (RadiationModel rad : {RadiationModel::StateSpace, RadiationModel::Convolution}) {
-    for (HydrostaticsModel hs : {HydrostaticsModel::Linear, HydrostaticsModel::Nonlinear}) {
-      PlatformOptions o;
-      o.radiation = rad;
-      o.hydrostatics = hs;
-      o.hull = hull;
-      o.hydrostatics_in_waves = hs == HydrostaticsModel::Nonlinear;
-      o.waves = waves;
-      FloatingPlatform sys(db, params, fit, o);
-      Eigen::VectorXd x = sys.initialState(eta, u), xd(sys.size());
-      Counting c;
-      sys.rhs(3.0, x.data(), xd.data());
-      EXPECT_EQ(c.count(), 0) << "radiation " << static_cast<int>(rad) << " hydrostatics " << static_cast<int>(hs);
-      EXPECT_TRUE(xd.allFinite());
-    }
   }
 }

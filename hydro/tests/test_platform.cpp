@@ -8,6 +8,7 @@
 #include "hydro/io/rao_table.hpp"
 #include "hydro/io/wamit.hpp"
 #include "hydro/platform.hpp"
+#include "hydro/tests/simple_platform.hpp"
 #include "hydro/tests/test_support.hpp"
 
 using namespace heavesim;
@@ -15,13 +16,7 @@ using namespace heavesim;
 namespace {
 constexpr double kPi = std::numbers::pi;
 
-PlatformParams simple() {
-  PlatformParams p;
-  p.mass = 1e6;
-  p.com = Vec3(0, 0, -5);
-  p.inertia_com = Vec3(1e8, 1e8, 2e8).asDiagonal();
-  return p;
-}
+using test::simplePlatform;
 
 // readRaoTable on `text` must fail with a message containing "<path><frag>".
 void expectErr(const std::string& name, const std::string& text, const std::string& frag) {
@@ -45,43 +40,29 @@ void expectMessage(const PlatformParams& p, const std::string& text) {
 }  // namespace
 
 TEST(Platform, ImpossibleParametersAreRejectedByName) {
-  PlatformParams p = simple();
+  PlatformParams p = simplePlatform();
   validatePlatformParams(p);
   p.mass = 0.0;
   expectMessage(p, "platform: mass: must be positive (kg)");
-  p = simple();
+  p = simplePlatform();
   p.inertia_com(0, 0) = -1.0;
   expectMessage(p, "platform: inertia_com: must be positive definite");
-  p = simple();
+  p = simplePlatform();
   p.inertia_com(0, 1) = 5e7;
   expectMessage(p, "platform: inertia_com: must be symmetric");
-  p = simple();
+  p = simplePlatform();
   p.B_linear(2, 2) = -1.0;
   expectMessage(p, "platform: B_linear: must be positive semi-definite");
-  p = simple();
+  p = simplePlatform();
   p.k_yaw = -1.0;
   expectMessage(p, "platform: k_yaw: must be >= 0");
-  p = simple();
+  p = simplePlatform();
   p.B_quadratic(4) = -2.0;
   expectMessage(p, "platform: B_quadratic[4]: must be >= 0");
 }
 
-TEST(Platform, DrillingPresetBalancesBuoyancyAndIsStable) {
-  const HydroDatabase db = loadWamitDatabase(test::volturnus1());
-  const PlatformParams p = volturnusDrillingPlatform(db);
-  EXPECT_NEAR(p.mass, 1025.0 * 20132.0, 1.0);  // = rho V: weight balances buoyancy
-  // composite centre of mass of hull (1.7838e7 kg at -14.4 m) and equipment at +25 m
-  EXPECT_NEAR(p.com.z(), (1.7838e7 * -14.4 + (1025.0 * 20132.0 - 1.7838e7) * 25.0) / p.mass, 1e-9);
-  const Mat6 C = totalRestoring(db, p);
-  EXPECT_GT(C(3, 3), 0.0);
-  EXPECT_GT(C(4, 4), 0.0);
-  EXPECT_NEAR(C(3, 3), db.C_buoyancy(3, 3) - p.mass * db.g * p.com.z(), 1.0);
-  // surge station keeping: natural period 120 s with the low-frequency added mass
-  EXPECT_NEAR(2 * kPi * std::sqrt((p.mass + db.addedMass(2 * kPi / 120)(0, 0)) / p.k_surge), 120.0, 1e-6);
-}
-
 TEST(Platform, RigidBodyMassMatrixFollowsWamitConvention) {
-  const PlatformParams p = simple();
+  const PlatformParams p = simplePlatform();
   const Mat6 M = rigidBodyMassMatrix(p);
   EXPECT_DOUBLE_EQ(M(0, 0), 1e6);
   EXPECT_DOUBLE_EQ(M(0, 4), 1e6 * -5.0);  // M15 = m z_G
@@ -155,35 +136,6 @@ TEST(Platform, RaoCsvRoundTripAndErrors) {
   expectErr("dup.csv", csv + csv.substr(csv.find('\n') + 1), ":4: period_s: period 6 s appears twice");
 }
 
-TEST(Platform, HydrodynamicsElementWithOffsetReferencePoint) {
-  // the same reference-point motion seen from a body whose origin is elsewhere gives the same
-  // WAMIT wrench, and a body-frame force that is that wrench moved to the body origin
-  const HydroDatabase db = loadWamitDatabase(test::volturnus1());
-  const RadiationFit fit = fitRadiation(db);
-  const PlatformParams p = volturnusDrillingPlatform(db);
-  PlatformOptions o;
-  o.waves = regularWave(1.0, 9.0, 0.4);
-  PlatformHydrodynamics at_ref(db, p, fit, o);
-  const SE3 X_b_r(SE3::Identity().R, Vec3(2.0, -1.0, 30.0));  // reference point 30 m above the body origin
-  o.X_body_ref = X_b_r;
-  PlatformHydrodynamics offset(db, p, fit, o);
-  const SE3 X_w_r(axisAngle(Vec3(0.3, 1, 0.1).normalized(), 0.03), Vec3(0.5, 0.2, -0.4));
-  const Motion v_r = motion(Vec3(0.01, -0.02, 0.005), Vec3(0.3, 0.1, -0.2));
-  const SE3 X_w_b = X_w_r * X_b_r.inverse();
-  const Motion v_b = X_b_r.actMotion(v_r);  // same rigid motion, body coordinates
-  std::vector<double> x(at_ref.radiationStates(), 0.01), d1(x.size()), d2(x.size());
-  const Vec6 F1 = at_ref.wrench(5.0, X_w_r, v_r, x.data(), d1.data());
-  const Vec6 F2 = offset.wrench(5.0, X_w_b, v_b, x.data(), d2.data());
-  EXPECT_LT((F1 - F2).norm(), 1e-9 * F1.norm());
-  for (std::size_t k = 0; k < x.size(); ++k) EXPECT_NEAR(d1[k], d2[k], 1e-12 * (1 + std::abs(d1[k])));
-  const Force f_r = at_ref.bodyForce(5.0, X_w_r, v_r, x.data(), d1.data());
-  const Force f_b = offset.bodyForce(5.0, X_w_b, v_b, x.data(), d2.data());
-  EXPECT_LT((f_b - X_b_r.actForce(f_r)).norm(), 1e-9 * f_r.norm());
-  // added inertia moved with the reference point: same kinetic energy for the same motion
-  EXPECT_NEAR(v_b.dot(offset.addedInertia() * v_b), v_r.dot(at_ref.addedInertia() * v_r),
-              1e-9 * v_r.dot(at_ref.addedInertia() * v_r));
-}
-
 TEST(Platform, RemainingInputMessages) {
   RaoTable t;
   t.period = {6.0};
@@ -227,16 +179,13 @@ TEST(Platform, RemainingInputMessages) {
   h.layers = 1;
   h.pontoons.push_back({Vec3::Zero(), 0.0, 1.0, 1.0, 0.0});
   EXPECT_EQ(msg([&] { buildHull(h); }), "hull: pontoons[0].length: must be positive, got 0.000000");
-  // platform: nonlinear hydrostatics without a hull; FloatingPlatform with an offset reference
+  // platform: nonlinear hydrostatics without a hull (FloatingPlatform with an offset reference:
+  // models/vessel/tests)
   const HydroDatabase db = loadWamitDatabase(test::volturnus1());
   RadiationFit none;
   PlatformOptions o;
   o.radiation = RadiationModel::None;
   o.hydrostatics = HydrostaticsModel::Nonlinear;
-  EXPECT_EQ(msg([&] { PlatformHydrodynamics(db, simple(), none, o); }),
+  EXPECT_EQ(msg([&] { PlatformHydrodynamics(db, simplePlatform(), none, o); }),
             "platform: hull: nonlinear hydrostatics needs a closed hull mesh");
-  o.hydrostatics = HydrostaticsModel::Linear;
-  o.X_body_ref = SE3(Mat3::Identity(), Vec3(0, 0, 1));
-  EXPECT_EQ(msg([&] { FloatingPlatform(db, simple(), none, o); }),
-            "platform: X_body_ref: FloatingPlatform puts its body origin at the reference point");
 }

@@ -1,0 +1,110 @@
+#include "models/rig/ode.hpp"
+
+#include "models/rig/extras.hpp"
+#include "solver/algorithms.hpp"
+
+namespace heavesim {
+
+RigOde::RigOde(Rig& rig)
+    : rig_(rig),
+      nq_(rig.system().model().nq),
+      nv_(rig.system().model().nv),
+      ne_(rig.extraLayout().size),
+      qdd_(nv_),
+      lambda_(rig.system().nc()),
+      qdot_(nq_),
+      xdot_(nq_ + nv_ + ne_) {}
+
+void RigOde::rhs(double t, const double* x, double* xdot) {
+  const Eigen::Map<const Eigen::VectorXd> q(x, nq_), v(x + nq_, nv_);
+  Eigen::Map<Eigen::VectorXd> qd(xdot, nq_), vd(xdot + nq_, nv_);
+  rig_.extras().evaluate(t, q, v, x + nq_ + nv_, xdot + nq_ + nv_);
+  ConstrainedMultibody& sys = rig_.system();
+  sys.accelerations(t, q, v, rig_.params_.baumgarte_alpha, rig_.params_.baumgarte_beta, vd, lambda_);
+  configurationRate(sys.model(), q, v, qd);
+  rig_.extras().finish(t, q, v, vd, x + nq_ + nv_, xdot + nq_ + nv_);
+}
+
+double RigOde::hydroHeaveAcceleration(const double* x, const double* xdot) const {
+  const Model& m = rig_.sys_->model();
+  const int qp = m.idx_q[rig_.layout_.platform], vp = m.idx_v[rig_.layout_.platform];
+  return RigPlatform::heaveAcceleration(x + qp, x + nq_ + vp, xdot + nq_ + vp);
+}
+
+JacobianPattern RigOde::jacobianPattern() const {
+  // rig block (q, v, AHC and radiation states) dense, then the string's couplings and band
+  JacobianPattern p;
+  const int nr = stringOffset();
+  for (int c = 0; c < nr; ++c)
+    for (int r = 0; r < nr; ++r) p.add(r, c);
+  std::vector<std::pair<int, int>> s;
+  rig_.extras_->stringJacobianPattern(nq_, nv_, 0, nq_, nq_ + nv_, s);
+  for (const auto& [r, c] : s) p.add(r, c);
+  return p;
+}
+
+std::string RigOde::componentName(int k) const {
+  if (k < nq_) return rig_.sys_->coordinateName(k);
+  if (k < nq_ + nv_) return "v[" + std::to_string(k - nq_) + "]";
+  return rig_.extras_->componentName(k - nq_ - nv_);
+}
+
+RigOutputs RigOde::outputs(double t, const Eigen::VectorXd& x) {
+  rhs(t, x.data(), xdot_.data());
+  const RigLayout& L = rig_.layout_;
+  const Rig& r = rig_;
+  RigOutputs o;
+  o.stroke = x[L.q_stroke];
+  o.stroke_rate = x[nq_ + L.v_stroke];
+  o.stroke_acceleration = xdot_[nq_ + L.v_stroke];
+  if (r.platform_) {
+    const Model& m = r.sys_->model();
+    const int qp = m.idx_q[L.platform], vp = m.idx_v[L.platform];
+    const PlatformKinematics k = r.platform_->kinematics(x.data() + qp, x.data() + nq_ + vp, o.stroke, o.stroke_rate);
+    o.platform = {k.eta(2), k.u(2), hydroHeaveAcceleration(x.data(), xdot_.data())};
+    o.platform_displacement = k.eta;
+    o.crown_heave = k.crown_z;
+    o.crown_heave_rate = k.crown_zd;
+  } else {
+    o.platform = platformHeave(r.params_.platform, t);
+    o.crown_heave = o.platform.z + o.stroke;
+    o.crown_heave_rate = o.platform.zd + o.stroke_rate;
+  }
+  double X = 0.0;
+  for (int k = 0; k < 2; ++k) {
+    o.extension[k] = x[L.q_rod[k]];
+    X += o.extension[k];
+    if (r.params_.friction_enabled) o.friction_force += sealFriction(r.friction_, x[nq_ + L.v_rod[k]]);
+  }
+  const GasSpringState gs = gasSpring(r.gas_, X);
+  o.gas_volume = gs.volume;
+  o.gas_pressure = gs.pressure;
+  o.cylinder_force = gs.force;
+  o.gas_energy = gasSpringEnergy(r.gas_, X);
+  o.end_stop_force = endStop(r.params_.end_stops, o.stroke, o.stroke_rate).force;
+  o.ahc_force = r.ahc_.enabled ? x[nq_ + nv_ + r.extra_layout_.ahc + 1] : 0.0;
+  const double g = r.params_.drill_string.gravity;
+  ConstrainedMultibody& sys = rig_.system();
+  const Model& m = sys.model();
+  if (r.string_) {  // the drill-line tension
+    const TopPoint top = r.extras_->stringTop(x.head(nq_), x.segment(nq_, nv_), t);
+    const double* xs = x.data() + nq_ + nv_ + r.extra_layout_.string;
+    o.hook_load = r.string_->topForce(top, xs);
+    const StringEnergy en = r.string_->energy(top, xs);
+    o.string_kinetic_energy = en.kinetic;
+    o.string_elastic_energy = en.elastic;
+  } else if (r.platform_) {  // the string's earth-frame vertical acceleration from the kinematics
+    forwardKinematics(m, sys.data(), x.head(nq_), x.segment(nq_, nv_), xdot_.segment(nq_, nv_));
+    o.hook_load = r.load_.string_mass * (g + pointAcceleration(sys.data(), L.string, r.string_com_).z()) - r.buoyancy_;
+  } else {
+    o.hook_load = r.load_.string_mass * (g + o.platform.zdd + o.stroke_acceleration) - r.buoyancy_;
+  }
+  o.constraint_residual = sys.positionResidual(x.head(nq_));
+  forwardKinematics(m, sys.data(), x.head(nq_), x.segment(nq_, nv_));
+  o.kinetic_energy = kineticEnergy(m, sys.data());
+  o.potential_energy = potentialEnergy(m, sys.data());
+  if (L.string >= 0) o.potential_energy -= r.buoyancy_ * sys.data().X_world_body[L.string].p.z();
+  return o;
+}
+
+}  // namespace heavesim

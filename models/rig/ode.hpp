@@ -1,0 +1,68 @@
+// The rig as an OdeSystem (RK4 / CVODE): x = (q, v, e), the closures by Baumgarte
+// stabilisation, the extra states e from RigExtras (models/rig/extras.hpp); and the output
+// quantities at one state (also for the DAE form's states).
+#pragma once
+
+#include <string>
+
+#include <Eigen/Core>
+
+#include "models/rig/rig.hpp"
+#include "solver/ode_system.hpp"
+#include "solver/spatial.hpp"
+
+namespace heavesim {
+
+/// Output quantities at one state.
+struct RigOutputs {
+  PlatformState platform;               ///< heave of the platform (hydrodynamic: of its reference point), earth frame
+  Vec6 platform_displacement = Vec6::Zero();  ///< hydrodynamic mode: WAMIT [x y z roll pitch yaw] of the reference point, m and rad
+  double stroke = 0.0, stroke_rate = 0.0, stroke_acceleration = 0.0;  ///< m, m/s, m/s^2 (relative to the derrick)
+  double crown_heave = 0.0, crown_heave_rate = 0.0;   ///< earth frame, m, m/s
+  double extension[2]{};                ///< cylinder extensions, m
+  double gas_volume = 0.0, gas_pressure = 0.0;        ///< m^3, Pa
+  double cylinder_force = 0.0;          ///< axial gas force of each cylinder A_C p, N
+  double friction_force = 0.0;          ///< sum of both cylinders' seal friction along their axes, N
+  double end_stop_force = 0.0;          ///< along +s, N
+  double ahc_force = 0.0;               ///< on the crown block, + up, N
+  /// Rigid string: force in the hook carrying the drill string (weight in mud + inertia), N.
+  /// Elastic string: the drill-line tension (string, travelling block and top drive), N.
+  double hook_load = 0.0;
+  double constraint_residual = 0.0;     ///< max |g|, m or rad
+  /// J (platform frame; potential incl. buoyancy). Hydrodynamic mode: earth frame, all bodies
+  /// including the platform and its added inertia, no hydrostatic energy.
+  double kinetic_energy = 0.0, potential_energy = 0.0, gas_energy = 0.0;
+  /// Elastic string: kinetic and dynamic strain energy (segments, drill line, contact) relative to
+  /// its static equilibrium, J; 0 with the rigid string. With the static hook load W acting on the
+  /// crown block, E = kinetic + potential + gas + W (z_crown - z_crown(0)) + string energies is
+  /// conserved when nothing dissipates.
+  double string_kinetic_energy = 0.0, string_elastic_energy = 0.0;
+};
+
+/// x = (q, v, e): the rig as an OdeSystem (CVODE / RK4), constraints by Baumgarte stabilisation.
+class RigOde : public OdeSystem {
+ public:
+  explicit RigOde(Rig& rig);
+  int size() const override { return nq_ + nv_ + ne_; }
+  void rhs(double t, const double* x, double* xdot) override;
+  std::string componentName(int k) const override;
+  /// Structural pattern of df/dx: the rig block (q, v, AHC states) dense; with the elastic string
+  /// also its band, the dependence of the rig accelerations on the top node (u_0, v_0) through the
+  /// line tension and of the top node's acceleration on the stroke (q_s, v_s) through the drill
+  /// line. Gives CVODE BDF + KLU with colored differences (no analytic Jacobian).
+  JacobianPattern jacobianPattern() const override;
+  /// Output quantities at (t, x) (evaluates the right-hand side once; not for the hot path).
+  /// Also for the DAE form: x = the first nq + nv + ne entries of its y.
+  RigOutputs outputs(double t, const Eigen::VectorXd& x);
+  int stringOffset() const { return nq_ + nv_ + rig_.extraLayout().string; }  ///< index of u_0 of the elastic string
+
+ private:
+  // hydrodynamic platform: the platform's heave acceleration from the solved accelerations
+  double hydroHeaveAcceleration(const double* x, const double* xdot) const;
+
+  Rig& rig_;
+  int nq_, nv_, ne_;
+  Eigen::VectorXd qdd_, lambda_, qdot_, xdot_;
+};
+
+}  // namespace heavesim

@@ -1,0 +1,292 @@
+// The rig model: topology, redundant rows, static balance and stiffness against the closed-form
+// inclined-cylinder statics (pneumatics/inclined_cylinder), platform motion, parameter errors,
+// and no allocation on the right-hand side.
+#include <cmath>
+#include <cstdlib>
+#include <new>
+
+#include <gtest/gtest.h>
+
+#include "models/rig/ode.hpp"
+#include "models/rig/rig.hpp"
+#include "pneumatics/inclined_cylinder.hpp"
+
+#include "solver/tests/alloc_counter.hpp"
+#include "models/rig/tests/rig_errors.hpp"
+
+namespace {
+long allocations() { return heavesim::testutil::allocationCount(); }
+}  // namespace
+
+using namespace heavesim;
+
+namespace {
+
+/// Everything but the crown block and the hanging load nearly massless: the mechanism reduces to
+/// the two inclined cylinders of the closed form.
+RigParams lightParts() {
+  RigParams p;
+  p.masses.ahc_rod = 1e-3;
+  p.masses.cylinder_tube = 1e-3;
+  p.masses.cylinder_rod = 1e-3;
+  p.masses.rocker_link = 1e-3;
+  return p;
+}
+
+double totalStaticLoad(const RigParams& p) {
+  const DrillStringLoad l = drillStringLoad(p.drill_string);
+  return l.static_load + (p.masses.crown_block + p.masses.ahc_rod) * p.drill_string.gravity;
+}
+
+}  // namespace
+
+TEST(Rig, TopologyOneDegreeOfFreedomAndRedundantPlanarRowsRemoved) {
+  Rig rig{RigParams{}};
+  const Model& m = rig.system().model();
+  EXPECT_EQ(m.nv, 9);  // stroke, 2 x (tube, rod), 2 x (lower, upper)
+  EXPECT_EQ(rig.system().nc(), 8);
+  EXPECT_EQ(m.nv - rig.system().nc(), 1);
+  // 4 revolute closures x 5 rows, of which 3 each are redundant in the plane
+  ASSERT_EQ(rig.redundancy().dropped.size(), 12u);
+  for (const std::string& msg : rig.redundancy().messages) EXPECT_NE(msg.find("_crown"), std::string::npos) << msg;
+}
+
+TEST(Rig, StaticBalancePressureEqualsInclinedCylinderClosedForm) {
+  const RigParams p = lightParts();
+  Rig rig(p);
+  GasSpringParams gas = rig.gas();
+  const InclinedCylinderGeometry geo{p.geometry.cylinder_offset, p.geometry.cylinder_height};
+  const double expected = inclinedStaticBalancePressure(totalStaticLoad(p), gas, geo);
+  EXPECT_NEAR(rig.referencePressure() / expected, 1.0, 1e-7);
+  // and the generalised force at mid-stroke vanishes
+  EXPECT_NEAR(rig.statics(0.0).force, 0.0, 1e-6);
+}
+
+TEST(Rig, StiffnessAlongTheStrokeEqualsInclinedCylinderClosedForm) {
+  const RigParams p = lightParts();
+  Rig rig(p);
+  const InclinedCylinderGeometry geo{p.geometry.cylinder_offset, p.geometry.cylinder_height};
+  const double W = totalStaticLoad(p);
+  // the gas term alone is n W A_tot cos / V ~ 5 kN/m: compare on that scale
+  const double scale = gasSpringStiffness(rig.gas(), 0.0);
+  for (double s : {-3.0, -1.0, 0.0, 0.5, 2.0, 3.5}) {
+    const InclinedCylinderState cf = inclinedCylinder(rig.gas(), geo, s);
+    const Rig::Statics st = rig.statics(s);
+    EXPECT_NEAR(st.force, cf.vertical_force - W, 1e-6 * W) << "s = " << s;
+    EXPECT_NEAR(rig.stiffness(s), cf.vertical_stiffness, 2e-4 * scale) << "s = " << s;
+    EXPECT_NEAR(st.extension, cf.extension, 1e-9) << "s = " << s;
+    EXPECT_NEAR(st.gas_pressure / cf.pressure, 1.0, 1e-10) << "s = " << s;
+  }
+}
+
+TEST(Rig, PlatformHeaveRampIsSmoothAndConsistent) {
+  PlatformMotion m;
+  m.phase = 0.7;
+  EXPECT_EQ(platformHeave(m, 0.0).z, 0.0);
+  EXPECT_EQ(platformHeave(m, 0.0).zd, 0.0);
+  EXPECT_EQ(platformHeave(m, 0.0).zdd, 0.0);
+  const double h = 1e-5;
+  for (double t : {3.0, 30.0, 59.9, 60.1, 200.0}) {
+    const PlatformState a = platformHeave(m, t - h), b = platformHeave(m, t + h), c = platformHeave(m, t);
+    EXPECT_NEAR((b.z - a.z) / (2 * h), c.zd, 1e-7) << t;
+    EXPECT_NEAR((b.zd - a.zd) / (2 * h), c.zdd, 1e-7) << t;
+  }
+  const PlatformState s = platformHeave(m, 100.0);
+  EXPECT_NEAR(s.z, 0.1491 * 4.0 * std::sin(2 * M_PI * 10.0 + 0.7), 1e-12);
+  m.waves = false;
+  EXPECT_EQ(platformHeave(m, 100.0).z, 0.0);
+}
+
+TEST(Rig, RightHandSideDoesNotAllocate) {
+  for (const DrillStringModel model : {DrillStringModel::Rigid, DrillStringModel::Elastic}) {
+    RigParams p;
+    p.friction_enabled = true;
+    p.ahc.params.enabled = true;
+    p.ahc.params.friction_compensation = 1.0;
+    p.string_model = model;  // elastic: 200 segments, 402 string states after the rig's
+    Rig rig(p);
+    RigOde ode(rig);
+    Eigen::VectorXd x = rig.initialState(), xd(x.size());
+    const int ahc_force = ode.stringOffset() - 1;
+    x[ahc_force] = 1e4;
+    if (model == DrillStringModel::Elastic) x[ode.stringOffset()] = 1e-3, x[ode.stringOffset() + 1] = 1e-2;
+    ode.rhs(0.0, x.data(), xd.data());  // warm-up
+    const long before = allocations();
+    for (int k = 0; k < 100; ++k) ode.rhs(70.0 + 0.01 * k, x.data(), xd.data());
+    EXPECT_EQ(allocations() - before, 0);
+    EXPECT_TRUE(xd.allFinite());
+  }
+}
+
+TEST(Rig, ParameterErrorsNameTheField) {
+  const auto expectError = testutil::expectRigError;
+  RigParams p;
+  p.masses.crown_block = -1.0;
+  expectError(p, "masses.crown_block", "expected a mass > 0 kg, got -1");
+  p = RigParams{};
+  p.gas.piston_area = 0.0;
+  expectError(p, "dsc.piston_area", "expected an area > 0 m^2, got 0");
+  p = RigParams{};
+  p.gas.vessel_volumes = {16.0, -1.0};
+  expectError(p, "dsc.vessel_volumes", "expected volumes > 0 m^3, got -1");
+  p = RigParams{};
+  p.initial_stroke = 4.0;
+  expectError(p, "dsc.initial_stroke", "expected a stroke inside the end stops [-3.81, 3.81] m, got 4");
+  p = RigParams{};
+  p.geometry.rocker_lower_length = 1.0;
+  expectError(p, "geometry.rocker_lower_length", "expected rocker links that reach the crown-block pin");
+  p = RigParams{};
+  p.geometry.cylinder_height = 3.0;
+  expectError(p, "geometry.cylinder_height", "expected the derrick pin below the crown-block pin");
+  p = RigParams{};
+  p.gas.polytropic_exponent = 1.6;
+  expectError(p, "dsc.polytropic_exponent", "expected an exponent in [1, 1.4], got 1.6");
+  p = RigParams{};
+  p.drill_string.mud_density = 8000.0;
+  expectError(p, "drill_string.mud_density", "expected a density below the steel density 7850 kg/m^3, got 8000");
+}
+
+// --- hydrodynamic platform (models/rig_platform.hpp) ----------------------------------------
+
+namespace {
+RigParams hydroParams(RadiationModel radiation) {
+  RigParams p;
+  p.hydrodynamic.enabled = true;
+  p.hydrodynamic.radiation = radiation;
+  return p;
+}
+}  // namespace
+
+TEST(RigHydro, RightHandSideDoesNotAllocate) {
+  RigParams p = hydroParams(RadiationModel::StateSpace);
+  p.friction_enabled = true;
+  p.ahc.params.enabled = true;
+  p.ahc.params.feedforward_acceleration_gain = 1e4;
+  p.ahc.params.friction_compensation = 1.0;
+  Rig rig(p);
+  RigOde ode(rig);
+  ASSERT_GT(rig.platform()->radiationStates(), 0);
+  Eigen::VectorXd x = rig.initialState(), xd(x.size());
+  ASSERT_EQ(x.size(), ode.size());
+  for (int k = ode.size() - rig.platform()->radiationStates(); k < ode.size(); ++k) x[k] = 1e-3 * (k % 7);
+  x[2] = 0.3;                                  // platform heave
+  x[rig.system().model().nq + 4] = 0.01;       // pitch rate
+  ode.rhs(0.0, x.data(), xd.data());  // warm-up
+  const long before = allocations();
+  for (int k = 0; k < 100; ++k) ode.rhs(70.0 + 0.01 * k, x.data(), xd.data());
+  EXPECT_EQ(allocations() - before, 0);
+  EXPECT_TRUE(xd.allFinite());
+  // the radiation states move (the force element wrote their rates into xdot)
+  EXPECT_GT(xd.tail(rig.platform()->radiationStates()).norm(), 0.0);
+}
+
+TEST(RigHydro, MassBudgetFloatsTheRigAtItsDraft) {
+  RigParams p = hydroParams(RadiationModel::None);
+  p.platform.waves = false;
+  Rig rig(p);
+  const PlatformMassBudget& b = rig.platform()->budget();
+  const double g = p.drill_string.gravity, rho = rig.platform()->database().rho;
+  // rig bodies (derrick 1 t, AHC tube 1 t, AHC rod, crown block, 2 cylinders, 4 links, travelling
+  // block, top drive) and the string
+  const double rig_mass = 2000.0 + p.masses.ahc_rod + p.masses.crown_block + 2 * (p.masses.cylinder_tube + p.masses.cylinder_rod) +
+                          4 * p.masses.rocker_link + p.drill_string.travelling_block_mass +
+                          p.drill_string.top_drive_mass + rig.drillString().string_mass;
+  EXPECT_NEAR(b.rig_mass, rig_mass, 1e-6);
+  EXPECT_NEAR((b.platform_mass + b.rig_mass) * g - rig.buoyancy(), rho * g * b.displaced_volume, 1e-6 * rho * g * b.displaced_volume);
+  // at rest every acceleration vanishes: platform, mechanism, radiation
+  RigOde ode(rig);
+  const Eigen::VectorXd x = rig.initialState();
+  Eigen::VectorXd xd(x.size());
+  ode.rhs(0.0, x.data(), xd.data());
+  EXPECT_LT(xd.cwiseAbs().maxCoeff(), 1e-9) << xd.transpose();
+  // and the static force along the stroke is that of the prescribed-mode rig (same p_G0)
+  RigParams pp = p;
+  pp.hydrodynamic.enabled = false;
+  Rig prescribed(pp);
+  EXPECT_NEAR(rig.referencePressure(), prescribed.referencePressure(), 1e-9 * prescribed.referencePressure());
+}
+
+TEST(RigHydro, PlatformAndCrownKinematicsAgreeWithTheKernel) {
+  RigParams p = hydroParams(RadiationModel::None);
+  Rig rig(p);
+  RigOde ode(rig);
+  const Model& m = rig.system().model();
+  const RigLayout& L = rig.layout();
+  Eigen::VectorXd x = rig.initialState();
+  // platform displaced, pitched and rolled, moving; stroke and stroke rate non-zero
+  x.segment<3>(0) = Vec3(0.4, -0.2, 0.7);
+  const Quat qr(axisAngle(Vec3(0.3, 1.0, 0.1).normalized(), 0.05));
+  x[3] = qr.w(), x[4] = qr.x(), x[5] = qr.y(), x[6] = qr.z();
+  x.segment<6>(m.nq) << 0.01, -0.02, 0.005, 0.3, -0.1, 0.4;
+  const RigOutputs o = ode.outputs(10.0, x);
+  Eigen::VectorXd xd(x.size());
+  ode.rhs(10.0, x.data(), xd.data());
+  Data& d = rig.system().data();
+  forwardKinematics(m, d, x.head(m.nq), x.segment(m.nq, m.nv), xd.segment(m.nq, m.nv));
+  const double H = p.hydrodynamic.crown_height;
+  EXPECT_NEAR(o.crown_heave, pointPosition(d, L.crown, Vec3::Zero()).z() - H, 1e-12);
+  EXPECT_NEAR(o.crown_heave_rate, pointVelocity(d, L.crown, Vec3::Zero()).z(), 1e-12);
+  EXPECT_NEAR(o.platform.z, 0.7, 1e-15);
+  EXPECT_NEAR(o.platform.zd, pointVelocity(d, L.platform, Vec3::Zero()).z(), 1e-12);
+  EXPECT_NEAR(o.platform.zdd, pointAcceleration(d, L.platform, Vec3::Zero()).z(), 1e-9);
+  EXPECT_NEAR(o.platform_displacement(4), std::asin(-qr.toRotationMatrix()(2, 0)), 1e-12);
+}
+
+TEST(RigHydro, ErrorsNameTheField) {
+  // a rig heavier than the drilling variant's 2.797e6 kg of equipment cannot float at the draft
+  RigParams p = hydroParams(RadiationModel::None);
+  p.drill_string.top_drive_mass = 3e6;
+  try {
+    validateHydrodynamicPlatform(p);
+    ADD_FAILURE() << "no error";
+  } catch (const RigParameterError& e) {
+    EXPECT_EQ(e.field, "platform.mode");
+    EXPECT_NE(e.message.find("expected rig bodies lighter than the platform's drilling equipment"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(Rig{p}, RigParameterError);
+  // the bundled database missing
+  const char* old = std::getenv("HEAVESIM_SOURCE_DIR");
+  const std::string keep = old ? old : "";
+  setenv("HEAVESIM_SOURCE_DIR", "/nonexistent", 1);
+  try {
+    validateHydrodynamicPlatform(hydroParams(RadiationModel::None));
+    ADD_FAILURE() << "no error";
+  } catch (const RigParameterError& e) {
+    EXPECT_EQ(e.field, "platform.mode");
+    EXPECT_NE(e.message.find("expected a usable hydrodynamic platform, got: "), std::string::npos) << e.what();
+    EXPECT_NE(e.message.find("/nonexistent/hydro/data/volturnus_s/"), std::string::npos) << e.what();
+  }
+  if (old) setenv("HEAVESIM_SOURCE_DIR", keep.c_str(), 1); else unsetenv("HEAVESIM_SOURCE_DIR");
+  // crown height too low for the top drive to clear the water
+  p = hydroParams(RadiationModel::None);
+  p.hydrodynamic.crown_height = 20.0;
+  EXPECT_THROW(validate(p), RigParameterError);
+}
+
+// Two-way coupling: the AHC force is internal (crown block up, derrick and platform down), so at
+// rest in calm water the vertical momentum of all bodies, added mass included, does not change:
+// sum m_i a_z(com_i) + (A_inf a_ref)_heave = 0, while the crown block alone accelerates.
+TEST(RigHydro, InternalAhcForceConservesVerticalMomentum) {
+  RigParams p = hydroParams(RadiationModel::None);
+  p.platform.waves = false;
+  p.ahc.params.enabled = true;
+  Rig rig(p);
+  RigOde ode(rig);
+  const Model& m = rig.system().model();
+  Eigen::VectorXd x = rig.initialState(), xd(x.size());
+  x[m.nq + m.nv + 1] = 1e5;  // actuator force state, N
+  ode.rhs(0.0, x.data(), xd.data());
+  Data& d = rig.system().data();
+  forwardKinematics(m, d, x.head(m.nq), x.segment(m.nq, m.nv), xd.segment(m.nq, m.nv));
+  double rate = 0.0;
+  for (int i = 1; i < m.nbodies(); ++i) rate += m.mass[i] * pointAcceleration(d, i, m.com[i]).z();
+  Vec6 a_ref;  // WAMIT order: linear then angular (platform at rest, axes = world axes)
+  a_ref << xd.segment<3>(m.nq + 3), xd.segment<3>(m.nq);
+  const Mat6 A = 0.5 * (rig.platform()->database().A_inf + rig.platform()->database().A_inf.transpose());
+  rate += (A * a_ref)(2);
+  EXPECT_NEAR(rate, 0.0, 1e-6 * 1e5);
+  // the crown block goes up, the platform down
+  EXPECT_GT(xd[m.nq + rig.layout().v_stroke], 0.0);
+  EXPECT_LT(xd[m.nq + 5], 0.0);
+}

@@ -1,0 +1,44 @@
+// The interface every integrated system implements: x' = f(t, x) with, optionally, the structural
+// pattern of df/dx and an analytic Jacobian. Its own unit so that the integrators
+// (solver/integrator.hpp) and the sparse Jacobian machinery (solver/sparse_jacobian.hpp) both
+// build on it without including each other.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace heavesim {
+
+/// Structural nonzeros (row, col) of df/dx, in a fixed order. An analytic Jacobian writes one
+/// value per entry in that order; repeated entries are summed.
+struct JacobianPattern {
+  std::vector<int> rows, cols;
+  void add(int row, int col) {
+    rows.push_back(row);
+    cols.push_back(col);
+  }
+  size_t size() const { return rows.size(); }
+  bool empty() const { return rows.empty(); }
+};
+
+/// A first-order ODE system x' = f(t, x).
+class OdeSystem {
+ public:
+  virtual ~OdeSystem() = default;
+  virtual int size() const = 0;
+  /// xdot = f(t, x). Must not allocate. May throw; integrators catch exceptions inside
+  /// SUNDIALS callbacks, stop cleanly and rethrow them as IntegrationError.
+  virtual void rhs(double t, const double* x, double* xdot) = 0;
+  /// Name of state component k, for failure reports (e.g. "q[3] body 'crown' revolute").
+  virtual std::string componentName(int k) const { return "x[" + std::to_string(k) + "]"; }
+  /// Structural nonzeros of df/dx (empty = unknown, i.e. dense). Needed for KLU; gives colored
+  /// finite differences when there is no analytic Jacobian. Called once per integration.
+  virtual JacobianPattern jacobianPattern() const { return {}; }
+  /// True if jacobian() is implemented.
+  virtual bool hasJacobian() const { return false; }
+  /// df/dx at (t, x) (f = f(t, x) given): one value per entry of jacobianPattern(), in its
+  /// order. Must not allocate. May throw (handled like rhs()).
+  virtual void jacobian(double t, const double* x, const double* f, double* values);
+};
+
+}  // namespace heavesim
