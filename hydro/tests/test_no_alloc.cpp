@@ -7,9 +7,8 @@
 #include <cstdlib>
 #include <new>
 
-#include "hydro/io/wamit.hpp"
 #include "hydro/platform.hpp"
-#include "hydro/tests/test_support.hpp"
+#include "hydro/tests/no_alloc_case.hpp"
 
 #include "solver/tests/alloc_counter.hpp"
 
@@ -20,10 +19,11 @@ using Counting = heavesim::testutil::AllocationWindow;
 }  // namespace
 
 TEST(HydroNoAllocation, RadiationExcitationAndHydrostatics) {
-  const HydroDatabase db = loadWamitDatabase(test::volturnus1());
-  const RadiationFit fit = fitRadiation(db);
-  const TriMesh hull = closeAboveWaterline(readGdf(test::volturnus("IEA-15-240-RWT.gdf")), 15.0);
-  const WaveField waves = irregularWave(makeSpectrum(4.0, 10.0, 3.3), 50, 0.2, 2.0, 7, 0.3, 0.0, 20.0);
+  const test::NoAllocCase k;
+  const HydroDatabase& db = k.db;
+  const RadiationFit& fit = k.fit;
+  const TriMesh& hull = k.hull;
+  const WaveField& waves = k.waves;
   const Vec6 u = Vec6::Constant(0.05);
 
   const RadiationStateSpace ss = makeRadiationStateSpace(fit);

@@ -2,9 +2,8 @@
 // every radiation and hydrostatics model in irregular waves, under a counting global operator new.
 #include <gtest/gtest.h>
 
-#include "hydro/io/wamit.hpp"
 #include "hydro/platform.hpp"
-#include "hydro/tests/test_support.hpp"
+#include "hydro/tests/no_alloc_case.hpp"
 #include "models/vessel/vessel.hpp"
 #include "models/vessel/vessel_ode.hpp"
 #include "models/vessel/volturnus.hpp"
@@ -17,11 +16,8 @@ using Counting = heavesim::testutil::AllocationWindow;
 }  // namespace
 
 TEST(VesselNoAllocation, FloatingPlatformRhs) {
-  const HydroDatabase db = loadWamitDatabase(test::volturnus1());
-  const RadiationFit fit = fitRadiation(db);
-  const TriMesh hull = closeAboveWaterline(readGdf(test::volturnus("IEA-15-240-RWT.gdf")), 15.0);
-  const PlatformParams params = volturnusDrillingPlatform(db);
-  const WaveField waves = irregularWave(makeSpectrum(4.0, 10.0, 3.3), 50, 0.2, 2.0, 7, 0.3, 0.0, 20.0);
+  const test::NoAllocCase k;
+  const PlatformParams params = volturnusDrillingPlatform(k.db);
   Vec6 eta = Vec6::Zero();
   eta(2) = 0.3;
   eta(4) = 0.02;
@@ -31,10 +27,10 @@ TEST(VesselNoAllocation, FloatingPlatformRhs) {
       PlatformOptions o;
       o.radiation = rad;
       o.hydrostatics = hs;
-      o.hull = hull;
+      o.hull = k.hull;
       o.hydrostatics_in_waves = hs == HydrostaticsModel::Nonlinear;
-      o.waves = waves;
-      FloatingPlatform sys(db, params, fit, o);
+      o.waves = k.waves;
+      FloatingPlatform sys(k.db, params, k.fit, o);
       Eigen::VectorXd x = sys.initialState(eta, u), xd(sys.size());
       Counting c;
       sys.rhs(3.0, x.data(), xd.data());
