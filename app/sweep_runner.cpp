@@ -1,0 +1,173 @@
+#include "app/sweep_runner.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <iostream>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include <yaml-cpp/yaml.h>
+
+#include "app/common.hpp"
+#include "app/sweep_case_files.hpp"
+#include "app/sweep_interrupt.hpp"
+#include "app/sweep_table.hpp"
+
+namespace fs = std::filesystem;
+
+namespace heavesim::app {
+
+namespace {
+
+nlohmann::json definitionOf(const SweepOptions& o) {
+  nlohmann::json params = nlohmann::json::array();
+  for (const auto& p : o.params) params.push_back({{"path", p.path}, {"values", p.values}});
+  nlohmann::json sets = nlohmann::json::array();
+  for (const auto& s : o.sets) sets.push_back({s.first, s.second});
+  return {{"scenario", o.scenario.empty() ? "<built-in default>" : o.scenario.string()},
+          {"scenario_hash", std::to_string(std::hash<std::string>{}(o.scenario_text))},
+          {"params", params},
+          {"set", sets}};
+}
+
+/// DIR/sweep.json: written for a new sweep; a different sweep's definition there is refused.
+void claimSweepDirectory(const SweepOptions& o) {
+  makeOutputDirectory(o.out);
+  const nlohmann::json def = definitionOf(o);
+  const fs::path def_path = o.out / "sweep.json";
+  if (fs::exists(def_path)) {
+    const nlohmann::json old = readJson(def_path);
+    if (!old.is_object() || old.value("definition", nlohmann::json()) != def)
+      throw UsageError("--out: " + o.out.string() +
+                       " holds a different sweep (sweep.json differs): choose another directory");
+  } else {
+    writeTextAtomic(def_path, nlohmann::json({{"definition", def}}).dump(2) + "\n");
+  }
+}
+
+/// The cases of this shard not finished yet, each with its scenario.yaml and case.json written.
+std::vector<SweepCase> prepareCases(const SweepOptions& o, SweepOutcome& outcome) {
+  const YAML::Node base = o.scenario_text.empty() ? YAML::Node(YAML::NodeType::Map) : YAML::Load(o.scenario_text);
+  std::vector<SweepCase> pending;
+  for (const SweepCase& c : sweepGrid(o.params)) {
+    if (c.index % o.shards != o.shard - 1) continue;
+    ++outcome.total;
+    const fs::path dir = caseDirectory(o.out, c.index);
+    if (fs::exists(dir / "summary.json")) {
+      ++outcome.skipped;
+      continue;
+    }
+    fs::create_directories(dir);
+    fs::remove(dir / "error.txt");
+    YAML::Node scen = YAML::Clone(base);
+    for (const auto& s : o.sets) applyOverride(scen, s.first, s.second);
+    for (const auto& v : c.values) applyOverride(scen, v.first, v.second);
+    YAML::Emitter em;
+    em << scen;
+    std::string header = "# heavesim sweep case " + std::to_string(c.index) + ":";
+    nlohmann::json values = nlohmann::json::object();
+    for (const auto& v : c.values) {
+      header += " " + v.first + "=" + v.second;
+      values[v.first] = v.second;
+    }
+    writeTextAtomic(dir / "scenario.yaml", header + "\n" + em.c_str() + "\n");
+    writeTextAtomic(dir / "case.json", nlohmann::json({{"index", c.index}, {"values", values}}).dump(2) + "\n");
+    pending.push_back(c);
+  }
+  return pending;
+}
+
+}  // namespace
+
+SweepOutcome runSweep(const SweepOptions& o, const CaseRunner& runner) {
+  claimSweepDirectory(o);
+  SweepOutcome outcome;
+  const std::vector<SweepCase> pending = prepareCases(o, outcome);
+  writeSweepCsv(o.out, o.params);
+
+  std::mutex mutex;
+  std::atomic<size_t> next{0};
+  int running = 0, done_now = 0;
+  const auto start = std::chrono::steady_clock::now();
+  auto report = [&](const std::string& line) {
+    if (o.quiet) return;
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const int finished = outcome.skipped + done_now;
+    const int left = outcome.total - finished;
+    const double eta = done_now > 0 ? elapsed / done_now * left : 0.0;
+    std::ostringstream s;
+    s << finished << "/" << outcome.total << " done, " << running << " running, " << outcome.failed << " failed, ETA "
+      << static_cast<long>(eta) << " s";
+    if (o.progress_bar) {
+      if (o.verbose && !line.empty()) std::cerr << "\r\033[K" << "sweep: " << line << "\n";
+      const int width = 30, filled = outcome.total ? width * finished / outcome.total : width;
+      std::cerr << "\r[" << std::string(filled, '#') << std::string(width - filled, '.') << "] " << s.str()
+                << "   " << std::flush;
+    } else if (!line.empty()) {
+      std::cerr << "sweep: " << line << " (" << s.str() << ")\n";
+    }
+  };
+  std::atomic<bool> bad_input{false};
+  std::string bad_input_message;
+  auto worker = [&]() {
+    for (;;) {
+      if (sweepInterrupted() || bad_input) return;
+      const size_t k = next++;
+      if (k >= pending.size()) return;
+      const SweepCase& c = pending[k];
+      const fs::path dir = caseDirectory(o.out, c.index);
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        ++running;
+        report(o.verbose ? caseName(c.index) + " started in " + dir.string() : std::string());
+      }
+      CaseResult r = runner(dir);
+      std::lock_guard<std::mutex> lock(mutex);
+      --running;
+      if (sweepInterrupted() && r.status != CaseResult::Status::Ok && !fs::exists(dir / "summary.json")) {
+        fs::remove(dir / "error.txt");  // cut short by the interrupt: not a result, rerun next time
+        continue;
+      }
+      ++done_now;
+      ++outcome.ran;
+      std::string label = caseName(c.index);
+      for (const auto& v : c.values) label += " " + v.first + "=" + v.second;
+      if (r.status == CaseResult::Status::BadInput) {
+        bad_input = true;
+        bad_input_message = r.error;
+        ++outcome.failed;
+      } else if (r.status == CaseResult::Status::Failed) {
+        ++outcome.failed;
+        report(label + " failed: " + r.error);
+      } else {
+        report(label + " ok");
+      }
+      writeSweepCsv(o.out, o.params);
+    }
+  };
+  std::atomic<bool> all_done{false};
+  std::thread watcher([&]() {  // forwards an interrupt to the running children, once
+    bool sent = false;
+    while (!all_done) {
+      if (sweepInterrupted() && !sent) {
+        terminateChildProcesses();
+        sent = true;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  });
+  std::vector<std::thread> pool;
+  for (int j = 0; j < std::max(1, o.jobs); ++j) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+  all_done = true;
+  watcher.join();
+  if (o.progress_bar && !o.quiet) std::cerr << "\n";
+  writeSweepCsv(o.out, o.params);
+  outcome.interrupted = sweepInterrupted();
+  if (bad_input) throw UsageError("a sweep case has bad input: " + bad_input_message);
+  return outcome;
+}
+
+}  // namespace heavesim::app

@@ -1,0 +1,52 @@
+// Running a sweep: the cases of the grid (or of one shard) prepared in their directories, the
+// finished ones skipped (resume), the others run by a CaseRunner on a pool of worker threads,
+// with progress reports and sweep.csv rewritten as cases finish. How one case is run is the
+// CaseRunner's business (sweep_process.hpp: `heavesim run` as a child process; tests: in-process).
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "app/sweep_grid.hpp"
+
+namespace heavesim::app {
+
+/// The outcome of one case.
+struct CaseResult {
+  enum class Status { Ok, Failed, BadInput } status = Status::Ok;
+  nlohmann::json summary;  ///< summary.json of the case (may hold an "error" on failure)
+  std::string error;       ///< why it failed
+};
+
+/// Runs one case: writes its outputs into `case_dir` (scenario.yaml already there).
+using CaseRunner = std::function<CaseResult(const std::filesystem::path& case_dir)>;
+
+struct SweepOptions {
+  std::filesystem::path scenario;  ///< base scenario file ("" = the built-in default)
+  std::string scenario_text;       ///< its contents
+  std::vector<SweepParam> params;
+  std::vector<std::pair<std::string, std::string>> sets;  ///< fixed --set overrides
+  std::filesystem::path out;
+  int jobs = 1;
+  int shard = 1, shards = 1;
+  bool progress_bar = false;       ///< terminal progress bar; plain lines otherwise
+  bool quiet = false;
+  bool verbose = false;            ///< also a line per case started and finished, above the progress bar
+};
+
+struct SweepOutcome {
+  int total = 0, skipped = 0, ran = 0, failed = 0;
+  bool interrupted = false;
+};
+
+/// Runs the sweep (see sweep.hpp). Cases already finished in `out` are skipped.
+/// SIGINT / SIGTERM (sweep_interrupt.hpp) stop launching new cases; running ones are awaited
+/// (their child processes get the signal too) and sweep.csv is left consistent.
+SweepOutcome runSweep(const SweepOptions& options, const CaseRunner& runner);
+
+}  // namespace heavesim::app

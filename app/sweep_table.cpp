@@ -1,0 +1,165 @@
+#include "app/sweep_table.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "app/common.hpp"
+#include "app/sweep_case_files.hpp"
+
+namespace fs = std::filesystem;
+
+namespace heavesim::app {
+
+namespace {
+
+std::string csvField(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) {
+    if (c == '"') q += '"';
+    q += (c == '\n' ? ' ' : c);
+  }
+  return q + "\"";
+}
+
+std::vector<std::string> csvSplit(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cur;
+  bool quoted = false;
+  for (size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') cur += '"', ++i;
+      else if (c == '"') quoted = false;
+      else cur += c;
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      out.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  out.push_back(cur);
+  return out;
+}
+
+/// The columns of sweep.csv after the parameters: preferred summary figures first.
+const char* kPreferred[] = {"efficiency", "platform_heave_amplitude_m", "crown_block_heave_amplitude_m",
+                            "stroke_range_m", "min_gas_pressure_pa", "max_gas_pressure_pa", "integrator",
+                            "steps", "rhs_evaluations", "wall_time_s"};
+
+}  // namespace
+
+void writeSweepCsv(const fs::path& dir, const std::vector<SweepParam>& params) {
+  struct Row {
+    int index;
+    std::string status;
+    std::map<std::string, std::string> values;
+    nlohmann::json summary;
+  };
+  std::vector<Row> rows;
+  std::set<std::string> keys;
+  const fs::path cases = dir / "cases";
+  if (fs::exists(cases)) {
+    for (const auto& e : fs::directory_iterator(cases)) {
+      if (!e.is_directory()) continue;
+      const nlohmann::json meta = readJson(e.path() / "case.json");
+      if (!meta.is_object()) continue;
+      Row r;
+      r.index = meta.value("index", -1);
+      for (const auto& [k, v] : meta["values"].items()) r.values[k] = v.get<std::string>();
+      if (fs::exists(e.path() / "summary.json")) {
+        r.summary = readJson(e.path() / "summary.json");
+        r.status = r.summary.is_object() && r.summary.contains("error") ? "failed" : "ok";
+      } else if (fs::exists(e.path() / "error.txt")) {
+        std::ifstream in(e.path() / "error.txt");
+        std::string msg((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        r.status = "failed";
+        r.summary = {{"error", trimBlanks(msg)}};
+      } else {
+        continue;  // not finished
+      }
+      if (r.summary.is_object())
+        for (const auto& [k, v] : r.summary.items())
+          if (!v.is_structured()) keys.insert(k);
+      rows.push_back(std::move(r));
+    }
+  }
+  std::sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) { return a.index < b.index; });
+  std::vector<std::string> cols;
+  for (const char* k : kPreferred)
+    if (keys.erase(k)) cols.push_back(k);
+  const bool has_error = keys.erase("error") > 0;
+  for (const auto& k : keys) cols.push_back(k);
+  if (has_error) cols.push_back("error");
+  std::ostringstream out;
+  out << "case,status";
+  for (const auto& p : params) out << "," << csvField(p.path);
+  for (const auto& c : cols) out << "," << csvField(c);
+  out << "\n";
+  for (const Row& r : rows) {
+    out << r.index << "," << r.status;
+    for (const auto& p : params) out << "," << csvField(r.values.count(p.path) ? r.values.at(p.path) : "");
+    for (const auto& c : cols)
+      out << "," << (r.summary.is_object() && r.summary.contains(c) ? csvField(jsonScalar(r.summary[c])) : "");
+    out << "\n";
+  }
+  writeTextAtomic(dir / "sweep.csv", out.str());
+}
+
+int mergeSweeps(const std::vector<fs::path>& dirs, const fs::path& out) {
+  if (dirs.empty()) throw UsageError("sweep merge: no shard directories given");
+  nlohmann::json def;
+  std::vector<std::string> header;
+  std::map<int, std::map<std::string, std::string>> rows;
+  std::vector<std::string> columns;
+  for (const fs::path& d : dirs) {
+    const nlohmann::json j = readJson(d / "sweep.json");
+    if (!j.is_object() || !j.contains("definition"))
+      throw UsageError("sweep merge: " + (d / "sweep.json").string() + " is missing or not a sweep definition");
+    if (def.is_null()) def = j["definition"];
+    else if (def != j["definition"])
+      throw UsageError("sweep merge: " + d.string() + " comes from a different sweep than " + dirs[0].string());
+    std::ifstream in(d / "sweep.csv");
+    if (!in) throw UsageError("sweep merge: cannot read " + (d / "sweep.csv").string());
+    std::string line;
+    std::getline(in, line);
+    const auto cols = csvSplit(line);
+    for (const auto& c : cols)
+      if (std::find(columns.begin(), columns.end(), c) == columns.end()) columns.push_back(c);
+    while (std::getline(in, line)) {
+      if (line.empty()) continue;
+      const auto f = csvSplit(line);
+      std::map<std::string, std::string> r;
+      for (size_t k = 0; k < cols.size() && k < f.size(); ++k) r[cols[k]] = f[k];
+      const int idx = std::stoi(f[0]);
+      if (rows.count(idx) && rows[idx] != r)
+        throw UsageError("sweep merge: case " + std::to_string(idx) + " differs between shards");
+      rows[idx] = r;
+    }
+  }
+  makeOutputDirectory(out);
+  std::ostringstream s;
+  for (size_t k = 0; k < columns.size(); ++k) s << (k ? "," : "") << csvField(columns[k]);
+  s << "\n";
+  for (const auto& [idx, r] : rows) {
+    for (size_t k = 0; k < columns.size(); ++k) s << (k ? "," : "") << csvField(r.count(columns[k]) ? r.at(columns[k]) : "");
+    s << "\n";
+  }
+  writeTextAtomic(out / "sweep.csv", s.str());
+  writeTextAtomic(out / "sweep.json", nlohmann::json({{"definition", def}, {"merged_from", [&] {
+                                                         std::vector<std::string> v;
+                                                         for (const auto& d : dirs) v.push_back(d.string());
+                                                         return v;
+                                                       }()}}).dump(2) + "\n");
+  return static_cast<int>(rows.size());
+}
+
+}  // namespace heavesim::app
