@@ -5,7 +5,7 @@ set(HEAVESIM_SWEEP_SOURCES sweep_grid.cpp sweep_runner.cpp sweep_process.cpp swe
 add_executable(heavesim main.cpp common.cpp plot.cpp ${HEAVESIM_SWEEP_SOURCES} cmd_run.cpp cmd_simulate.cpp cmd_rig.cpp cmd_dynamics.cpp cmd_sweep.cpp cmd_validate.cpp cmd_compare.cpp cmd_scenario.cpp validate_all.cpp vtk.cpp)
 target_compile_definitions(heavesim PRIVATE HEAVESIM_VERSION="${PROJECT_VERSION}" HEAVESIM_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
 target_link_libraries(heavesim PRIVATE heavesim_models heavesim_solver Boost::program_options nlohmann_json::nlohmann_json)
-target_link_libraries(heavesim PRIVATE heavesim_seven_body)  # cmd_validate.cpp
+target_link_libraries(heavesim PRIVATE heavesim_seven_body heavesim_checks)  # cmd_validate.cpp, validate_all.cpp
 target_link_libraries(heavesim PRIVATE heavesim_rig)  # cmd_run.cpp, cmd_rig.cpp
 target_sources(heavesim PRIVATE cmd_hydro.cpp)  # heavesim hydro fit|rao (issue 4)
 target_link_libraries(heavesim PRIVATE heavesim_hydro)

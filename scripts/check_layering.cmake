@@ -2,12 +2,12 @@
 #   solver/            : Eigen and SUNDIALS only, no file I/O
 #   hydro/, pneumatics/: solver/ (hydro/io and pneumatics/io may read files)
 #   models/            : solver/, hydro/, pneumatics/
-#   app/               : everything
+#   app/               : everything (of validation/, the checks library: validation/checks.hpp)
 set(rules
-  "solver|hydro/|pneumatics/|models/|app/|yaml-cpp|nlohmann|fstream|iostream|cstdio"
-  "hydro|pneumatics/|models/|app/"
-  "pneumatics|hydro/|models/|app/"
-  "models|app/")
+  "solver|hydro/|pneumatics/|models/|app/|validation/|yaml-cpp|nlohmann|fstream|iostream|cstdio"
+  "hydro|pneumatics/|models/|app/|validation/"
+  "pneumatics|hydro/|models/|app/|validation/"
+  "models|app/|validation/")
 set(bad "")
 foreach(rule IN LISTS rules)
   string(REPLACE "|" ";" parts "${rule}")

@@ -1,5 +1,11 @@
 # validation/: see README.md
 
+# The named validation checks (checks.hpp): `heavesim validate` prints them, the tests below assert them.
+add_library(heavesim_checks STATIC checks.cpp seven_body_checks.cpp platform_checks.cpp rig_checks.cpp)
+target_include_directories(heavesim_checks PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(heavesim_checks PUBLIC heavesim_seven_body heavesim_seven_body_oracle heavesim_hydro heavesim_rig)
+target_compile_definitions(heavesim_checks PRIVATE HEAVESIM_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
+
 # Seven-body mechanism (issue 3): the literature's closed form as an oracle.
 add_library(heavesim_seven_body_oracle STATIC seven_body_closed_form.cpp)
 target_include_directories(heavesim_seven_body_oracle PUBLIC ${PROJECT_SOURCE_DIR})
@@ -9,18 +15,18 @@ heavesim_add_tests(validation_seven_body_oracle
   LIBS heavesim_seven_body_oracle)
 heavesim_add_tests(validation_seven_body
   SOURCES seven_body_test.cpp
-  LIBS heavesim_seven_body heavesim_seven_body_oracle)
+  LIBS heavesim_checks)
 # `heavesim validate` (app/cmd_validate.cpp) called in-process
 heavesim_add_tests(validation_cli
   SOURCES seven_body_cli_test.cpp ${PROJECT_SOURCE_DIR}/app/cmd_validate.cpp ${PROJECT_SOURCE_DIR}/app/validate_all.cpp
           ${PROJECT_SOURCE_DIR}/app/common.cpp
-  LIBS heavesim_seven_body heavesim_rig heavesim_hydro Boost::program_options nlohmann_json::nlohmann_json)
+  LIBS heavesim_checks Boost::program_options nlohmann_json::nlohmann_json)
 target_compile_definitions(validation_cli PRIVATE HEAVESIM_VERSION="${PROJECT_VERSION}" HEAVESIM_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
 
 # Floating platform hydrodynamics (issue 4).
 heavesim_add_tests(validation_hydro
   SOURCES hydro_platform_validation.cpp
-  LIBS heavesim_hydro)
+  LIBS heavesim_checks)
 # `heavesim hydro fit|rao` (app/cmd_hydro.cpp) called in-process
 heavesim_add_tests(validation_hydro_cli
   SOURCES hydro_cli_test.cpp ${PROJECT_SOURCE_DIR}/app/cmd_hydro.cpp ${PROJECT_SOURCE_DIR}/app/common.cpp
@@ -34,6 +40,6 @@ target_link_libraries(seven_body_work_precision PRIVATE heavesim_seven_body)
 heavesim_add_tests(validation_fuzz SOURCES fuzz_inputs_test.cpp LIBS heavesim_models heavesim_rig heavesim_hydro)
 
 # Heave compensation rig (issue 5): static balance, gas-spring law, neutral geometry, energy balance, calibration.
-heavesim_add_tests(validation_rig SOURCES rig_validation_test.cpp LIBS heavesim_rig)
+heavesim_add_tests(validation_rig SOURCES rig_validation_test.cpp LIBS heavesim_checks)
 # The rig on the hydrodynamic platform (issue 5): calm-water balance, coupled heave against the RAO.
-heavesim_add_tests(validation_rig_hydro SOURCES rig_hydro_validation_test.cpp LIBS heavesim_rig)
+heavesim_add_tests(validation_rig_hydro SOURCES rig_hydro_validation_test.cpp LIBS heavesim_checks)

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <numbers>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -13,12 +12,13 @@
 #include "hydro/platform.hpp"
 #include "models/rig_run.hpp"
 #include "solver/algorithms.hpp"
+#include "validation/check_assertions.hpp"
+#include "validation/rig_checks.hpp"
 
 using namespace heavesim;
+using namespace heavesim::validation;
 
 namespace {
-
-constexpr double kPi = std::numbers::pi;
 
 RigParams hydroRig() {
   RigParams p;
@@ -37,29 +37,19 @@ IntegratorOptions scenarioIntegrator() {  // the default scenario's: CVODE BDF, 
 }  // namespace
 
 // (a) Calm water: the platform floats at its reference draft and the crown block holds
-// mid-stroke (drift < 1 mm over 600 s), with radiation states, station keeping and the full rig.
+// mid-stroke (drift < 1 mm over 600 s), with radiation states, station keeping and the full rig:
+// the `heavesim validate` rows (CVODE Adams: BDF's difference-quotient Jacobian is noise at this
+// exact rest state, f ~ 0 gives round-off-sized increments, and costs 2,500 Jacobians (8 s); in
+// waves BDF is fine, bench/README.md).
 TEST(RigHydroValidation, StaticBalanceInCalmWaterFor600s) {
-  RigParams p = hydroRig();
-  p.platform.waves = false;
-  Rig rig(p);
-  double crown = 0.0, platform = 0.0, pitch = 0.0;
-  // CVODE Adams: BDF's difference-quotient Jacobian is noise at this exact rest state (f ~ 0 gives
-  // round-off-sized increments) and costs 2,500 Jacobians (8 s); in waves BDF is fine (bench/README.md)
-  IntegratorOptions io = scenarioIntegrator();
-  io.method = Method::CvodeAdams;
-  const RigRunSummary s = runRig(rig, io, 600.0, 1.0, 0.0, [&](double, const RigOutputs& o) {
-    crown = std::max(crown, std::abs(o.crown_heave));
-    platform = std::max(platform, o.platform_displacement.head<3>().cwiseAbs().maxCoeff());
-    pitch = std::max(pitch, o.platform_displacement.tail<3>().cwiseAbs().maxCoeff());
-  });
-  ASSERT_TRUE(s.error.empty()) << s.error;
-  EXPECT_EQ(s.t_end, 600.0);
+  RigHydroCalmWaterRun d;
+  const CheckRows rows = rigHydroCalmWater(&d);
+  expectAllPass(rows);
+  EXPECT_EQ(d.run.t_end, 600.0);
   std::printf("[ static balance, hydrodynamic: max |crown heave| %.3g m, max |platform x, y, z| %.3g m, max |angle| %.3g rad, "
               "%ld steps ]\n",
-              crown, platform, pitch, s.stats.steps);
-  EXPECT_LT(crown, 1e-3);
-  EXPECT_LT(platform, 1e-3);
-  EXPECT_LT(pitch, 1e-5);
+              rows[0].measured, rows[1].measured, d.max_angle, d.run.stats.steps);
+  EXPECT_LT(d.max_angle, 1e-5);
 }
 
 // (a') Calm water with the elastic drill string: the string, blocks and top drive hang from the
@@ -99,31 +89,22 @@ TEST(RigHydroValidation, ElasticStringStaticBalanceInCalmWater) {
 // The rig is not rigid (the compensator isolates the crown block and the hanging load, 188 t
 // of 20,635 t), so a small difference remains; it is printed and bounded at 1 %.
 TEST(RigHydroValidation, CoupledHeaveMatchesTheFrequencyDomainRao) {
-  const double a = 1.0, T = 10.0, w = 2.0 * kPi / T;
-  RigParams p = hydroRig();
-  p.platform.amplitude = a;
-  p.platform.period = T;
-  Rig rig(p);
-  const RigPlatform& pl = *rig.platform();
-
-  const Vec6c xi = a * attachedRigRao(rig, w, 0.0);  // frequency-domain reference
-  // the reference's heave mass is the buoyancy plus the string's (the budget)
-  const Mat6 M = RigPlatform::attachedMassMatrix(rig.system().model(), rig.system().data());
-  EXPECT_NEAR(M(2, 2) - rig.buoyancy() / p.drill_string.gravity, pl.budget().buoyancy_mass, 1e-6 * M(2, 2));
-
-  std::vector<double> ts, zs, pitch;
-  const RigRunSummary s = runRig(rig, scenarioIntegrator(), 240.0, 0.05, 120.0, [&](double t, const RigOutputs& o) {
-    ts.push_back(t), zs.push_back(o.platform.z), pitch.push_back(o.platform_displacement(4));
-  });
-  ASSERT_TRUE(s.error.empty()) << s.error;
-  const HarmonicFit h = firstHarmonic(ts, zs, T, 120.0), hp = firstHarmonic(ts, pitch, T, 120.0);
-  const double heave_ref = std::abs(xi(2)), pitch_ref = std::abs(xi(4));
+  RigHydroCoupledHeaveRun d;
+  d.inspect = [](Rig& rig) {
+    // the reference's heave mass is the buoyancy plus the string's (the budget)
+    const Mat6 M = RigPlatform::attachedMassMatrix(rig.system().model(), rig.system().data());
+    EXPECT_NEAR(M(2, 2) - rig.buoyancy() / rig.params().drill_string.gravity, rig.platform()->budget().buoyancy_mass,
+                1e-6 * M(2, 2));
+  };
+  const CheckRows rows = rigHydroCoupledHeave(&d);  // heave within 1 %: the `heavesim validate` row
+  expectAllPass(rows);
+  const RigRunSummary& s = d.run;
+  const double heave_ref = std::abs(d.frequency_domain(2)), pitch_ref = std::abs(d.frequency_domain(4));
   std::printf("[ heave at T = 10 s: coupled time domain %.5f m/m, frequency domain (rig rigid) %.5f m/m, difference %.2f %%; "
               "pitch %.4g vs %.4g rad/m; crown block %.5f m, efficiency %.2f %%; %ld steps, %ld RHS ]\n",
-              h.amplitude / a, heave_ref, 100.0 * (h.amplitude / heave_ref - 1.0), hp.amplitude / a, pitch_ref,
-              s.crown.amplitude, 100.0 * s.efficiency, s.stats.steps, s.stats.rhs_evaluations);
-  EXPECT_NEAR(h.amplitude / heave_ref, 1.0, 0.01);
-  EXPECT_NEAR(hp.amplitude / pitch_ref, 1.0, 0.05);
+              s.platform.amplitude, heave_ref, 100.0 * (s.platform.amplitude / heave_ref - 1.0), d.pitch.amplitude,
+              pitch_ref, s.crown.amplitude, 100.0 * s.efficiency, s.stats.steps, s.stats.rhs_evaluations);
+  EXPECT_NEAR(d.pitch.amplitude / pitch_ref, 1.0, 0.05);
   // the compensator isolates the crown block from the platform's heave as in prescribed mode (96.7 %)
   EXPECT_GT(s.efficiency, 0.95);
 }

@@ -9,8 +9,11 @@
 
 #include "models/rig_run.hpp"
 #include "solver/algorithms.hpp"
+#include "validation/check_assertions.hpp"
+#include "validation/rig_checks.hpp"
 
 using namespace heavesim;
+using namespace heavesim::validation;
 
 namespace {
 
@@ -43,26 +46,18 @@ double meanPeriod(const std::vector<double>& t, const std::vector<double>& y, do
 
 }  // namespace
 
-// 1. Waves off: the crown block holds mid-stroke (drift < 1 mm over 600 s).
+// 1. Waves off: the crown block holds mid-stroke (drift < 1 mm over 600 s): the `heavesim validate` row.
 TEST(RigValidation, StaticBalanceHoldsMidStrokeFor600s) {
-  RigParams p;
-  p.platform.waves = false;
-  Rig rig(p);
-  IntegratorOptions o;  // the default scenario's integrator
-  o.rtol = 1e-8;
-  o.atol = 1e-9;
-  double drift = 0.0;
-  const RigRunSummary s = runRig(rig, o, 600.0, 1.0, 0.0, [&](double, const RigOutputs& out) {
-    drift = std::max(drift, std::abs(out.stroke));
-  });
+  RigStaticBalanceRun d;
+  expectAllPass(rigStaticBalance(&d));
+  const RigRunSummary& s = d.run;
   ASSERT_TRUE(s.error.empty()) << s.error;
   EXPECT_EQ(s.t_end, 600.0);
-  EXPECT_LT(drift, 1e-3);
   EXPECT_LT(s.max_constraint_residual, 1e-6);  // the loop closures stay closed (Baumgarte) to 1 um
-  std::printf("[ figure ] static balance: max |stroke| %.3g m over 600 s, max |g| %.3g m, %ld steps\n", drift,
-              s.max_constraint_residual, s.stats.steps);
+  std::printf("[ figure ] static balance: max |stroke| %.3g m over 600 s, max |g| %.3g m, %ld steps\n",
+              std::max(std::abs(s.stroke_min), std::abs(s.stroke_max)), s.max_constraint_residual, s.stats.steps);
   // and the balance is not trivially zero force: the gas carries the whole hanging load
-  EXPECT_GT(rig.referencePressure(), 4e7);
+  EXPECT_GT(d.reference_pressure, 4e7);
 }
 
 // 2. A straight vertical cylinder: omega_n^2 = n g A_C / V_G0 (A_C the total piston area), whatever the load.
@@ -152,7 +147,7 @@ TEST(RigValidation, CalibratedGeometryReproducesTheNote) {
   const RigCalibration c = calibrateGeometry(p);
   EXPECT_NEAR(c.piston_area / p.gas.piston_area, 1.0, 1e-5);
   EXPECT_NEAR(c.cylinder_offset / p.geometry.cylinder_offset, 1.0, 1e-5);
-  EXPECT_NEAR(linearResponse(p, 10.0).efficiency, 0.967, 1e-6);
+  EXPECT_NEAR(linearResponse(p, 10.0).efficiency, kNoteEfficiency, 1e-6);
   RigParams q = p;
   q.gas.apv_factor = 1.8;
   EXPECT_NEAR(linearResponse(q, 10.0).stiffness, 0.0, 0.5);  // N/m, of 2,377 N/m at factor 1.0
@@ -164,8 +159,8 @@ TEST(RigValidation, CalibratedGeometryReproducesTheNote) {
   o.atol = 1e-9;
   const RigRunSummary s = runRig(rig, o, 400.0, 0.05, 120.0);
   ASSERT_TRUE(s.error.empty()) << s.error;
-  EXPECT_NEAR(s.platform.amplitude, 0.1491, 1e-6);
-  EXPECT_NEAR(s.efficiency, 0.967, 1e-3) << "crown block " << s.crown.amplitude << " m";
+  EXPECT_NEAR(s.platform.amplitude, kNotePlatformHeave1m, 1e-6);
+  EXPECT_NEAR(s.efficiency, kNoteEfficiency, 1e-3) << "crown block " << s.crown.amplitude << " m";
   std::printf("[ figure ] calibrated, 1 m: platform %.5f m, crown %.6f m, efficiency %.4f %%\n", s.platform.amplitude,
               s.crown.amplitude, 100.0 * s.efficiency);
 }

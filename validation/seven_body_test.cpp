@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include "models/seven_body.hpp"
+#include "validation/check_assertions.hpp"
+#include "validation/seven_body_checks.hpp"
 #include "validation/seven_body_closed_form.hpp"
 
 using namespace heavesim;
@@ -85,8 +87,8 @@ TEST(SevenBody, InitialAccelerationsAndMultipliersEqualPublishedValues) {
   const cf::Vec6c l_ref = cf::lambda0();
   EXPECT_LT(maxRelDiff(a, a_ref), 1e-10);
   EXPECT_LT(maxRelDiff(lambda, l_ref), 1e-10);
-  EXPECT_LT(std::abs(a[0] / a_ref[0] - 1.0), 1e-10);
-  EXPECT_LT(std::abs(a[1] / a_ref[1] - 1.0), 1e-10);
+  // beta''(0), Theta''(0) each to 1e-10 relative: the `heavesim validate` rows
+  heavesim::validation::expectAllPass(heavesim::validation::sevenBodyInitialAccelerations());
   EXPECT_LT(std::abs(lambda[0] / l_ref[0] - 1.0), 1e-10);
   EXPECT_LT(std::abs(lambda[1] / l_ref[1] - 1.0), 1e-10);
   // and the closed form at a moving state (velocity-product terms and Gdot v)
@@ -104,10 +106,13 @@ TEST(SevenBody, InitialAccelerationsAndMultipliersEqualPublishedValues) {
 }
 
 TEST(SevenBody, IdaAndOdePathsAgreeOverTheBenchmarkInterval) {
-  seven_body::RunOptions o;
-  o.rtol = o.atol = 1e-10;
-  const auto ida = seven_body::run(o);
+  // the `heavesim validate` rows: IDA's max |g| < 1e-10 m, q(0.03) of IDA and CVODE BDF at 1e-10
+  // within 1e-7 rad; their IDA run (rtol = atol = 1e-10) is the one checked further below
+  heavesim::validation::SevenBodyRuns runs;
+  heavesim::validation::expectAllPass(heavesim::validation::sevenBodyIntegration(&runs));
+  const auto& ida = runs.ida;
   ASSERT_TRUE(ida.error.empty()) << ida.error;
+  seven_body::RunOptions o;
   o.rtol = o.atol = 1e-12;
   o.integrator = seven_body::Integrator::CvodeBdf;
   const auto bdf = seven_body::run(o);
@@ -124,7 +129,6 @@ TEST(SevenBody, IdaAndOdePathsAgreeOverTheBenchmarkInterval) {
   EXPECT_LT(dabs, 1e-7);
   // at t = 0.03 relative to each angle
   EXPECT_LT(((ida.q.back() - bdf.q.back()).array() / bdf.q.back().array()).abs().maxCoeff(), 1e-7);
-  EXPECT_LT(ida.max_constraint_residual, 1e-10);  // m
   EXPECT_LT(bdf.max_constraint_residual, 1e-10);  // Baumgarte: drift at the tolerance level
   // the Test Set for IVP Solvers reference solution of problem `andrews` at t = 0.03
   cf::Vec7 ref;
