@@ -1,0 +1,20 @@
+#include "validation/checks.hpp"
+
+#include "validation/platform_checks.hpp"
+#include "validation/rig_checks.hpp"
+#include "validation/seven_body_checks.hpp"
+
+namespace heavesim::validation {
+
+const std::vector<ValidationCase>& validationCases() {
+  static const std::vector<ValidationCase> cases = {
+      {"seven-body", {+[] { return sevenBodyIntegration(); }, sevenBodyInitialAccelerations}},
+      {"platform", {+[] { return platformHeaveFreeDecay(volturnusPlatform()); },
+                    +[] { return platformRegularWaveRao(volturnusPlatform(), 10.0, {kPlatformHeave}); }}},
+      {"rig", {+[] { return rigStaticBalance(); }, +[] { return rigNoteAmplitudes(); }, rigNeutralAtApv18}},
+      {"rig-hydro", {+[] { return rigHydroCalmWater(); }, +[] { return rigHydroCoupledHeave(); }}},
+  };
+  return cases;
+}
+
+}  // namespace heavesim::validation
