@@ -9,9 +9,13 @@ add_library(heavesim_hydro STATIC
   platform.cpp
   io/wamit.cpp
   io/rao_table.cpp
+  bem/green.cpp
+  bem/rankine.cpp
+  bem/solver.cpp
 )
 target_include_directories(heavesim_hydro PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(heavesim_hydro PUBLIC heavesim_solver Eigen3::Eigen)
+find_package(Threads REQUIRED)
+target_link_libraries(heavesim_hydro PUBLIC heavesim_solver Eigen3::Eigen Threads::Threads)
 
 heavesim_add_tests(hydro_tests
   SOURCES tests/test_wamit_io.cpp tests/test_mesh_hydrostatics.cpp tests/test_waves.cpp tests/test_radiation.cpp tests/test_platform.cpp
@@ -19,3 +23,6 @@ heavesim_add_tests(hydro_tests
 
 # counts heap allocations on the right-hand-side path (own executable: replaces operator new)
 heavesim_add_tests(hydro_no_alloc_tests SOURCES tests/test_no_alloc.cpp ${PROJECT_SOURCE_DIR}/solver/tests/alloc_counter.cpp LIBS heavesim_hydro)
+
+# the panel solver (hydro/bem)
+heavesim_add_tests(hydro_bem_tests SOURCES bem/tests/test_bem.cpp LIBS heavesim_hydro)

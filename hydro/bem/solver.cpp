@@ -1,0 +1,367 @@
+// Panel solver: assembly of the influence matrices per symmetry class, LU, forces (solver.hpp).
+#include "hydro/bem/solver.hpp"
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+#include "hydro/bem/green.hpp"
+#include "hydro/bem/rankine.hpp"
+
+namespace heavesim::bem {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+using CMat = Eigen::Matrix<cdouble, Eigen::Dynamic, Eigen::Dynamic>;
+using CVec = Eigen::Matrix<cdouble, Eigen::Dynamic, 1>;
+
+double now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+/// The images of the stored panels under the mesh's symmetries: image m maps (x, y, z) to
+/// (sx x, sy y, z); the classes c are the parity choices (ex, ey); eps[c][m] the sign of image m
+/// in class c.
+struct Symmetry {
+  std::vector<std::array<int, 2>> images;   // (sx, sy)
+  std::vector<std::array<int, 2>> classes;  // (ex, ey)
+  std::vector<std::vector<double>> eps;     // [class][image]
+  explicit Symmetry(const PanelMesh& mesh) {
+    std::vector<int> sxs{1}, sys{1};
+    if (mesh.isx) sxs.push_back(-1);
+    if (mesh.isy) sys.push_back(-1);
+    for (int sy : sys)
+      for (int sx : sxs) {
+        images.push_back({sx, sy});
+        classes.push_back({sx, sy});  // same index set: class (ex, ey)
+      }
+    eps.assign(classes.size(), std::vector<double>(images.size(), 1.0));
+    for (size_t c = 0; c < classes.size(); ++c)
+      for (size_t m = 0; m < images.size(); ++m)
+        eps[c][m] = (images[m][0] < 0 ? classes[c][0] : 1) * (images[m][1] < 0 ? classes[c][1] : 1);
+  }
+  int n() const { return static_cast<int>(images.size()); }
+};
+
+Panel mirrored(const Panel& p, int sx, int sy) {
+  Panel q = p;
+  for (int k = 0; k < 4; ++k) q.v[k] = Vec3(sx * p.v[k].x(), sy * p.v[k].y(), p.v[k].z());
+  if (sx * sy < 0) {  // a reflection reverses the orientation: restore the normal's side
+    if (p.nvert == 4) {
+      std::swap(q.v[1], q.v[3]);
+    } else {
+      std::swap(q.v[1], q.v[2]);
+      q.v[3] = q.v[2];
+    }
+  }
+  finishPanel(q);
+  return q;
+}
+
+/// Generalised normal (n, (x - ref) x n) at a panel.
+Vec6 modeNormal(const Panel& p, const Vec3& ref) {
+  Vec6 n;
+  n.head<3>() = p.normal;
+  n.tail<3>() = (p.centroid - ref).cross(p.normal);
+  return n;
+}
+
+/// Parity of mode k under x -> -x (px) and y -> -y (py).
+constexpr int kPx[6] = {-1, 1, 1, 1, -1, -1};
+constexpr int kPy[6] = {1, -1, 1, -1, 1, -1};
+
+/// Quadrature points of a panel: centroid, or 4 (quad: 2x2 Gauss on the bilinear map) / 3 (triangle).
+int quadPoints(const Panel& p, Vec3* x, double* w) {
+  if (p.nvert == 3) {
+    const double a = 2.0 / 3.0, b = 1.0 / 6.0;
+    x[0] = a * p.v[0] + b * p.v[1] + b * p.v[2];
+    x[1] = b * p.v[0] + a * p.v[1] + b * p.v[2];
+    x[2] = b * p.v[0] + b * p.v[1] + a * p.v[2];
+    w[0] = w[1] = w[2] = p.area / 3.0;
+    return 3;
+  }
+  const double g = 1.0 / std::sqrt(3.0);
+  int k = 0;
+  double wsum = 0.0;
+  for (double u : {-g, g})
+    for (double v : {-g, g}) {
+      const double n0 = 0.25 * (1 - u) * (1 - v), n1 = 0.25 * (1 + u) * (1 - v), n2 = 0.25 * (1 + u) * (1 + v),
+                   n3 = 0.25 * (1 - u) * (1 + v);
+      x[k] = n0 * p.v[0] + n1 * p.v[1] + n2 * p.v[2] + n3 * p.v[3];
+      const Vec3 xu = 0.25 * ((1 - v) * (p.v[1] - p.v[0]) + (1 + v) * (p.v[2] - p.v[3]));
+      const Vec3 xv = 0.25 * ((1 - u) * (p.v[3] - p.v[0]) + (1 + u) * (p.v[2] - p.v[1]));
+      w[k] = xu.cross(xv).norm();
+      wsum += w[k];
+      ++k;
+    }
+  for (int i = 0; i < 4; ++i) w[i] *= p.area / wsum;  // exact area of the flat panel
+  return 4;
+}
+
+enum class Kind { Wave, Zero, Infinite };
+
+/// int_P G(x, xi) dS and its gradient in x.
+struct Influence {
+  cdouble s;
+  Eigen::Matrix<cdouble, 3, 1> grad;
+};
+
+Influence influence(const Panel& p, const Vec3& x, Kind kind, double K) {
+  Influence out;
+  const RankineIntegral r1 = rankine(p, x);
+  const Vec3 xr(x.x(), x.y(), -x.z());
+  const RankineIntegral r2 = rankine(p, xr);
+  const double si = kind == Kind::Infinite ? -1.0 : 1.0;
+  const Vec3 g2(r2.grad.x(), r2.grad.y(), -r2.grad.z());
+  out.s = r1.phi + si * r2.phi;
+  out.grad = (r1.grad + si * g2).cast<cdouble>();
+  if (kind != Kind::Wave) return out;
+  Vec3 qx[4];
+  double qw[4];
+  int nq = 1;
+  const bool near = (xr - p.centroid).squaredNorm() < 16.0 * p.radius * p.radius || K * p.radius > 0.5;
+  if (near) {
+    nq = quadPoints(p, qx, qw);
+  } else {
+    qx[0] = p.centroid;
+    qw[0] = p.area;
+  }
+  const double K2 = K * K;
+  for (int q = 0; q < nq; ++q) {
+    const double dx = x.x() - qx[q].x(), dy = x.y() - qx[q].y();
+    const double R = std::sqrt(dx * dx + dy * dy);
+    const double Y = std::min(K * (x.z() + qx[q].z()), 0.0);
+    const WaveGreen w = waveGreen(K * R, Y);
+    out.s += K * qw[q] * w.g;
+    if (R > 0.0) {
+      const cdouble gr = K2 * qw[q] * w.g_x / R;
+      out.grad.x() += gr * dx;
+      out.grad.y() += gr * dy;
+    }
+    out.grad.z() += K2 * qw[q] * w.g;  // dGw/dY = Gw + 2/rho: the 2/rho part below, exactly
+  }
+  out.grad.z() += 2.0 * K * r2.phi;  // K^2 (2 / (K r')) integrated exactly
+  return out;
+}
+
+/// The assembled and factorised system of one problem (frequency or limit).
+struct System {
+  const PanelMesh& mesh;
+  Symmetry sym;
+  std::vector<std::vector<Panel>> img;  // [image][panel]
+  std::vector<int> rows;                // panels used (body, plus lid if used)
+  int nb = 0;                           // body panels among rows (first)
+  std::vector<CMat> S, M;               // per class
+  std::vector<Eigen::PartialPivLU<CMat>> lu;  // per class, factorised on first solve
+  std::vector<bool> factored;
+  double t_assembly = 0.0, t_solve = 0.0;
+
+  System(const PanelMesh& m, bool lid) : mesh(m), sym(m) {
+    for (int i = 0; i < m.size(); ++i)
+      if (!m.panels[i].lid) rows.push_back(i);
+    nb = static_cast<int>(rows.size());
+    if (lid)
+      for (int i = 0; i < m.size(); ++i)
+        if (m.panels[i].lid) rows.push_back(i);
+    img.resize(sym.n());
+    for (int k = 0; k < sym.n(); ++k)
+      for (int i : rows) img[k].push_back(mirrored(m.panels[i], sym.images[k][0], sym.images[k][1]));
+  }
+
+  void assemble(Kind kind, double K) {
+    const double t0 = now();
+    const int n = static_cast<int>(rows.size()), nc = static_cast<int>(sym.classes.size());
+    S.assign(nc, CMat(n, n));
+    M.assign(nc, CMat(n, n));
+    lu.assign(nc, Eigen::PartialPivLU<CMat>());
+    factored.assign(nc, false);
+    for (int j = 0; j < n; ++j)  // column-major fill
+      for (int i = 0; i < n; ++i) {
+        const Panel& pi = img[0][i];
+        cdouble s[4], d[4];
+        for (int m = 0; m < sym.n(); ++m) {
+          const Influence f = influence(img[m][j], pi.centroid, kind, K);
+          s[m] = f.s;
+          d[m] = f.grad.x() * pi.normal.x() + f.grad.y() * pi.normal.y() + f.grad.z() * pi.normal.z();
+        }
+        for (int c = 0; c < nc; ++c) {
+          cdouble sc = 0.0, dc = 0.0;
+          for (int m = 0; m < sym.n(); ++m) {
+            sc += sym.eps[c][m] * s[m];
+            dc += sym.eps[c][m] * d[m];
+          }
+          S[c](i, j) = sc;
+          // body rows: the fluid-side limit (-2 pi sigma); lid rows: dphi/dz = 0 approached from
+          // inside the body, where the source sheet and its image on z = 0 give +4 pi sigma
+          M[c](i, j) = dc + (i == j ? (i < nb ? -2.0 * kPi : 4.0 * kPi) : 0.0);
+        }
+      }
+    t_assembly += now() - t0;
+  }
+
+  /// Solves for every right-hand side of class c (columns of rhs); returns phi on the body rows.
+  CMat solve(int c, const CMat& rhs) {
+    const double t0 = now();
+    if (!factored[c]) {
+      lu[c].compute(M[c]);
+      M[c].resize(0, 0);
+      factored[c] = true;
+    }
+    const CMat sigma = lu[c].solve(rhs);
+    CMat phi = S[c].topRows(nb) * sigma;
+    t_solve += now() - t0;
+    return phi;
+  }
+};
+
+void checkRef(const PanelMesh& mesh, const BemOptions& o) {
+  if ((mesh.isx && std::abs(o.ref.x()) > 1e-12) || (mesh.isy && std::abs(o.ref.y()) > 1e-12))
+    throw std::invalid_argument("bem: the reference point must lie on the mesh's symmetry planes");
+  if (std::isfinite(o.depth)) throw std::invalid_argument("bem: finite water depth is not implemented (use inf)");
+}
+
+/// Radiation: phi_k on every image of every body panel, [image][k](panel).
+std::vector<std::array<CVec, 6>> radiation(System& sys, const Vec3& ref) {
+  const int nc = static_cast<int>(sys.sym.classes.size()), n = static_cast<int>(sys.rows.size());
+  std::vector<std::array<CVec, 6>> phi(sys.sym.n());
+  for (int c = 0; c < nc; ++c) {
+    std::vector<int> modes;
+    for (int k = 0; k < 6; ++k) {
+      const bool ok = (!sys.mesh.isx || kPx[k] == sys.sym.classes[c][0]) && (!sys.mesh.isy || kPy[k] == sys.sym.classes[c][1]);
+      if (ok) modes.push_back(k);
+    }
+    if (modes.empty()) continue;
+    CMat rhs = CMat::Zero(n, static_cast<int>(modes.size()));
+    for (int i = 0; i < sys.nb; ++i) {
+      const Vec6 nn = modeNormal(sys.img[0][i], ref);
+      for (size_t q = 0; q < modes.size(); ++q) rhs(i, q) = nn(modes[q]);
+    }
+    const CMat p = sys.solve(c, rhs);
+    for (int m = 0; m < sys.sym.n(); ++m)
+      for (size_t q = 0; q < modes.size(); ++q) phi[m][modes[q]] = sys.sym.eps[c][m] * p.col(q);
+  }
+  return phi;
+}
+
+/// F_k(mode j) = int phi_j n_k dS over the whole body: [k][j].
+Eigen::Matrix<cdouble, 6, 6> radiationIntegrals(const System& sys, const std::vector<std::array<CVec, 6>>& phi,
+                                                const Vec3& ref) {
+  Eigen::Matrix<cdouble, 6, 6> F = Eigen::Matrix<cdouble, 6, 6>::Zero();
+  for (int m = 0; m < sys.sym.n(); ++m)
+    for (int i = 0; i < sys.nb; ++i) {
+      const Panel& p = sys.img[m][i];
+      const Vec6 nn = modeNormal(p, ref) * p.area;
+      for (int j = 0; j < 6; ++j)
+        if (phi[m][j].size() > 0)
+          for (int k = 0; k < 6; ++k) F(k, j) += phi[m][j](i) * nn(k);
+    }
+  return F;
+}
+
+}  // namespace
+
+BemFrequencyResult solveFrequency(const PanelMesh& mesh, double omega, const std::vector<double>& headings,
+                                  const BemOptions& opts) {
+  checkRef(mesh, opts);
+  if (!(omega > 0.0)) throw std::invalid_argument("bem: omega must be > 0");
+  const double K = omega * omega / opts.g;
+  System sys(mesh, opts.use_lid);
+  sys.assemble(Kind::Wave, K);
+  BemFrequencyResult res;
+  res.omega = omega;
+  const auto phi = radiation(sys, opts.ref);
+  const auto F = radiationIntegrals(sys, phi, opts.ref);
+  // F = -i w rho int phi_j n_k = i w A - B (exp(-i w t)): A = -rho Re, B = -w rho Im
+  res.A = -opts.rho * F.real();
+  res.B = -omega * opts.rho * F.imag();
+
+  // diffraction and Haskind, per heading
+  const int nc = static_cast<int>(sys.sym.classes.size()), n = static_cast<int>(sys.rows.size()), ni = sys.sym.n();
+  const cdouble I(0.0, 1.0);
+  for (double beta : headings) {
+    const double cb = std::cos(beta), sb = std::sin(beta);
+    // incident potential and its normal derivative on every image of every body panel
+    std::vector<CVec> pI(ni, CVec(sys.nb)), dI(ni, CVec(sys.nb));
+    for (int m = 0; m < ni; ++m)
+      for (int i = 0; i < sys.nb; ++i) {
+        const Panel& p = sys.img[m][i];
+        const Vec3& x = p.centroid;
+        const cdouble ph = -I * opts.g / omega * std::exp(K * x.z()) * std::exp(I * K * (x.x() * cb + x.y() * sb));
+        pI[m](i) = ph;
+        dI[m](i) = ph * (I * K * cb * p.normal.x() + I * K * sb * p.normal.y() + K * p.normal.z());
+      }
+    std::vector<CVec> phiD(ni, CVec::Zero(sys.nb));
+    for (int c = 0; c < nc; ++c) {
+      CMat rhs = CMat::Zero(n, 1);
+      for (int i = 0; i < sys.nb; ++i) {
+        cdouble v = 0.0;
+        for (int m = 0; m < ni; ++m) v += sys.sym.eps[c][m] * -dI[m](i);
+        rhs(i, 0) = v / static_cast<double>(ni);
+      }
+      const CMat p = sys.solve(c, rhs);
+      for (int m = 0; m < ni; ++m) phiD[m] += sys.sym.eps[c][m] * p.col(0);
+    }
+    CVec6 X = CVec6::Zero(), XH = CVec6::Zero();
+    for (int m = 0; m < ni; ++m)
+      for (int i = 0; i < sys.nb; ++i) {
+        const Panel& p = sys.img[m][i];
+        const Vec6 nn = modeNormal(p, opts.ref);
+        for (int k = 0; k < 6; ++k) {
+          X(k) += (pI[m](i) + phiD[m](i)) * nn(k) * p.area;
+          XH(k) += (pI[m](i) * nn(k) - phi[m][k](i) * dI[m](i)) * p.area;
+        }
+      }
+    // exp(-i w t): F = -i w rho int phi n; WAMIT's exp(+i w t) amplitude is the conjugate
+    res.X.push_back((-I * omega * opts.rho * X).conjugate());
+    res.X_haskind.push_back((-I * omega * opts.rho * XH).conjugate());
+  }
+  res.seconds_assembly = sys.t_assembly;
+  res.seconds_solve = sys.t_solve;
+  return res;
+}
+
+Mat6 limitAddedMass(const PanelMesh& mesh, bool infinite, const BemOptions& opts) {
+  checkRef(mesh, opts);
+  System sys(mesh, false);
+  sys.assemble(infinite ? Kind::Infinite : Kind::Zero, 0.0);
+  const auto phi = radiation(sys, opts.ref);
+  // with exp(-i w t) and a real potential: F = i w A  => A = -rho int phi n
+  return -opts.rho * radiationIntegrals(sys, phi, opts.ref).real();
+}
+
+std::vector<BemFrequencyResult> solveFrequencies(const PanelMesh& mesh, const std::vector<double>& omegas,
+                                                 const std::vector<double>& headings, const BemOptions& opts,
+                                                 const BemProgress& progress) {
+  std::vector<BemFrequencyResult> out(omegas.size());
+  std::atomic<size_t> next{0};
+  std::mutex mu;
+  std::exception_ptr error;
+  auto work = [&] {
+    for (;;) {
+      const size_t k = next++;
+      if (k >= omegas.size()) return;
+      try {
+        BemFrequencyResult r = solveFrequency(mesh, omegas[k], headings, opts);
+        std::lock_guard<std::mutex> lock(mu);
+        out[k] = std::move(r);
+        if (progress) progress(static_cast<int>(k), out[k]);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mu);
+        if (!error) error = std::current_exception();
+        next = omegas.size();
+      }
+    }
+  };
+  const int nt = std::max(1, std::min<int>(opts.jobs, static_cast<int>(omegas.size())));
+  std::vector<std::thread> th;
+  for (int t = 1; t < nt; ++t) th.emplace_back(work);
+  work();
+  for (auto& t : th) t.join();
+  if (error) std::rethrow_exception(error);
+  return out;
+}
+
+}  // namespace heavesim::bem

@@ -1,0 +1,71 @@
+// Linear potential flow in the frequency domain by constant-strength flat panels (hydro/bem).
+//
+// Formulation: SOURCE distribution (indirect method). phi(x) = int_S sigma G dS with the
+// free-surface Green function G (green.hpp); the body condition at each panel centroid x_i,
+//   -2 pi sigma_i + sum_j sigma_j int_{S_j} dG(x_i, xi)/dn_x dS = V_n,i,
+// n out of the body into the fluid. Chosen because the same source distribution, extended over an
+// interior free-surface lid L with the extra condition phi = 0 on L (Ohmatsu 1975, Kleinman 1982:
+// the interior Dirichlet problem has no eigenvalues, so the irregular frequencies disappear), is a
+// plain square system; and because it yields velocities directly. The potential on the body,
+// phi_i = sum_j S_ij sigma_j, then gives the forces.
+//
+// Time dependence exp(-i w t) inside; results are returned in WAMIT's convention (exp(+i w t),
+// i.e. excitation = conj of ours): for the wave eta(0, 0, t) = a cos(w t), F(t) = Re(a X e^{i w t}).
+// Symmetry (WAMIT ISX/ISY): the mesh holds one half (or quarter); the system splits into 2 (or 4)
+// independent systems of the stored size, one per parity class (symmetric/antisymmetric).
+#pragma once
+
+#include <complex>
+#include <functional>
+#include <limits>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "hydro/bem/panel_mesh.hpp"
+
+namespace heavesim::bem {
+
+using cdouble = std::complex<double>;
+using CVec6 = Eigen::Matrix<cdouble, 6, 1>;
+
+struct BemOptions {
+  double rho = 1025.0;         ///< kg/m^3
+  double g = 9.80665;          ///< m/s^2
+  Vec3 ref = Vec3::Zero();     ///< reference point of the rotational modes, m (on the symmetry planes)
+  double depth = std::numeric_limits<double>::infinity();  ///< m; only infinite depth is implemented
+  bool use_lid = true;         ///< use the mesh's lid panels (irregular-frequency removal)
+  int jobs = 1;                ///< threads over frequencies
+};
+
+/// Results at one frequency, dimensional (SI), WAMIT-ordered [x y z roll pitch yaw] about opts.ref.
+struct BemFrequencyResult {
+  double omega = 0.0;                  ///< rad/s
+  Mat6 A = Mat6::Zero();               ///< added mass (kg, kg m, kg m^2)
+  Mat6 B = Mat6::Zero();               ///< radiation damping (N s/m, ...)
+  std::vector<CVec6> X;                ///< excitation per heading from the diffraction potential, N/m, N m/m
+  std::vector<CVec6> X_haskind;        ///< the same by the Haskind relation (radiation potentials)
+  double seconds_assembly = 0.0;       ///< wall time of the influence matrices
+  double seconds_solve = 0.0;          ///< wall time of the LU factorisations and solves
+};
+
+/// Radiation (six modes) and diffraction (headings in rad, from +x towards +y, direction of
+/// propagation as WAMIT's beta) at omega (rad/s) in infinite depth. Throws std::invalid_argument
+/// for omega <= 0, finite depth, or a reference point off a symmetry plane.
+BemFrequencyResult solveFrequency(const PanelMesh& mesh, double omega, const std::vector<double>& headings,
+                                  const BemOptions& opts);
+
+/// Added mass in the limits: zero frequency (dphi/dz = 0 on z = 0, G = 1/r + 1/r') if !infinite,
+/// infinite frequency (phi = 0 on z = 0, G = 1/r - 1/r') if infinite. Lid panels are not used.
+Mat6 limitAddedMass(const PanelMesh& mesh, bool infinite, const BemOptions& opts);
+
+/// Progress of solveFrequencies: index of the frequency done, results so far are valid for it.
+using BemProgress = std::function<void(int index, const BemFrequencyResult&)>;
+
+/// solveFrequency over omegas, opts.jobs threads (one frequency per thread at a time); the
+/// callback is called (serialised) as each frequency finishes. Results in the order of omegas.
+std::vector<BemFrequencyResult> solveFrequencies(const PanelMesh& mesh, const std::vector<double>& omegas,
+                                                 const std::vector<double>& headings, const BemOptions& opts,
+                                                 const BemProgress& progress = {});
+
+}  // namespace heavesim::bem

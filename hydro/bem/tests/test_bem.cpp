@@ -1,0 +1,182 @@
+// Panel solver (hydro/bem): the Green function against direct quadrature, the panel integrals
+// against quadrature, and the hemisphere's consistency checks (symmetry, reciprocity, Haskind,
+// energy, limits). The fine-mesh comparison with Hulme (1982) is validation/bem_hemisphere.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "hydro/bem/green.hpp"
+#include "hydro/bem/rankine.hpp"
+#include "hydro/bem/shapes.hpp"
+#include "hydro/bem/solver.hpp"
+
+using namespace heavesim;
+using namespace heavesim::bem;
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+BemOptions hemiOptions() {
+  BemOptions o;
+  o.rho = 1000.0;
+  o.g = 9.81;
+  return o;
+}
+double massUnit(const BemOptions& o) { return o.rho * 2.0 / 3.0 * kPi; }  // rho 2/3 pi a^3, a = 1
+}  // namespace
+
+TEST(BemGreen, ExpE1KnownValuesAndBranch) {
+  // E1(1) = 0.219383934395520 (Abramowitz & Stegun table 5.1); e^1 E1(1):
+  EXPECT_NEAR(expE1(cdouble(1.0, 0.0)).real(), std::exp(1.0) * 0.219383934395520, 1e-13);
+  // on the cut from above: E1(-x + i0) = -Ei(x) - i pi, Ei(1) = 1.89511781635594
+  const cdouble v = expE1(cdouble(-1.0, 0.0)) * std::exp(1.0);
+  EXPECT_NEAR(v.real(), -1.89511781635594, 1e-12);
+  EXPECT_NEAR(v.imag(), -kPi, 1e-12);
+  // continuity across the switches between series, continued fraction and asymptotic series
+  for (double r : {2.0, 8.0, 40.0})
+    for (double arg : {0.6, 1.6, 2.4, 3.0}) {
+      const cdouble a = expE1(std::polar(r * (1 - 1e-9), arg)), b = expE1(std::polar(r * (1 + 1e-9), arg));
+      EXPECT_NEAR(std::abs(a - b), 0.0, 3e-8 * std::abs(a)) << r << " " << arg;  // |f'| dr ~ 4e-9 |f|
+    }
+}
+
+TEST(BemGreen, ThetaRepresentationMatchesTIntegral) {
+  // F0 = PV int_0^inf e^{tY} J0(tX)/(t - 1) dt by direct quadrature of the t-integral (independent)
+  for (double Y : {-0.05, -0.4, -2.0, -6.0})
+    for (double X : {0.0, 0.3, 1.9, 6.1, 23.0}) {
+      const double f0 = f0ByTQuadrature(X, Y), f0x = f0xByTQuadrature(X, Y);
+      const WaveGreen d = waveGreenDirect(X, Y);
+      EXPECT_NEAR(0.5 * d.g.real(), f0, 1e-8 * (1 + std::abs(f0))) << X << " " << Y;
+      EXPECT_NEAR(0.5 * d.g_x.real(), f0x, 1e-8 * (1 + std::abs(f0x))) << X << " " << Y;
+      // imaginary parts: 2 pi e^Y J0(X), and dGw/dY = Gw + 2/rho
+      EXPECT_NEAR(d.g.imag(), 2 * kPi * std::exp(Y) * std::cyl_bessel_j(0.0, X), 1e-12);
+      const double h = 1e-5;
+      const double fy = (f0ByTQuadrature(X, Y + h) - f0ByTQuadrature(X, Y - h)) / (2 * h);
+      EXPECT_NEAR(0.5 * d.g_y.real(), fy, 1e-5 * (1 + std::abs(fy))) << X << " " << Y;
+    }
+}
+
+TEST(BemGreen, TableInterpolationAccuracy) {
+  // the tabulated values against the direct theta-integrals, between the nodes, away from the
+  // origin (rho > 0.1): worst error relative to max(1, |Gw|)
+  double worst = 0.0;
+  for (int i = 0; i < 300; ++i) {
+    const double X = 0.137 + 0.3131 * i, Y = -0.01 - 0.0973 * (i % 97);
+    const WaveGreen a = waveGreen(X, Y), b = waveGreenDirect(X, Y);
+    const double scale = std::max(1.0, std::abs(b.g));
+    worst = std::max({worst, std::abs(a.g - b.g) / scale, std::abs(a.g_x - b.g_x) / std::max(1.0, std::abs(b.g_x))});
+  }
+  EXPECT_LT(worst, 3e-4);
+}
+
+TEST(BemRankine, ExactPanelIntegralMatchesQuadrature) {
+  Panel p;
+  p.v = {Vec3(0, 0, 0), Vec3(1, 0, 0.2), Vec3(1.2, 0.9, 0.38), Vec3(-0.1, 1, 0.18)};
+  // make it planar: project the 4th vertex onto the plane of the first three
+  const Vec3 n = (p.v[1] - p.v[0]).cross(p.v[2] - p.v[0]).normalized();
+  p.v[3] -= n * n.dot(p.v[3] - p.v[0]);
+  finishPanel(p);
+  for (const Vec3& x : {Vec3(0.5, 0.4, 0.6), Vec3(0.5, 0.4, -0.2), Vec3(2, 1, 0.5), Vec3(0.3, 1.3, 0.1)}) {
+    const RankineIntegral r = rankineExact(p, x);
+    const int N = 600;
+    double phi = 0.0;
+    Vec3 g = Vec3::Zero();
+    for (int a = 0; a < N; ++a)
+      for (int b = 0; b < N; ++b) {
+        const double u = (a + 0.5) / N, v = (b + 0.5) / N;
+        const Vec3 q = (1 - u) * (1 - v) * p.v[0] + u * (1 - v) * p.v[1] + u * v * p.v[2] + (1 - u) * v * p.v[3];
+        const Vec3 xu = (1 - v) * (p.v[1] - p.v[0]) + v * (p.v[2] - p.v[3]);
+        const Vec3 xv = (1 - u) * (p.v[3] - p.v[0]) + u * (p.v[2] - p.v[1]);
+        const double J = xu.cross(xv).norm() / (N * N);
+        const Vec3 d = x - q;
+        const double rr = d.norm();
+        phi += J / rr;
+        g -= J * d / (rr * rr * rr);
+      }
+    EXPECT_NEAR(r.phi, phi, 1e-5 * phi);
+    EXPECT_NEAR((r.grad - g).norm(), 0.0, 1e-4 * g.norm());
+  }
+}
+
+TEST(BemHemisphere, SymmetryReciprocityHaskindEnergy) {
+  const BemOptions o = hemiOptions();
+  const double Ka = 1.0, w = std::sqrt(Ka * o.g), k = Ka;
+  const BemFrequencyResult q = solveFrequency(hemisphereMesh(1.0, 8, 8, true, false), w, {0.0, 0.7}, o);
+  const BemFrequencyResult f = solveFrequency(hemisphereMesh(1.0, 8, 32, false, false), w, {0.0, 0.7}, o);
+  // the quarter with ISX = ISY = 1 is the same discrete problem as the whole mesh
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) {
+      EXPECT_NEAR(q.A(i, j), f.A(i, j), 1e-8 * f.A(0, 0));
+      EXPECT_NEAR(q.B(i, j), f.B(i, j), 1e-8 * f.B(0, 0));
+    }
+  for (int h = 0; h < 2; ++h) EXPECT_NEAR(std::abs(q.X[h](2) - f.X[h](2)), 0.0, 1e-8 * std::abs(f.X[h](2)));
+  // reciprocity: surge-pitch coupling both ways (the only off-diagonal pairs of a hemisphere)
+  EXPECT_NEAR(f.A(0, 4), f.A(4, 0), 2e-3 * f.A(0, 0));
+  EXPECT_NEAR(f.B(0, 4), f.B(4, 0), 2e-3 * f.B(0, 0));
+  // Haskind: the excitation from the radiation potentials equals the diffraction one
+  for (int h = 0; h < 2; ++h)
+    for (int m : {0, 1, 2}) {
+      const double s = std::max(std::abs(f.X[h](0)), std::abs(f.X[h](2)));
+      EXPECT_NEAR(std::abs(f.X[h](m) - f.X_haskind[h](m)), 0.0, 1e-2 * s) << h << " " << m;
+    }
+  // axisymmetry: heave excitation independent of heading, surge ~ cos(beta)
+  EXPECT_NEAR(std::abs(f.X[1](2)), std::abs(f.X[0](2)), 1e-3 * std::abs(f.X[0](2)));
+  EXPECT_NEAR(std::abs(f.X[1](0)), std::abs(f.X[0](0)) * std::cos(0.7), 5e-3 * std::abs(f.X[0](0)));
+  // energy (far field): deep water, axisymmetric body (Newman 1962; Marine Hydrodynamics 6.18):
+  //   B_33 = w k |X_3|^2 / (2 rho g^2),   B_11 = w k |X_1(0)|^2 / (4 rho g^2)
+  // (B_jj = k / (8 pi rho g c_g) int |X_j(beta)|^2 dbeta with c_g = g / (2 w)). The discrete
+  // solution satisfies it to the discretisation error, which must decrease with the panel size.
+  auto energy = [&](const BemFrequencyResult& r, double& e3, double& e1) {
+    e3 = w * k * std::norm(r.X[0](2)) / (2 * o.rho * o.g * o.g) / r.B(2, 2) - 1.0;
+    e1 = w * k * std::norm(r.X[0](0)) / (4 * o.rho * o.g * o.g) / r.B(0, 0) - 1.0;
+  };
+  double e3c, e1c, e3f, e1f;
+  energy(f, e3c, e1c);
+  const BemFrequencyResult fine = solveFrequency(hemisphereMesh(1.0, 16, 16, true, false), w, {0.0}, o);
+  energy(fine, e3f, e1f);
+  std::printf("energy relation: heave %.4f surge %.4f (8 x 8 per quarter), %.4f %.4f (16 x 16)\n", e3c, e1c, e3f, e1f);
+  EXPECT_LT(std::abs(e3f), 0.7 * std::abs(e3c));
+  EXPECT_LT(std::abs(e1f), 0.7 * std::abs(e1c));
+  EXPECT_LT(std::abs(e3f), 0.02);
+  EXPECT_LT(std::abs(e1f), 0.025);
+  // damping is positive
+  EXPECT_GT(fine.B(0, 0), 0.0);
+  EXPECT_GT(fine.B(2, 2), 0.0);
+}
+
+TEST(BemHemisphere, ZeroAndInfiniteFrequencyLimits) {
+  // closed forms: with phi = 0 on z = 0 (infinite frequency) heave is a whole sphere translating,
+  // with dphi/dz = 0 (zero frequency) surge likewise: A = rho 2/3 pi a^3 * 0.5 (half of rho 4/3 pi a^3 / 2)
+  const BemOptions o = hemiOptions();
+  double err_prev[2] = {1, 1};
+  for (int n : {8, 16}) {
+    const PanelMesh m = hemisphereMesh(1.0, n, n, true, false);
+    const double a3 = limitAddedMass(m, true, o)(2, 2) / massUnit(o);
+    const double a1 = limitAddedMass(m, false, o)(0, 0) / massUnit(o);
+    const double e[2] = {std::abs(a3 - 0.5), std::abs(a1 - 0.5)};
+    for (int d = 0; d < 2; ++d) {
+      EXPECT_LT(e[d], 0.7 * err_prev[d]) << n;  // convergence in the panel size (measured ratio 0.6)
+      err_prev[d] = e[d];
+    }
+  }
+  EXPECT_LT(err_prev[0], 0.5 * 0.025);  // 16 x 16 per quarter: 2.1 % and 2.7 % (measured)
+  EXPECT_LT(err_prev[1], 0.5 * 0.03);
+  // the finite-frequency solution tends to them: K a = 40 close to infinite frequency
+  const PanelMesh m = hemisphereMesh(1.0, 8, 8, true, false);
+  const double ainf = limitAddedMass(m, true, o)(2, 2);
+  const BemFrequencyResult r = solveFrequency(m, std::sqrt(40.0 * o.g), {}, o);
+  EXPECT_NEAR(r.A(2, 2), ainf, 0.05 * ainf);
+}
+
+TEST(BemHemisphere, LidRemovesIrregularFrequency) {
+  // near K a = 2.5 the plain source method is polluted (heave damping 0.031 against Hulme's
+  // 0.0674); with the interior lid it is 0.070 on the same coarse mesh
+  const BemOptions o = hemiOptions();
+  const double w = std::sqrt(2.5 * o.g);
+  const double nolid = solveFrequency(hemisphereMesh(1.0, 12, 12, true, false), w, {}, o).B(2, 2) / massUnit(o) / w;
+  const double lid = solveFrequency(hemisphereMesh(1.0, 12, 12, true, true), w, {}, o).B(2, 2) / massUnit(o) / w;
+  const double hulme = 0.0674;
+  EXPECT_GT(std::abs(nolid - hulme), 0.3 * hulme);
+  EXPECT_LT(std::abs(lid - hulme), 0.07 * hulme);
+}
