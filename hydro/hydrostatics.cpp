@@ -1,5 +1,7 @@
 #include "hydro/hydrostatics.hpp"
 
+#include "hydro/database.hpp"
+
 namespace heavesim {
 
 Vec6 linearHydrostatics(const Mat6& C_buoyancy, double displaced_volume, double rho, double g, const Vec6& eta) {
@@ -66,6 +68,26 @@ HydrostaticLoad nonlinearHydrostatics(const TriMesh& mesh_body, const SE3& X_wor
     for (int k = 1; k + 1 < n; ++k) accumulate(poly[0], poly[k], poly[k + 1], rho_g, out);
   }
   return out;
+}
+
+MeshHydrostatics meshHydrostatics(const TriMesh& wetted, double rho, double g, double mass, const Vec3& r_G) {
+  MeshHydrostatics h;
+  const SurfaceIntegrals& s = h.integrals = surfaceIntegrals(wetted);
+  h.volume = s.vol.z();
+  if (h.volume != 0.0) h.centre_of_buoyancy = s.moment / h.volume;
+  const Vec3& b = h.centre_of_buoyancy;
+  const double rg = rho * g, V = h.volume;
+  Mat6& C = h.C;
+  C(2, 2) = rg * s.wp_area;
+  C(2, 3) = C(3, 2) = rg * s.wp_y;
+  C(2, 4) = C(4, 2) = -rg * s.wp_x;
+  C(3, 3) = rg * (s.wp_yy + V * b.z());
+  C(4, 4) = rg * (s.wp_xx + V * b.z());
+  C(3, 4) = C(4, 3) = -rg * s.wp_xy;
+  C(3, 5) = -rg * V * b.x();
+  C(4, 5) = -rg * V * b.y();
+  C += gravityRestoring(mass, r_G, g);
+  return h;
 }
 
 }  // namespace heavesim

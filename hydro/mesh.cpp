@@ -10,25 +10,61 @@
 
 namespace heavesim {
 
-MeshProperties meshProperties(const TriMesh& mesh) {
-  MeshProperties p;
-  Vec3 moment = Vec3::Zero();
+SurfaceIntegrals surfaceIntegrals(const TriMesh& mesh) {
+  SurfaceIntegrals s;
   for (const Triangle& t : mesh.tri) {
     const Vec3 an = t.areaNormal();
-    p.area += an.norm();
-    // volume = int z n_z dS; first moments int x_k dV = int (x_k^2 / 2) n_k dS, with the exact
-    // triangle integral of a quadratic: (A/6)(sum of squares + sum of pairwise products)... use
-    // the edge-midpoint rule, exact for quadratics.
-    const Vec3 m1 = 0.5 * (t.a + t.b), m2 = 0.5 * (t.b + t.c), m3 = 0.5 * (t.c + t.a);
-    const double zc = (t.a.z() + t.b.z() + t.c.z()) / 3.0;
-    p.volume += zc * an.z();
-    for (int k = 0; k < 3; ++k) {
-      const double sq = (m1(k) * m1(k) + m2(k) * m2(k) + m3(k) * m3(k)) / 3.0;
-      moment(k) += 0.5 * sq * an(k);
+    s.area += an.norm();
+    // edge-midpoint rule: exact for quadratics over a triangle
+    const Vec3 m[3] = {0.5 * (t.a + t.b), 0.5 * (t.b + t.c), 0.5 * (t.c + t.a)};
+    const Vec3 c = (t.a + t.b + t.c) / 3.0;
+    double xx = 0, yy = 0, xy = 0;
+    Vec3 sq = Vec3::Zero();
+    for (const Vec3& q : m) {
+      sq += q.cwiseProduct(q) / 3.0;
+      xx += q.x() * q.x() / 3.0;
+      yy += q.y() * q.y() / 3.0;
+      xy += q.x() * q.y() / 3.0;
     }
+    s.vol += c.cwiseProduct(an);
+    s.moment += 0.5 * sq.cwiseProduct(an);
+    s.wp_area -= an.z();
+    s.wp_x -= c.x() * an.z();
+    s.wp_y -= c.y() * an.z();
+    s.wp_xx -= xx * an.z();
+    s.wp_yy -= yy * an.z();
+    s.wp_xy -= xy * an.z();
   }
-  if (p.volume != 0.0) p.centroid = moment / p.volume;
+  return s;
+}
+
+MeshProperties meshProperties(const TriMesh& mesh) {
+  const SurfaceIntegrals s = surfaceIntegrals(mesh);
+  MeshProperties p;
+  p.area = s.area;
+  p.volume = s.vol.z();
+  if (p.volume != 0.0) p.centroid = s.moment / p.volume;
   return p;
+}
+
+TriMesh toTriMesh(const bem::PanelMesh& mesh, bool with_lid) {
+  TriMesh out;
+  auto add = [&](const bem::Panel& p, const Vec3& s, bool flip) {
+    const auto v = [&](int k) { return Vec3(p.v[k].cwiseProduct(s)); };
+    const int ntri = p.nvert == 4 ? 2 : 1;
+    for (int t = 0; t < ntri; ++t) {
+      const Triangle tri = flip ? Triangle{v(0), v(t + 2), v(t + 1)} : Triangle{v(0), v(t + 1), v(t + 2)};
+      if (tri.areaNormal().norm() > 0.0) out.tri.push_back(tri);
+    }
+  };
+  for (const bem::Panel& p : mesh.panels) {
+    if (p.lid && !with_lid) continue;
+    add(p, Vec3(1, 1, 1), false);
+    if (mesh.isx) add(p, Vec3(-1, 1, 1), true);
+    if (mesh.isy) add(p, Vec3(1, -1, 1), true);
+    if (mesh.isx && mesh.isy) add(p, Vec3(-1, -1, 1), false);
+  }
+  return out;
 }
 
 TriMesh refine(const TriMesh& mesh, int times) {

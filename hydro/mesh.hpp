@@ -3,6 +3,7 @@
 
 #include <vector>
 
+#include "hydro/bem/panel_mesh.hpp"
 #include "solver/spatial.hpp"
 
 namespace heavesim {
@@ -23,9 +24,32 @@ struct MeshProperties {
   Vec3 centroid = Vec3::Zero();      ///< centroid of the enclosed volume, m
 };
 
+/// Surface integrals of a wetted-surface mesh (outward normals) closed only by the waterplane
+/// z = 0 (and nothing else: expand symmetry first), all exact for flat triangles (edge-midpoint
+/// rule, exact for quadratics). By the divergence theorem:
+///   vol = (int x n_x, int y n_y, int z n_z) dS   (WAMIT's VOLX, VOLY, VOLZ; equal for a closed mesh)
+///   moment = int (x_k^2 / 2) n_k dS = int x_k dV (first moments of the displaced volume)
+/// and, since int f(x, y) n_z dS over the closed surface vanishes, the waterplane integrals
+///   int_WP f dA = -int_body f n_z dS for f = 1, x, y, x^2, y^2, x y.
+struct SurfaceIntegrals {
+  double area = 0.0;                ///< wetted area, m^2
+  Vec3 vol = Vec3::Zero();          ///< VOLX, VOLY, VOLZ, m^3
+  Vec3 moment = Vec3::Zero();       ///< int x dV, int y dV, int z dV, m^4
+  double wp_area = 0.0;             ///< waterplane area, m^2
+  double wp_x = 0.0, wp_y = 0.0;    ///< first moments int x dA, int y dA, m^3
+  double wp_xx = 0.0, wp_yy = 0.0, wp_xy = 0.0;  ///< second moments, m^4
+};
+SurfaceIntegrals surfaceIntegrals(const TriMesh& mesh);
+
 /// Area, volume and volume centroid by the divergence theorem. For a hull open only in the
 /// plane z = 0 (a wetted surface) these are the displaced volume and centre of buoyancy.
 MeshProperties meshProperties(const TriMesh& mesh);
+
+/// The triangles of a panel mesh: expanded over its symmetry planes (isx, isy; mirrored panels
+/// re-oriented so normals stay outward), quads split into (0,1,2) and (0,2,3), zero-area
+/// triangles dropped; lid panels only when with_lid. Body panels' normals point out of the body,
+/// which is the TriMesh convention too: this is the mesh the nonlinear hydrostatics integrate.
+TriMesh toTriMesh(const bem::PanelMesh& mesh, bool with_lid = false);
 
 /// Splits every triangle into four (edge midpoints), n times.
 TriMesh refine(const TriMesh& mesh, int times);

@@ -1,5 +1,6 @@
 #include "hydro/io/wamit.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdlib>
@@ -233,25 +234,30 @@ HydroDatabase loadWamitDatabase(const std::string& path_1, const WamitUnits& u) 
   return db;
 }
 
-TriMesh readGdf(const std::string& path, bool keep_lid) {
+GdfMesh readGdfPanels(const std::string& path) {
   LineReader r(path);
-  std::string header;
-  if (!r.nextRaw(header)) throw HydroInputError(path, 1, "header", "file is empty");
+  GdfMesh out;
+  if (!r.nextRaw(out.title)) throw HydroInputError(path, 1, "header", "file is empty");
   if (!r.next()) r.fail("ULEN GRAV", "missing line");
   if (r.tokens().size() < 2) r.fail("ULEN GRAV", "expected ULEN and GRAV");
   const double ulen = r.number(0, "ULEN");
   if (!(ulen > 0.0)) r.fail("ULEN", "must be positive");
-  r.number(1, "GRAV");
+  out.ulen = ulen;
+  out.grav = r.number(1, "GRAV");
+  if (!(out.grav > 0.0)) r.fail("GRAV", "must be positive");
   if (!r.next()) r.fail("ISX ISY", "missing line");
   if (r.tokens().size() < 2) r.fail("ISX ISY", "expected ISX and ISY");
-  const int isx = r.integer(0, "ISX", 0, 1);
-  const int isy = r.integer(1, "ISY", 0, 1);
+  out.mesh.isx = r.integer(0, "ISX", 0, 1) == 1;
+  out.mesh.isy = r.integer(1, "ISY", 0, 1) == 1;
   if (!r.next()) r.fail("NPAN", "missing line");
   const int npan = r.integer(0, "NPAN", 1, 100000000);
-  std::vector<std::array<Vec3, 4>> panels;
-  panels.reserve(npan);
+  std::vector<bem::Panel> body, lid;
+  std::vector<int> body_no, lid_no, body_line, lid_line;
+  // vertices closer than this are one vertex (a triangle written as a quad with a repeated vertex)
+  const double merge_tol = 1e-9 * ulen;
   for (int p = 0; p < npan; ++p) {
     std::array<Vec3, 4> q;
+    int first_line = 0;
     for (int v = 0; v < 4; ++v) {
       if (!r.next())
         throw HydroInputError(path, r.line(), "vertex",
@@ -259,9 +265,35 @@ TriMesh readGdf(const std::string& path, bool keep_lid) {
       if (r.tokens().size() < 3)
         r.fail("vertex", "panel " + std::to_string(p + 1) + " vertex " + std::to_string(v + 1) +
                              ": expected x y z");
+      if (v == 0) first_line = r.line();
       q[v] = ulen * Vec3(r.number(0, "x"), r.number(1, "y"), r.number(2, "z"));
     }
-    panels.push_back(q);
+    bem::Panel panel;
+    panel.nvert = 0;
+    for (int v = 0; v < 4; ++v)
+      if (panel.nvert == 0 || (q[v] - panel.v[panel.nvert - 1]).norm() > merge_tol) panel.v[panel.nvert++] = q[v];
+    if (panel.nvert > 1 && (panel.v[panel.nvert - 1] - panel.v[0]).norm() <= merge_tol) --panel.nvert;
+    if (panel.nvert < 3) {  // degenerate: kept as written, refused by checkPanelMesh
+      panel.nvert = 4;
+      panel.v = q;
+    }
+    bem::finishPanel(panel);
+    bool is_lid = true;
+    for (int v = 0; v < panel.nvert; ++v) is_lid = is_lid && std::abs(panel.v[v].z()) <= merge_tol;
+    if (is_lid && panel.area > 0.0) {
+      panel.lid = true;
+      if (panel.normal.z() < 0.0) {  // lid normals up (bem::Panel convention)
+        std::reverse(panel.v.begin(), panel.v.begin() + panel.nvert);
+        bem::finishPanel(panel);
+      }
+      lid.push_back(panel);
+      lid_no.push_back(p + 1);
+      lid_line.push_back(first_line);
+    } else {
+      body.push_back(panel);
+      body_no.push_back(p + 1);
+      body_line.push_back(first_line);
+    }
   }
   // an optional NPAND line (number of dipole panels) may follow
   if (r.next()) {
@@ -273,29 +305,17 @@ TriMesh readGdf(const std::string& path, bool keep_lid) {
       r.fail("NPAN", "more vertex lines than NPAN = " + std::to_string(npan) + " panels");
     }
   }
+  out.mesh.panels = std::move(body);
+  out.mesh.panels.insert(out.mesh.panels.end(), lid.begin(), lid.end());
+  out.file_panel = std::move(body_no);
+  out.file_panel.insert(out.file_panel.end(), lid_no.begin(), lid_no.end());
+  out.file_line = std::move(body_line);
+  out.file_line.insert(out.file_line.end(), lid_line.begin(), lid_line.end());
+  return out;
+}
 
-  TriMesh mesh;
-  auto addQuad = [&](const std::array<Vec3, 4>& q, bool flip) {
-    const double lid_tol = 1e-9 * ulen;
-    bool lid = true;
-    for (const Vec3& v : q) lid = lid && std::abs(v.z()) <= lid_tol;
-    if (lid && !keep_lid) return;
-    const Triangle t1 = flip ? Triangle{q[0], q[2], q[1]} : Triangle{q[0], q[1], q[2]};
-    const Triangle t2 = flip ? Triangle{q[0], q[3], q[2]} : Triangle{q[0], q[2], q[3]};
-    for (const Triangle& t : {t1, t2})
-      if (t.areaNormal().norm() > 1e-12 * ulen * ulen) mesh.tri.push_back(t);
-  };
-  for (const auto& q : panels) {
-    addQuad(q, false);
-    auto mirror = [](std::array<Vec3, 4> m, int axis) {
-      for (Vec3& v : m) v(axis) = -v(axis);
-      return m;
-    };
-    if (isx) addQuad(mirror(q, 0), true);
-    if (isy) addQuad(mirror(q, 1), true);
-    if (isx && isy) addQuad(mirror(mirror(q, 0), 1), false);
-  }
-  return mesh;
+TriMesh readGdf(const std::string& path, bool keep_lid) {
+  return toTriMesh(readGdfPanels(path).mesh, keep_lid);
 }
 
 }  // namespace heavesim

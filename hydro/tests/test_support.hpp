@@ -5,8 +5,13 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
 
 #include <unistd.h>
+
+#include "hydro/errors.hpp"
 
 namespace heavesim::test {
 
@@ -25,6 +30,17 @@ inline std::string writeTemp(const std::string& name, const std::string& text) {
   const fs::path p = dir / name;
   std::ofstream(p, std::ios::binary) << text;
   return p.string();
+}
+
+/// Expects a HydroInputError whose message contains every fragment.
+template <class F>
+void expectError(F&& f, const std::vector<std::string>& fragments) {
+  try {
+    f();
+    FAIL() << "no HydroInputError thrown";
+  } catch (const HydroInputError& e) {
+    for (const auto& frag : fragments) EXPECT_NE(std::string(e.what()).find(frag), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace heavesim::test

@@ -10,22 +10,12 @@
 #include "hydro/tests/test_support.hpp"
 
 using namespace heavesim;
+using heavesim::test::expectError;
 using heavesim::test::writeTemp;
 
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-
-// Expects a HydroInputError whose message contains every fragment.
-template <class F>
-void expectError(F&& f, const std::vector<std::string>& fragments) {
-  try {
-    f();
-    FAIL() << "no HydroInputError thrown";
-  } catch (const HydroInputError& e) {
-    for (const auto& frag : fragments) EXPECT_NE(std::string(e.what()).find(frag), std::string::npos) << e.what();
-  }
-}
 
 const char* kOne =
     "-1.0 3 3 2.0\n"
