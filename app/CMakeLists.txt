@@ -4,7 +4,7 @@ target_compile_definitions(heavesim PRIVATE HEAVESIM_VERSION="${PROJECT_VERSION}
 target_link_libraries(heavesim PRIVATE heavesim_models heavesim_solver Boost::program_options nlohmann_json::nlohmann_json)
 target_link_libraries(heavesim PRIVATE heavesim_seven_body)  # cmd_validate.cpp
 target_link_libraries(heavesim PRIVATE heavesim_rig)  # cmd_run.cpp, cmd_rig.cpp
-target_sources(heavesim PRIVATE cmd_hydro.cpp)  # heavesim hydro fit|rao (issue 4)
+target_sources(heavesim PRIVATE cmd_hydro.cpp cmd_hydro_bem.cpp)  # heavesim hydro fit|rao (issue 4), bem (issue 13)
 target_link_libraries(heavesim PRIVATE heavesim_hydro)
 
 heavesim_add_tests(cli_tests SOURCES tests/test_cli.cpp LIBS nlohmann_json::nlohmann_json)

@@ -22,6 +22,7 @@ namespace po = boost::program_options;
 namespace heavesim::app {
 
 int cmdHydro(int argc, char** argv);
+int hydroBem(int argc, char** argv);  // cmd_hydro_bem.cpp
 
 namespace {
 
@@ -282,8 +283,9 @@ int cmdHydro(int argc, char** argv) {
   const std::string usage =
       "Usage: heavesim hydro fit DATABASE --out DIR   (state-space fit of the radiation kernels)\n"
       "       heavesim hydro rao DATABASE --out DIR   (frequency-domain RAOs)\n"
+      "       heavesim hydro bem MESH.gdf --out DIR   (database from a mesh: the panel solver)\n"
       "DATABASE: path of a WAMIT .1 file; .3 and .hst are read from beside it. --help after the verb for options.\n";
-  if (argc < 2) throw UsageError("missing verb 'fit' or 'rao'\n" + usage);
+  if (argc < 2) throw UsageError("missing verb 'fit', 'rao' or 'bem'\n" + usage);
   const std::string verb = argv[1];
   if (verb == "--help" || verb == "-h") {
     std::cout << usage;
@@ -292,11 +294,12 @@ int cmdHydro(int argc, char** argv) {
   try {
     if (verb == "fit") return fit(argc - 1, argv + 1);
     if (verb == "rao") return rao(argc - 1, argv + 1);
+    if (verb == "bem") return hydroBem(argc - 1, argv + 1);
   } catch (const HydroInputError& e) {
     std::cerr << e.what() << "\n";
     return kBadInput;
   }
-  throw UsageError("unknown verb '" + verb + "' (expected 'fit' or 'rao')\n" + usage);
+  throw UsageError("unknown verb '" + verb + "' (expected 'fit', 'rao' or 'bem')\n" + usage);
 }
 
 }  // namespace heavesim::app

@@ -23,7 +23,7 @@ heavesim_add_tests(validation_hydro
   LIBS heavesim_hydro)
 # `heavesim hydro fit|rao` (app/cmd_hydro.cpp) called in-process
 heavesim_add_tests(validation_hydro_cli
-  SOURCES hydro_cli_test.cpp ${PROJECT_SOURCE_DIR}/app/cmd_hydro.cpp ${PROJECT_SOURCE_DIR}/app/common.cpp
+  SOURCES hydro_cli_test.cpp ${PROJECT_SOURCE_DIR}/app/cmd_hydro.cpp ${PROJECT_SOURCE_DIR}/app/cmd_hydro_bem.cpp ${PROJECT_SOURCE_DIR}/app/common.cpp
   LIBS heavesim_hydro Boost::program_options nlohmann_json::nlohmann_json)
 target_compile_definitions(validation_hydro_cli PRIVATE HEAVESIM_VERSION="${PROJECT_VERSION}")
 # work-precision table of validation/README.md (a program, not a test)
@@ -37,3 +37,13 @@ heavesim_add_tests(validation_fuzz SOURCES fuzz_inputs_test.cpp LIBS heavesim_mo
 heavesim_add_tests(validation_rig SOURCES rig_validation_test.cpp LIBS heavesim_rig)
 # The rig on the hydrodynamic platform (issue 5): calm-water balance, coupled heave against the RAO.
 heavesim_add_tests(validation_rig_hydro SOURCES rig_hydro_validation_test.cpp LIBS heavesim_rig)
+
+# The panel solver (issue 13): VolturnUS-S mesh against the shipped WAMIT database (a program;
+# its table is in validation/README.md).
+add_executable(bem_volturnus bem_volturnus.cpp)
+target_link_libraries(bem_volturnus PRIVATE heavesim_hydro)
+target_compile_definitions(bem_volturnus PRIVATE HEAVESIM_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
+# Floating hemisphere against Hulme (1982): a 2 % test at two frequencies, and the table program.
+heavesim_add_tests(validation_bem SOURCES bem_hemisphere_test.cpp LIBS heavesim_hydro)
+add_executable(bem_hemisphere bem_hemisphere.cpp)
+target_link_libraries(bem_hemisphere PRIVATE heavesim_hydro)

@@ -157,6 +157,8 @@ struct System {
   std::vector<CMat> S, M;               // per class
   std::vector<Eigen::PartialPivLU<CMat>> lu;  // per class, factorised on first solve
   std::vector<bool> factored;
+  int rhs_per_class = 6;  // right-hand sides expected per class: LU pays off beyond ~n / 120
+  BemOptions::LinearSolver linear_solver = BemOptions::LinearSolver::Auto;
   double t_assembly = 0.0, t_solve = 0.0;
 
   System(const PanelMesh& m, bool lid) : mesh(m), sym(m) {
@@ -203,17 +205,76 @@ struct System {
   }
 
   /// Solves for every right-hand side of class c (columns of rhs); returns phi on the body rows.
+  /// Restarted GMRES on the dense matrix (second-kind equations: a few tens of iterations) when
+  /// the right-hand sides are few, as radiation plus a few headings; dense LU (factorised once)
+  /// when many, or when GMRES does not converge.
   CMat solve(int c, const CMat& rhs) {
     const double t0 = now();
-    if (!factored[c]) {
-      lu[c].compute(M[c]);
-      M[c].resize(0, 0);
-      factored[c] = true;
+    const int n = static_cast<int>(rhs.rows());
+    CMat sigma(n, rhs.cols());
+    for (int q = 0; q < rhs.cols(); ++q) {
+      const bool iterative =
+          !factored[c] && (linear_solver == BemOptions::LinearSolver::GMRES ||
+                           (linear_solver == BemOptions::LinearSolver::Auto && 40.0 * 8.0 * rhs_per_class < 8.0 / 3.0 * n));
+      if (!(iterative && gmres(M[c], rhs.col(q), sigma.col(q)))) {
+        if (!factored[c]) {
+          lu[c].compute(M[c]);
+          factored[c] = true;
+        }
+        sigma.col(q) = lu[c].solve(rhs.col(q));
+      }
     }
-    const CMat sigma = lu[c].solve(rhs);
     CMat phi = S[c].topRows(nb) * sigma;
     t_solve += now() - t0;
     return phi;
+  }
+
+  /// GMRES(m) with Givens rotations, zero initial guess; true if |r| <= tol |b|.
+  static bool gmres(const CMat& A, const CVec& b, Eigen::Ref<CVec> x, double tol = 1e-10, int m = 60, int restarts = 4) {
+    const int n = static_cast<int>(b.size());
+    const double bn = b.norm();
+    x.setZero();
+    if (bn == 0.0) return true;
+    CMat V(n, m + 1);
+    CMat H = CMat::Zero(m + 1, m);
+    CVec g(m + 1), cs(m), sn(m);
+    for (int r = 0; r < restarts; ++r) {
+      const CVec res = b - A * x;
+      double beta = res.norm();
+      if (beta <= tol * bn) return true;
+      V.col(0) = res / beta;
+      g.setZero();
+      g(0) = beta;
+      int k = 0;
+      for (; k < m; ++k) {
+        CVec w = A * V.col(k);
+        for (int i = 0; i <= k; ++i) {  // modified Gram-Schmidt
+          H(i, k) = V.col(i).dot(w);
+          w -= H(i, k) * V.col(i);
+        }
+        H(k + 1, k) = w.norm();
+        if (std::abs(H(k + 1, k)) > 0.0) V.col(k + 1) = w / H(k + 1, k);
+        for (int i = 0; i < k; ++i) {  // apply the previous rotations
+          const cdouble t = std::conj(cs(i)) * H(i, k) + std::conj(sn(i)) * H(i + 1, k);
+          H(i + 1, k) = -sn(i) * H(i, k) + cs(i) * H(i + 1, k);
+          H(i, k) = t;
+        }
+        const double den = std::sqrt(std::norm(H(k, k)) + std::norm(H(k + 1, k)));
+        cs(k) = H(k, k) / den;
+        sn(k) = H(k + 1, k) / den;
+        H(k, k) = den;
+        H(k + 1, k) = 0.0;
+        g(k + 1) = -sn(k) * g(k);
+        g(k) = std::conj(cs(k)) * g(k);
+        if (std::abs(g(k + 1)) <= tol * bn) {
+          ++k;
+          break;
+        }
+      }
+      const CVec y = H.topLeftCorner(k, k).triangularView<Eigen::Upper>().solve(g.head(k));
+      x += V.leftCols(k) * y;
+    }
+    return (b - A * x).norm() <= tol * bn;
   }
 };
 
@@ -269,6 +330,8 @@ BemFrequencyResult solveFrequency(const PanelMesh& mesh, double omega, const std
   if (!(omega > 0.0)) throw std::invalid_argument("bem: omega must be > 0");
   const double K = omega * omega / opts.g;
   System sys(mesh, opts.use_lid);
+  sys.rhs_per_class = 3 + static_cast<int>(headings.size());
+  sys.linear_solver = opts.linear_solver;
   sys.assemble(Kind::Wave, K);
   BemFrequencyResult res;
   res.omega = omega;

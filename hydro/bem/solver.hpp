@@ -36,6 +36,9 @@ struct BemOptions {
   double depth = std::numeric_limits<double>::infinity();  ///< m; only infinite depth is implemented
   bool use_lid = true;         ///< use the mesh's lid panels (irregular-frequency removal)
   int jobs = 1;                ///< threads over frequencies
+  /// Linear solver per symmetry class: Auto = GMRES when the right-hand sides are few (6 modes and
+  /// fewer than ~n/120 - 3 headings, n the system size), dense LU otherwise; or forced.
+  enum class LinearSolver { Auto, LU, GMRES } linear_solver = LinearSolver::Auto;
 };
 
 /// Results at one frequency, dimensional (SI), WAMIT-ordered [x y z roll pitch yaw] about opts.ref.

@@ -180,3 +180,16 @@ TEST(BemHemisphere, LidRemovesIrregularFrequency) {
   EXPECT_GT(std::abs(nolid - hulme), 0.3 * hulme);
   EXPECT_LT(std::abs(lid - hulme), 0.07 * hulme);
 }
+
+TEST(BemSolver, GmresEqualsDenseLu) {
+  BemOptions o = hemiOptions();
+  const PanelMesh m = hemisphereMesh(1.0, 10, 10, true, true);
+  const double w = std::sqrt(1.5 * o.g);
+  o.linear_solver = BemOptions::LinearSolver::LU;
+  const BemFrequencyResult lu = solveFrequency(m, w, {0.3}, o);
+  o.linear_solver = BemOptions::LinearSolver::GMRES;
+  const BemFrequencyResult it = solveFrequency(m, w, {0.3}, o);
+  EXPECT_LT((lu.A - it.A).cwiseAbs().maxCoeff(), 1e-8 * lu.A.cwiseAbs().maxCoeff());
+  EXPECT_LT((lu.B - it.B).cwiseAbs().maxCoeff(), 1e-8 * lu.B.cwiseAbs().maxCoeff());
+  EXPECT_LT((lu.X[0] - it.X[0]).cwiseAbs().maxCoeff(), 1e-8 * lu.X[0].cwiseAbs().maxCoeff());
+}

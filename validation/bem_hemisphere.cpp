@@ -1,0 +1,74 @@
+// The panel solver on a floating hemisphere against Hulme (1982): a table program.
+//   bem_hemisphere [NT NPHI] [--no-lid] [--jobs N]
+// NT panels from the waterline to the pole and NPHI over the quarter (ISX = ISY = 1), radius 1 m.
+// Prints, for each of Hulme's K a, the nondimensional A and B of heave and surge, ours and his,
+// and the relative differences. Table in validation/README.md.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "hydro/bem/shapes.hpp"
+#include "hydro/bem/solver.hpp"
+#include "validation/hulme1982.hpp"
+
+using namespace heavesim;
+using namespace heavesim::bem;
+using namespace heavesim::validation;
+
+int main(int argc, char** argv) {
+  int nt = 32, nphi = 32, jobs = 1, pos = 0;
+  bool lid = true;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--no-lid") lid = false;
+    else if (a == "--jobs" && i + 1 < argc) jobs = std::atoi(argv[++i]);
+    else (pos++ == 0 ? nt : nphi) = std::atoi(argv[i]);
+  }
+  const PanelMesh m = hemisphereMesh(1.0, nt, nphi, true, lid);
+  BemOptions o;
+  o.rho = 1000.0;
+  o.g = 9.81;
+  o.jobs = jobs;
+  const double unit = o.rho * 2.0 / 3.0 * 3.14159265358979323846;
+  std::vector<double> ka, om;
+  for (const HulmeRow& r : kHulmeHeave) ka.push_back(r.Ka);
+  for (double k : ka) om.push_back(std::sqrt(k * o.g));
+  std::printf("hemisphere a = 1 m, %d x %d panels per quarter (%d body, %d lid)\n", nt, nphi, m.bodyCount(),
+              m.size() - m.bodyCount());
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto res = solveFrequencies(m, om, {}, o);
+  std::printf("wall %.1f s\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  std::printf("| K a | A33 | Hulme | diff | B33 | Hulme | diff | A11 | Hulme | diff | B11 | Hulme | diff |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  double worst[4] = {0, 0, 0, 0};
+  for (size_t k = 0; k < ka.size(); ++k) {
+    const auto& r = res[k];
+    const double w = om[k];
+    const double a33 = r.A(2, 2) / unit, b33 = r.B(2, 2) / unit / w, a11 = r.A(0, 0) / unit, b11 = r.B(0, 0) / unit / w;
+    const HulmeRow& h = kHulmeHeave[k];
+    const HulmeRow* s = nullptr;
+    for (const HulmeRow& q : kHulmeSurge)
+      if (std::abs(q.Ka - h.Ka) < 1e-9) s = &q;
+    std::printf("| %.2f | %.4f | %.4f | %+.1f %% | %.4f | %.4f | %+.1f %% |", h.Ka, a33, h.A, 100 * (a33 / h.A - 1), b33,
+                h.B, 100 * (b33 / h.B - 1));
+    worst[0] = std::max(worst[0], std::abs(a33 / h.A - 1));
+    worst[1] = std::max(worst[1], std::abs(b33 / h.B - 1));
+    if (s) {
+      std::printf(" %.4f | %.4f | %+.1f %% |", a11, s->A, 100 * (a11 / s->A - 1));
+      worst[2] = std::max(worst[2], std::abs(a11 / s->A - 1));
+      if (s->B > 0) {
+        std::printf(" %.4f | %.4f | %+.1f %% |\n", b11, s->B, 100 * (b11 / s->B - 1));
+        if (h.Ka >= 0.3) worst[3] = std::max(worst[3], std::abs(b11 / s->B - 1));
+      } else {
+        std::printf(" %.4f | - | - |\n", b11);
+      }
+    } else {
+      std::printf(" %.4f | - | - | %.4f | - | - |\n", a11, b11);
+    }
+  }
+  std::printf("worst |relative difference|: A33 %.1f %%, B33 %.1f %%, A11 %.1f %%, B11 (K a >= 0.3) %.1f %%\n",
+              100 * worst[0], 100 * worst[1], 100 * worst[2], 100 * worst[3]);
+  return 0;
+}

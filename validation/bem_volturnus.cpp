@@ -1,0 +1,144 @@
+// The panel solver on the shipped VolturnUS-S mesh against the shipped WAMIT database (issue 13):
+//   bem_volturnus [OMEGA_START OMEGA_STOP OMEGA_STEP] [JOBS] [--no-lid]
+// prints per frequency the time (assembly, solve) and at the end, for the diagonal surge, heave,
+// pitch added mass and damping and the heading-0 excitation, the worst difference over the
+// frequencies as % of the WAMIT curve's maximum. Table in validation/README.md.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "hydro/bem/solver.hpp"
+#include "hydro/io/wamit.hpp"
+
+using namespace heavesim;
+using namespace heavesim::bem;
+
+namespace {
+// Minimal low-order .gdf reader into the solver's PanelMesh (panels as stored, lid = all vertices
+// at z = 0, its normal turned to +z). hydro/io's GDF reader (bem-io) supersedes it.
+PanelMesh readGdfPanels(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot open " + path);
+  std::string line;
+  std::getline(in, line);
+  double ulen = 1, grav = 9.80665;
+  int isx = 0, isy = 0, npan = 0;
+  std::getline(in, line);
+  std::istringstream(line) >> ulen >> grav;
+  std::getline(in, line);
+  std::istringstream(line) >> isx >> isy;
+  std::getline(in, line);
+  std::istringstream(line) >> npan;
+  PanelMesh m;
+  m.isx = isx == 1;
+  m.isy = isy == 1;
+  for (int p = 0; p < npan; ++p) {
+    Vec3 v[4];
+    for (int k = 0; k < 4; ++k) {
+      if (!std::getline(in, line)) throw std::runtime_error(path + ": truncated");
+      std::istringstream s(line);
+      s >> v[k].x() >> v[k].y() >> v[k].z();
+      v[k] *= ulen;
+    }
+    Panel q;
+    int n = 0;
+    for (int k = 0; k < 4; ++k) {
+      bool dup = false;
+      for (int j = 0; j < n; ++j) dup = dup || (q.v[j] - v[k]).norm() < 1e-9;
+      if (!dup) q.v[n++] = v[k];
+    }
+    if (n < 3) continue;
+    q.nvert = n;
+    finishPanel(q);
+    q.lid = true;
+    for (int k = 0; k < n; ++k) q.lid = q.lid && std::abs(q.v[k].z()) < 1e-6;
+    if (q.lid && q.normal.z() < 0) {
+      if (n == 4) std::swap(q.v[1], q.v[3]);
+      else std::swap(q.v[1], q.v[2]);
+      finishPanel(q);
+    }
+    m.panels.push_back(q);
+  }
+  std::stable_partition(m.panels.begin(), m.panels.end(), [](const Panel& p) { return !p.lid; });
+  return m;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string dir = std::string(HEAVESIM_SOURCE_ROOT) + "/hydro/data/volturnus_s/";
+  double w0 = 0.2, w1 = 2.0, dw = 0.1;
+  int jobs = 1;
+  bool lid = true;
+  int pos = 0;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--no-lid") { lid = false; continue; }
+    const double v = std::atof(argv[i]);
+    if (pos == 0) w0 = v; else if (pos == 1) w1 = v; else if (pos == 2) dw = v; else jobs = static_cast<int>(v);
+    ++pos;
+  }
+  PanelMesh mesh = readGdfPanels(dir + "IEA-15-240-RWT.gdf");
+  std::printf("mesh: %d panels (%d body, %d lid), ISX %d ISY %d\n", mesh.size(), mesh.bodyCount(),
+              mesh.size() - mesh.bodyCount(), mesh.isx, mesh.isy);
+  BemOptions o;
+  o.use_lid = lid;
+  o.jobs = jobs;
+  std::vector<double> om;
+  for (double w = w0; w <= w1 + 1e-9; w += dw) om.push_back(w);
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto res = solveFrequencies(mesh, om, {0.0}, o, [](int, const BemFrequencyResult& r) {
+    std::printf("omega %.3f rad/s: assembly %.2f s, solve %.2f s\n", r.omega, r.seconds_assembly, r.seconds_solve);
+    std::fflush(stdout);
+  });
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("wall %.1f s for %zu frequencies, %d jobs\n", wall, om.size(), jobs);
+
+  const WamitRadiation w1f = readWamit1(dir + "IEA-15-240-RWT-UMaineSemi.1");
+  const WamitExcitation w3f = readWamit3(dir + "IEA-15-240-RWT-UMaineSemi.3");
+  auto idx = [](const std::vector<double>& g, double w) {
+    int best = 0;
+    for (size_t k = 0; k < g.size(); ++k)
+      if (std::abs(g[k] - w) < std::abs(g[best] - w)) best = static_cast<int>(k);
+    return best;
+  };
+  int h0 = idx(w3f.heading, 0.0);
+  const int nh = static_cast<int>(w3f.heading.size());
+  std::printf("\n omega |   A11 ours/WAMIT    |   A33 ours/WAMIT    |   A55 ours/WAMIT    |   B11 ours/WAMIT    |"
+              "   B33 ours/WAMIT    |   B55 ours/WAMIT    | |X1| ours/WAMIT | |X3| ours/WAMIT | |X5| ours/WAMIT | Haskind/diffr-1 (X1 X3 X5)\n");
+  const int dofs[3] = {0, 2, 4};
+  double worstA[3] = {0}, worstB[3] = {0}, worstX[3] = {0}, maxA[3] = {0}, maxB[3] = {0}, maxX[3] = {0};
+  for (int d = 0; d < 3; ++d)
+    for (size_t k = 0; k < w1f.omega.size(); ++k)
+      if (w1f.omega[k] >= w0 - 1e-9 && w1f.omega[k] <= w1 + 1e-9) {
+        maxA[d] = std::max(maxA[d], std::abs(w1f.A[k](dofs[d], dofs[d])));
+        maxB[d] = std::max(maxB[d], std::abs(w1f.B[k](dofs[d], dofs[d])));
+        maxX[d] = std::max(maxX[d], std::abs(w3f.X[k * nh + h0](dofs[d])));
+      }
+  for (const auto& r : res) {
+    const int k = idx(w1f.omega, r.omega);
+    std::printf("%6.3f", r.omega);
+    for (int d = 0; d < 3; ++d) std::printf(" | %9.4g %9.4g", r.A(dofs[d], dofs[d]), w1f.A[k](dofs[d], dofs[d]));
+    for (int d = 0; d < 3; ++d) std::printf(" | %9.4g %9.4g", r.B(dofs[d], dofs[d]), w1f.B[k](dofs[d], dofs[d]));
+    for (int d = 0; d < 3; ++d)
+      std::printf(" | %7.3g %7.3g", std::abs(r.X[0](dofs[d])), std::abs(w3f.X[k * nh + h0](dofs[d])));
+    std::printf(" |");
+    for (int d = 0; d < 3; ++d) std::printf(" %+.4f", std::abs(r.X_haskind[0](dofs[d])) / std::abs(r.X[0](dofs[d])) - 1);
+    std::printf("\n");
+    for (int d = 0; d < 3; ++d) {
+      worstA[d] = std::max(worstA[d], std::abs(r.A(dofs[d], dofs[d]) - w1f.A[k](dofs[d], dofs[d])) / maxA[d]);
+      worstB[d] = std::max(worstB[d], std::abs(r.B(dofs[d], dofs[d]) - w1f.B[k](dofs[d], dofs[d])) / maxB[d]);
+      worstX[d] = std::max(worstX[d], std::abs(r.X[0](dofs[d]) - w3f.X[k * nh + h0](dofs[d])) / maxX[d]);
+    }
+  }
+  const char* names[3] = {"surge", "heave", "pitch"};
+  std::printf("\nworst difference, %% of the WAMIT curve's maximum over %.2f-%.2f rad/s (complex difference for X):\n", w0, w1);
+  for (int d = 0; d < 3; ++d)
+    std::printf("  %s: A %.2f %%, B %.2f %%, X(beta=0) %.2f %%\n", names[d], 100 * worstA[d], 100 * worstB[d], 100 * worstX[d]);
+  return 0;
+}
