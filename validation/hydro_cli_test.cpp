@@ -14,6 +14,7 @@
 
 #include "app/common.hpp"
 #include "hydro/io/rao_table.hpp"
+#include "hydro/bem/shapes.hpp"
 #include "hydro/io/wamit.hpp"
 
 namespace heavesim::app {
@@ -112,4 +113,59 @@ TEST(HydroCli, BadInputIsReportedWithExitCodeOrUsageError) {
   testing::internal::CaptureStderr();
   EXPECT_EQ(hydro({"rao", database(), "--out", dir.string(), "--mass", "-5"}), app::kBadInput);
   EXPECT_NE(testing::internal::GetCapturedStderr().find("platform: mass: must be positive"), std::string::npos);
+}
+
+// heavesim hydro bem (issue 13): a coarse hemisphere through the whole chain, and its bad inputs.
+TEST(HydroCli, BemWritesADatabaseThatReadsBack) {
+  const auto dir = outDir("bem");
+  std::filesystem::create_directories(dir);
+  bem::PanelMesh m = bem::hemisphereMesh(2.0, 4, 4, true, false);
+  const std::string gdf = (dir / "hemi.gdf").string();
+  writeGdf(gdf, m, "hemisphere a = 2 m");
+  testing::internal::CaptureStdout();
+  EXPECT_EQ(hydro({"bem", gdf, "--out", (dir / "out").string(), "--omega", "1.0:2.0:0.5", "--headings", "0,45"}), app::kOk);
+  const std::string out = testing::internal::GetCapturedStdout();
+  EXPECT_NE(out.find("16 body panels"), std::string::npos) << out;
+  const HydroDatabase db = loadWamitDatabase((dir / "out" / "hemi.1").string());
+  ASSERT_EQ(db.nfreq(), 3);
+  EXPECT_NEAR(db.omega[1], 1.5, 1e-6);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_GT(db.A[k](2, 2), 0.0);
+    EXPECT_GT(db.B[k](2, 2), 0.0);
+  }
+  // hydrostatics: C33 = rho g pi a^2 of the (faceted) waterplane, within the faceting
+  EXPECT_NEAR(db.C_buoyancy(2, 2), 1025.0 * 9.80665 * 3.14159265 * 4.0, 0.12 * 1025.0 * 9.80665 * 3.14159265 * 4.0);
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "bem.log"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "hemi.gdf"));  // the mesh with the lid used
+}
+
+TEST(HydroCli, BemBadInput) {
+  const auto dir = outDir("bembad");
+  std::filesystem::create_directories(dir);
+  const std::string gdf = (dir / "hemi.gdf").string();
+  writeGdf(gdf, bem::hemisphereMesh(1.0, 2, 2, true, false), "hemisphere");
+  auto usage = [&](std::vector<std::string> args, const std::string& what) {
+    args.insert(args.begin(), "bem");
+    try {
+      hydro(args);
+      ADD_FAILURE() << "no error for " << what;
+    } catch (const app::UsageError& e) {
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    }
+  };
+  const std::string o = (dir / "o").string();
+  usage({gdf}, "missing --out");
+  usage({gdf, "--out", o, "--depth", "200"}, "finite depth is not implemented");
+  usage({gdf, "--out", o, "--depth", "deep"}, "--depth: expected a depth in m or inf");
+  usage({gdf, "--out", o, "--lid", "maybe"}, "--lid: expected auto or none");
+  usage({gdf, "--out", o, "--omega", "2:1:0.1"}, "--omega: expected START:STOP:STEP");
+  usage({gdf, "--out", o, "--omega", "0,1"}, "--omega: frequencies must be > 0");
+  usage({gdf, "--out", o, "--jobs", "0"}, "--jobs: must be >= 1");
+  // a bad mesh is refused naming the file, line and panel; nothing written
+  std::ofstream(dir / "up.gdf") << "above\n1 9.80665\n0 0\n1\n0 0 0.5\n1 0 0.5\n1 1 0.5\n0 1 0.5\n";
+  testing::internal::CaptureStderr();
+  EXPECT_EQ(hydro({"bem", (dir / "up.gdf").string(), "--out", o}), app::kBadInput);
+  const std::string err = testing::internal::GetCapturedStderr();
+  EXPECT_NE(err.find("up.gdf:5: panel 1"), std::string::npos) << err;
+  EXPECT_FALSE(std::filesystem::exists(o));
 }
