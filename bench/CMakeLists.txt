@@ -18,3 +18,8 @@ target_link_libraries(bench_constraints PRIVATE heavesim_seven_body benchmark::b
 # Heave compensation rig (issue 5): RHS cost by part, default 600 s run per integrator.
 add_executable(bench_rig bench_rig.cpp)
 target_link_libraries(bench_rig PRIVATE heavesim_rig benchmark::benchmark)
+
+# Panel solver (issue 13): time per frequency on the shipped mesh, growth with panel count (a plain program).
+add_executable(bench_bem bench_bem.cpp)
+target_link_libraries(bench_bem PRIVATE heavesim_hydro)
+target_compile_definitions(bench_bem PRIVATE HEAVESIM_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")

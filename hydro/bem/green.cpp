@@ -115,6 +115,15 @@ struct Axis {  // piecewise uniform: [0, b1] step h1, then (b1, b2] step h2; coo
   int stencil(double s, double w[4]) const {
     int i = s < b1 ? static_cast<int>(s / h1) : n1 + static_cast<int>((s - b1) / h2);
     i = std::clamp(i - 1, 0, n - 4);
+    if (i + 3 <= n1 || i >= n1) {  // the 4 nodes in one uniform segment: the cubic weights in closed form
+      const double h = i >= n1 ? h2 : h1;
+      const double u = (s - node(i + 1)) / h;  // nodes at -1, 0, 1, 2
+      w[0] = -u * (u - 1.0) * (u - 2.0) / 6.0;
+      w[1] = (u + 1.0) * (u - 1.0) * (u - 2.0) / 2.0;
+      w[2] = -(u + 1.0) * u * (u - 2.0) / 2.0;
+      w[3] = (u + 1.0) * u * (u - 1.0) / 6.0;
+      return i;
+    }
     double t[4];
     for (int k = 0; k < 4; ++k) t[k] = node(i + k);
     for (int k = 0; k < 4; ++k) {

@@ -1,0 +1,72 @@
+// Panel solver timings (issue 13), a plain program printing markdown tables (bench/README.md):
+//   bench_bem [volturnus] [scaling]
+// volturnus: one frequency (1 rad/s, radiation + 1 heading) on the shipped mesh (ISY = 1, two systems
+// of 2766), dense LU against GMRES, alternated, medians of 3; scaling: whole hemispheres (no symmetry)
+// of about 500 .. 4000 panels, assembly and solve apart.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <string>
+#include <vector>
+
+#include "hydro/bem/shapes.hpp"
+#include "hydro/bem/solver.hpp"
+#include "hydro/io/wamit.hpp"
+
+using namespace heavesim;
+using namespace heavesim::bem;
+
+namespace {
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+struct Timing {
+  double assembly, solve, wall, cpu;
+};
+Timing run(const PanelMesh& m, double w, BemOptions::LinearSolver s) {
+  BemOptions o;
+  o.linear_solver = s;
+  const std::clock_t c0 = std::clock();
+  const auto t0 = std::chrono::steady_clock::now();
+  const BemFrequencyResult r = solveFrequency(m, w, {0.0}, o);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return {r.seconds_assembly, r.seconds_solve, wall, double(std::clock() - c0) / CLOCKS_PER_SEC};
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  bool vol = argc < 2, scal = argc < 2;
+  for (int i = 1; i < argc; ++i) {
+    vol = vol || std::string(argv[i]) == "volturnus";
+    scal = scal || std::string(argv[i]) == "scaling";
+  }
+  if (vol) {
+    const GdfMesh g = readGdfPanels(std::string(HEAVESIM_SOURCE_ROOT) + "/hydro/data/volturnus_s/IEA-15-240-RWT.gdf");
+    std::vector<double> a[2], s[2], c[2];
+    (void)run(g.mesh, 1.0, BemOptions::LinearSolver::GMRES);  // warm-up: the Green function table
+    for (int rep = 0; rep < 3; ++rep)
+      for (int k = 0; k < 2; ++k) {
+        const Timing t = run(g.mesh, 1.0, k == 0 ? BemOptions::LinearSolver::LU : BemOptions::LinearSolver::GMRES);
+        a[k].push_back(t.assembly);
+        s[k].push_back(t.solve);
+        c[k].push_back(t.cpu);
+      }
+    std::printf("| VolturnUS-S, 1 rad/s, 1 heading, 1 thread | assembly s | solve s | process CPU s |\n|---|---|---|---|\n");
+    for (int k = 0; k < 2; ++k)
+      std::printf("| %s | %.2f | %.2f | %.2f |\n", k == 0 ? "dense LU" : "GMRES", median(a[k]), median(s[k]), median(c[k]));
+  }
+  if (scal) {
+    std::printf("\n| hemisphere panels (no symmetry) | assembly s | LU solve s | GMRES solve s |\n|---|---|---|---|\n");
+    for (int n : {16, 23, 32, 45}) {  // 2 n^2 panels: 512, 1058, 2048, 4050
+      const PanelMesh m = hemisphereMesh(1.0, n, 2 * n, false, false);
+      const double w = std::sqrt(1.0 * 9.80665);
+      const Timing lu = run(m, w, BemOptions::LinearSolver::LU), it = run(m, w, BemOptions::LinearSolver::GMRES);
+      std::printf("| %d | %.2f | %.2f | %.2f |\n", m.size(), 0.5 * (lu.assembly + it.assembly), lu.solve, it.solve);
+      std::fflush(stdout);
+    }
+  }
+  return 0;
+}
