@@ -172,8 +172,7 @@ int hydroBem(int argc, char** argv) {
   });
   if (bar) std::fprintf(stderr, "\n");
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::snprintf(buf, sizeof buf, "%zu frequencies, %zu headings in %.1f s wall (%d jobs; Rankine parts shared by all frequencies %.1f s)\n",
-                omegas.size(), headings.size(), wall, jobs, res.empty() ? 0.0 : res[0].seconds_rankine_shared);
+  std::snprintf(buf, sizeof buf, "%zu frequencies, %zu headings in %.1f s wall (%d jobs)\n", omegas.size(), headings.size(), wall, jobs);
   log << buf;
 
   WamitRadiation rad;

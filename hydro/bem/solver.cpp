@@ -109,10 +109,16 @@ struct Influence {
   Eigen::Matrix<cdouble, 3, 1> grad;
 };
 
-/// The wave part K Gw over the panel (and its gradient, with the singular 2K/r' of dG/dz from the
-/// exact image integral r2phi), added to out.
-void addWavePart(const Panel& p, const Vec3& x, double K, double r2phi, Influence& out) {
+Influence influence(const Panel& p, const Vec3& x, Kind kind, double K) {
+  Influence out;
+  const RankineIntegral r1 = rankine(p, x);
   const Vec3 xr(x.x(), x.y(), -x.z());
+  const RankineIntegral r2 = rankine(p, xr);
+  const double si = kind == Kind::Infinite ? -1.0 : 1.0;
+  const Vec3 g2(r2.grad.x(), r2.grad.y(), -r2.grad.z());
+  out.s = r1.phi + si * r2.phi;
+  out.grad = (r1.grad + si * g2).cast<cdouble>();
+  if (kind != Kind::Wave) return out;
   Vec3 qx[4];
   double qw[4];
   int nq = 1;
@@ -137,34 +143,9 @@ void addWavePart(const Panel& p, const Vec3& x, double K, double r2phi, Influenc
     }
     out.grad.z() += K2 * qw[q] * w.g;  // dGw/dY = Gw + 2/rho: the 2/rho part below, exactly
   }
-  out.grad.z() += 2.0 * K * r2phi;  // K^2 (2 / (K r')) integrated exactly
-}
-
-/// The Rankine parts at field point x: 1/r and 1/r' integrated over the panel (phi, gradient).
-void rankineParts(const Panel& p, const Vec3& x, RankineIntegral& r1, RankineIntegral& r2) {
-  r1 = rankine(p, x);
-  r2 = rankine(p, Vec3(x.x(), x.y(), -x.z()));
-  r2.grad.z() = -r2.grad.z();  // the gradient with respect to x, not to its image
-}
-
-Influence influence(const Panel& p, const Vec3& x, Kind kind, double K) {
-  Influence out;
-  RankineIntegral r1, r2;
-  rankineParts(p, x, r1, r2);
-  const double si = kind == Kind::Infinite ? -1.0 : 1.0;
-  out.s = r1.phi + si * r2.phi;
-  out.grad = (r1.grad + si * r2.grad).cast<cdouble>();
-  if (kind == Kind::Wave) addWavePart(p, x, K, r2.phi, out);
+  out.grad.z() += 2.0 * K * r2.phi;  // K^2 (2 / (K r')) integrated exactly
   return out;
 }
-
-/// The frequency-independent Rankine parts of every (image, field row, source column): int 1/r,
-/// int 1/r', and their normal derivatives at the field panel. Built once for a frequency sweep.
-struct RankineCache {
-  int n = 0, ni = 0;
-  std::vector<double> s1, s2, d1, d2;  // [(m * n + j) * n + i]
-  size_t at(int m, int i, int j) const { return (static_cast<size_t>(m) * n + j) * n + i; }
-};
 
 /// The assembled and factorised system of one problem (frequency or limit).
 struct System {
@@ -179,36 +160,6 @@ struct System {
   int rhs_per_class = 6;  // right-hand sides expected per class: LU pays off beyond ~n / 120
   BemOptions::LinearSolver linear_solver = BemOptions::LinearSolver::Auto;
   double t_assembly = 0.0, t_solve = 0.0;
-  const RankineCache* cache = nullptr;
-
-  void buildCache(RankineCache& c, int threads) const {
-    const int n = static_cast<int>(rows.size());
-    c.n = n;
-    c.ni = sym.n();
-    const size_t sz = static_cast<size_t>(c.ni) * n * n;
-    c.s1.resize(sz);
-    c.s2.resize(sz);
-    c.d1.resize(sz);
-    c.d2.resize(sz);
-    auto work = [&](int t) {
-      for (int j = t; j < n; j += threads)
-        for (int m = 0; m < c.ni; ++m)
-          for (int i = 0; i < n; ++i) {
-            const Panel& pi = img[0][i];
-            RankineIntegral r1, r2;
-            rankineParts(img[m][j], pi.centroid, r1, r2);
-            const size_t k = c.at(m, i, j);
-            c.s1[k] = r1.phi;
-            c.s2[k] = r2.phi;
-            c.d1[k] = r1.grad.dot(pi.normal);
-            c.d2[k] = r2.grad.dot(pi.normal);
-          }
-    };
-    std::vector<std::thread> th;
-    for (int t = 1; t < threads; ++t) th.emplace_back(work, t);
-    work(0);
-    for (auto& x : th) x.join();
-  }
 
   System(const PanelMesh& m, bool lid) : mesh(m), sym(m) {
     for (int i = 0; i < m.size(); ++i)
@@ -234,19 +185,7 @@ struct System {
         const Panel& pi = img[0][i];
         cdouble s[4], d[4];
         for (int m = 0; m < sym.n(); ++m) {
-          Influence f;
-          if (cache) {
-            const size_t k = cache->at(m, i, j);
-            const double si = kind == Kind::Infinite ? -1.0 : 1.0;
-            f.s = cache->s1[k] + si * cache->s2[k];
-            f.grad = Eigen::Matrix<cdouble, 3, 1>::Zero();
-            if (kind == Kind::Wave) addWavePart(img[m][j], pi.centroid, K, cache->s2[k], f);
-            s[m] = f.s;
-            d[m] = cache->d1[k] + si * cache->d2[k] + f.grad.x() * pi.normal.x() + f.grad.y() * pi.normal.y() +
-                   f.grad.z() * pi.normal.z();
-            continue;
-          }
-          f = influence(img[m][j], pi.centroid, kind, K);
+          const Influence f = influence(img[m][j], pi.centroid, kind, K);
           s[m] = f.s;
           d[m] = f.grad.x() * pi.normal.x() + f.grad.y() * pi.normal.y() + f.grad.z() * pi.normal.z();
         }
@@ -385,24 +324,12 @@ Eigen::Matrix<cdouble, 6, 6> radiationIntegrals(const System& sys, const std::ve
 
 }  // namespace
 
-namespace {
-BemFrequencyResult solveOne(const PanelMesh& mesh, double omega, const std::vector<double>& headings,
-                            const BemOptions& opts, const RankineCache* cache);
-}
-
 BemFrequencyResult solveFrequency(const PanelMesh& mesh, double omega, const std::vector<double>& headings,
                                   const BemOptions& opts) {
-  return solveOne(mesh, omega, headings, opts, nullptr);
-}
-
-namespace {
-BemFrequencyResult solveOne(const PanelMesh& mesh, double omega, const std::vector<double>& headings,
-                            const BemOptions& opts, const RankineCache* cache) {
   checkRef(mesh, opts);
   if (!(omega > 0.0)) throw std::invalid_argument("bem: omega must be > 0");
   const double K = omega * omega / opts.g;
   System sys(mesh, opts.use_lid);
-  if (cache && cache->n == static_cast<int>(sys.rows.size())) sys.cache = cache;
   sys.rhs_per_class = 3 + static_cast<int>(headings.size());
   sys.linear_solver = opts.linear_solver;
   sys.assemble(Kind::Wave, K);
@@ -458,7 +385,6 @@ BemFrequencyResult solveOne(const PanelMesh& mesh, double omega, const std::vect
   res.seconds_solve = sys.t_solve;
   return res;
 }
-}  // namespace
 
 Mat6 limitAddedMass(const PanelMesh& mesh, bool infinite, const BemOptions& opts) {
   checkRef(mesh, opts);
@@ -473,13 +399,6 @@ std::vector<BemFrequencyResult> solveFrequencies(const PanelMesh& mesh, const st
                                                  const std::vector<double>& headings, const BemOptions& opts,
                                                  const BemProgress& progress) {
   std::vector<BemFrequencyResult> out(omegas.size());
-  // the Rankine parts once for all frequencies (4 doubles per image and panel pair)
-  checkRef(mesh, opts);
-  const int nt = std::max(1, std::min<int>(opts.jobs, static_cast<int>(omegas.size())));
-  RankineCache cache;
-  const double tc = now();
-  if (omegas.size() > 1) System(mesh, opts.use_lid).buildCache(cache, std::max(1, opts.jobs));
-  const double t_cache = now() - tc;
   std::atomic<size_t> next{0};
   std::mutex mu;
   std::exception_ptr error;
@@ -488,8 +407,7 @@ std::vector<BemFrequencyResult> solveFrequencies(const PanelMesh& mesh, const st
       const size_t k = next++;
       if (k >= omegas.size()) return;
       try {
-        BemFrequencyResult r = solveOne(mesh, omegas[k], headings, opts, omegas.size() > 1 ? &cache : nullptr);
-        r.seconds_rankine_shared = t_cache;
+        BemFrequencyResult r = solveFrequency(mesh, omegas[k], headings, opts);
         std::lock_guard<std::mutex> lock(mu);
         out[k] = std::move(r);
         if (progress) progress(static_cast<int>(k), out[k]);
@@ -500,6 +418,7 @@ std::vector<BemFrequencyResult> solveFrequencies(const PanelMesh& mesh, const st
       }
     }
   };
+  const int nt = std::max(1, std::min<int>(opts.jobs, static_cast<int>(omegas.size())));
   std::vector<std::thread> th;
   for (int t = 1; t < nt; ++t) th.emplace_back(work);
   work();

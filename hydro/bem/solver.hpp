@@ -50,9 +50,6 @@ struct BemFrequencyResult {
   std::vector<CVec6> X_haskind;        ///< the same by the Haskind relation (radiation potentials)
   double seconds_assembly = 0.0;       ///< wall time of the influence matrices
   double seconds_solve = 0.0;          ///< wall time of the LU factorisations and solves
-  /// solveFrequencies only: wall time of the frequency-independent Rankine parts, computed once
-  /// for the sweep (the same figure in every result; not included in seconds_assembly)
-  double seconds_rankine_shared = 0.0;
 };
 
 /// Radiation (six modes) and diffraction (headings in rad, from +x towards +y, direction of
@@ -70,8 +67,6 @@ using BemProgress = std::function<void(int index, const BemFrequencyResult&)>;
 
 /// solveFrequency over omegas, opts.jobs threads (one frequency per thread at a time); the
 /// callback is called (serialised) as each frequency finishes. Results in the order of omegas.
-/// With more than one frequency the Rankine parts (int 1/r, 1/r' and their normal derivatives, 4
-/// doubles per image and panel pair: 490 MB for the 2766-panel VolturnUS-S half) are computed once.
 std::vector<BemFrequencyResult> solveFrequencies(const PanelMesh& mesh, const std::vector<double>& omegas,
                                                  const std::vector<double>& headings, const BemOptions& opts,
                                                  const BemProgress& progress = {});

@@ -193,17 +193,3 @@ TEST(BemSolver, GmresEqualsDenseLu) {
   EXPECT_LT((lu.B - it.B).cwiseAbs().maxCoeff(), 1e-8 * lu.B.cwiseAbs().maxCoeff());
   EXPECT_LT((lu.X[0] - it.X[0]).cwiseAbs().maxCoeff(), 1e-8 * lu.X[0].cwiseAbs().maxCoeff());
 }
-
-TEST(BemSolver, SweepWithSharedRankinePartsEqualsSingleFrequencies) {
-  BemOptions o = hemiOptions();
-  o.jobs = 2;
-  const PanelMesh m = hemisphereMesh(1.0, 6, 6, true, true);
-  const std::vector<double> w = {1.5, 3.0, 4.5};
-  const auto sweep = solveFrequencies(m, w, {0.2}, o);
-  for (size_t k = 0; k < w.size(); ++k) {
-    const BemFrequencyResult one = solveFrequency(m, w[k], {0.2}, o);
-    EXPECT_LT((one.A - sweep[k].A).cwiseAbs().maxCoeff(), 1e-10 * one.A.cwiseAbs().maxCoeff());
-    EXPECT_LT((one.B - sweep[k].B).cwiseAbs().maxCoeff(), 1e-10 * one.B.cwiseAbs().maxCoeff());
-    EXPECT_LT((one.X[0] - sweep[k].X[0]).cwiseAbs().maxCoeff(), 1e-10 * one.X[0].cwiseAbs().maxCoeff());
-  }
-}
