@@ -8,9 +8,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
-#include <stdexcept>
 #include <string>
 
 #include "hydro/bem/solver.hpp"
@@ -19,56 +16,6 @@
 using namespace heavesim;
 using namespace heavesim::bem;
 
-namespace {
-// Minimal low-order .gdf reader into the solver's PanelMesh (panels as stored, lid = all vertices
-// at z = 0, its normal turned to +z). hydro/io's GDF reader (bem-io) supersedes it.
-PanelMesh readGdfPanels(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot open " + path);
-  std::string line;
-  std::getline(in, line);
-  double ulen = 1, grav = 9.80665;
-  int isx = 0, isy = 0, npan = 0;
-  std::getline(in, line);
-  std::istringstream(line) >> ulen >> grav;
-  std::getline(in, line);
-  std::istringstream(line) >> isx >> isy;
-  std::getline(in, line);
-  std::istringstream(line) >> npan;
-  PanelMesh m;
-  m.isx = isx == 1;
-  m.isy = isy == 1;
-  for (int p = 0; p < npan; ++p) {
-    Vec3 v[4];
-    for (int k = 0; k < 4; ++k) {
-      if (!std::getline(in, line)) throw std::runtime_error(path + ": truncated");
-      std::istringstream s(line);
-      s >> v[k].x() >> v[k].y() >> v[k].z();
-      v[k] *= ulen;
-    }
-    Panel q;
-    int n = 0;
-    for (int k = 0; k < 4; ++k) {
-      bool dup = false;
-      for (int j = 0; j < n; ++j) dup = dup || (q.v[j] - v[k]).norm() < 1e-9;
-      if (!dup) q.v[n++] = v[k];
-    }
-    if (n < 3) continue;
-    q.nvert = n;
-    finishPanel(q);
-    q.lid = true;
-    for (int k = 0; k < n; ++k) q.lid = q.lid && std::abs(q.v[k].z()) < 1e-6;
-    if (q.lid && q.normal.z() < 0) {
-      if (n == 4) std::swap(q.v[1], q.v[3]);
-      else std::swap(q.v[1], q.v[2]);
-      finishPanel(q);
-    }
-    m.panels.push_back(q);
-  }
-  std::stable_partition(m.panels.begin(), m.panels.end(), [](const Panel& p) { return !p.lid; });
-  return m;
-}
-}  // namespace
 
 int main(int argc, char** argv) {
   const std::string dir = std::string(HEAVESIM_SOURCE_ROOT) + "/hydro/data/volturnus_s/";
@@ -83,7 +30,7 @@ int main(int argc, char** argv) {
     if (pos == 0) w0 = v; else if (pos == 1) w1 = v; else if (pos == 2) dw = v; else jobs = static_cast<int>(v);
     ++pos;
   }
-  PanelMesh mesh = readGdfPanels(dir + "IEA-15-240-RWT.gdf");
+  PanelMesh mesh = readGdfPanels(dir + "IEA-15-240-RWT.gdf").mesh;
   std::printf("mesh: %d panels (%d body, %d lid), ISX %d ISY %d\n", mesh.size(), mesh.bodyCount(),
               mesh.size() - mesh.bodyCount(), mesh.isx, mesh.isy);
   BemOptions o;
