@@ -18,7 +18,7 @@ target_include_directories(heavesim_hydro PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(heavesim_hydro PUBLIC heavesim_solver Eigen3::Eigen)
 
 heavesim_add_tests(hydro_tests
-  SOURCES tests/test_wamit_io.cpp tests/test_panel_mesh.cpp tests/test_mesh_hydrostatics.cpp tests/test_waves.cpp tests/test_radiation.cpp tests/test_platform.cpp
+  SOURCES tests/test_wamit_io.cpp tests/test_panel_mesh.cpp tests/test_semi_hull.cpp tests/test_mesh_hydrostatics.cpp tests/test_waves.cpp tests/test_radiation.cpp tests/test_platform.cpp
   LIBS heavesim_hydro)
 
 # counts heap allocations on the right-hand-side path (own executable: replaces operator new)

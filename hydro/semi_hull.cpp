@@ -48,18 +48,27 @@ Vec2 toOutline(const SemiColumn& c, const Vec2& p0, const Vec2& d) {
   return p0 + 0.5 * (lo + hi) * d;
 }
 
-// Length of the outline between polar angles a0 < a1 (fine polyline).
-double arcLength(const SemiColumn& c, double a0, double a1) {
-  const int n = 256;
-  double len = 0.0;
+// Outline points at polar angles a0 + (a1 - a0) k / n, k = 0 .. n, and their cumulative length.
+constexpr int kFine = 512;
+std::vector<double> cumulativeLength(const SemiColumn& c, double a0, double a1) {
+  std::vector<double> len{0.0};
   Vec2 prev = toOutline(c, Vec2::Zero(), Vec2(std::cos(a0), std::sin(a0)));
-  for (int k = 1; k <= n; ++k) {
-    const double a = a0 + (a1 - a0) * k / n;
+  for (int k = 1; k <= kFine; ++k) {
+    const double a = a0 + (a1 - a0) * k / kFine;
     const Vec2 p = toOutline(c, Vec2::Zero(), Vec2(std::cos(a), std::sin(a)));
-    len += (p - prev).norm();
+    len.push_back(len.back() + (p - prev).norm());
     prev = p;
   }
   return len;
+}
+
+// The polar angle at arc-length fraction f of [a0, a1] (linear in the fine polyline).
+double angleAtFraction(const std::vector<double>& len, double a0, double a1, double f) {
+  const double target = f * len.back();
+  const auto it = std::lower_bound(len.begin(), len.end(), target);
+  const int k = std::max(1, static_cast<int>(it - len.begin()));
+  const double s = (target - len[k - 1]) / std::max(len[k] - len[k - 1], 1e-300);
+  return a0 + (a1 - a0) * (k - 1 + std::clamp(s, 0.0, 1.0)) / kFine;
 }
 
 int pieces(double length, double h) { return std::max(1, static_cast<int>(std::ceil(length / h - 1e-9))); }
@@ -167,11 +176,23 @@ bem::PanelMesh buildSemiHull(const SemiHull& hull, double h) {
     const SemiColumn& A = hull.columns[p.from];
     const SemiColumn& B = hull.columns[p.to];
     const Vec2 u = (axisOf(B) - axisOf(A)).normalized(), n(-u.y(), u.x());
-    const int nt = pieces(p.width, h);
-    for (int j = 0; j <= nt; ++j) {
-      const double t = -0.5 * p.width + p.width * j / nt;
-      ends[k].a.push_back(axisOf(A) + toOutline(A, t * n, u));
-      ends[k].b.push_back(axisOf(B) + toOutline(B, t * n, -u));
+    // lateral offsets: uniform, then intervals halved until the chords on both outlines are <= h
+    // (the outline turns away from the pontoon near the window's edges)
+    std::vector<double> ts;
+    const int n0 = pieces(p.width, h);
+    for (int j = 0; j <= n0; ++j) ts.push_back(-0.5 * p.width + p.width * j / n0);
+    auto at = [&](const SemiColumn& c, const Vec2& dir, double t) { return toOutline(c, t * n, dir); };
+    for (std::size_t j = 0; j + 1 < ts.size();) {
+      const double chord = std::max((at(A, u, ts[j + 1]) - at(A, u, ts[j])).norm(), (at(B, -u, ts[j + 1]) - at(B, -u, ts[j])).norm());
+      if (chord > h * (1.0 + 1e-9) && ts[j + 1] - ts[j] > 1e-6 * p.width)
+        ts.insert(ts.begin() + j + 1, 0.5 * (ts[j] + ts[j + 1]));
+      else
+        ++j;
+    }
+    const int nt = static_cast<int>(ts.size()) - 1;
+    for (double t : ts) {
+      ends[k].a.push_back(axisOf(A) + at(A, u, t));
+      ends[k].b.push_back(axisOf(B) + at(B, -u, t));
     }
     // anticlockwise around A: t increasing along n (n is u turned +90 deg); around B: decreasing
     Window wa{k, {}, 0, 0}, wb{k, {}, 0, 0};
@@ -203,21 +224,20 @@ bem::PanelMesh buildSemiHull(const SemiHull& hull, double h) {
     // outline nodes anticlockwise; in_window[k]: segment k -> k+1 is covered by a pontoon end
     std::vector<Vec2> pts;
     std::vector<char> in_window;
-    auto freeArc = [&](double a0, double a1) {  // nodes strictly between a0 and a1
-      const int m = pieces(arcLength(c, a0, a1), h);
+    // nodes strictly between polar angles a0 and a1, equally spaced in arc length (m pieces)
+    auto arcNodes = [&](double a0, double a1, int min_pieces) {
+      const std::vector<double> len = cumulativeLength(c, a0, a1);
+      const int m = std::max(min_pieces, pieces(len.back(), h));
       for (int k = 1; k < m; ++k) {
-        const double a = a0 + (a1 - a0) * k / m;
+        const double a = angleAtFraction(len, a0, a1, static_cast<double>(k) / m);
         pts.push_back(toOutline(c, Vec2::Zero(), Vec2(std::cos(a), std::sin(a))));
         in_window.push_back(0);
       }
     };
     if (win.empty()) {
-      const int m = std::max(8, pieces(arcLength(c, 0.0, 2 * kPi), h));
-      for (int k = 0; k < m; ++k) {
-        const double a = 2 * kPi * k / m;
-        pts.push_back(toOutline(c, Vec2::Zero(), Vec2(std::cos(a), std::sin(a))));
-        in_window.push_back(0);
-      }
+      pts.push_back(toOutline(c, Vec2::Zero(), Vec2(1.0, 0.0)));
+      in_window.push_back(0);
+      arcNodes(0.0, 2 * kPi, 8);
     } else {
       for (std::size_t w = 0; w < win.size(); ++w) {
         for (std::size_t j = 0; j < win[w].nodes.size(); ++j) {
@@ -225,7 +245,7 @@ bem::PanelMesh buildSemiHull(const SemiHull& hull, double h) {
           in_window.push_back(j + 1 < win[w].nodes.size());
         }
         const double next = win[(w + 1) % win.size()].a_start + (w + 1 == win.size() ? 2 * kPi : 0.0);
-        freeArc(win[w].a_end, next);
+        arcNodes(win[w].a_end, next, 1);
       }
     }
     const int m = static_cast<int>(pts.size());
@@ -241,7 +261,9 @@ bem::PanelMesh buildSemiHull(const SemiHull& hull, double h) {
     // bottom cap: rings, normal down
     std::vector<Vec3> loop;
     for (const Vec2& p : pts) loop.push_back(Vec3(o.x() + p.x(), o.y() + p.y(), zk));
-    const int nr = pieces(inradius(c), h);
+    double reach = 0.0;
+    for (const Vec2& p : pts) reach = std::max(reach, p.norm());
+    const int nr = pieces(reach, h);
     for (bem::Panel p : ringPanels(loop, Vec3(o.x(), o.y(), zk), nr)) {
       std::reverse(p.v.begin(), p.v.begin() + p.nvert);
       bem::finishPanel(p);
