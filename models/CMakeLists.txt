@@ -29,3 +29,9 @@ heavesim_add_tests(rig_tests SOURCES tests/test_rig.cpp tests/test_rig_dae.cpp t
 add_library(heavesim_elastic_string STATIC elastic_string.cpp)
 target_link_libraries(heavesim_elastic_string PUBLIC heavesim_drillstring heavesim_solver)
 heavesim_add_tests(elastic_string_tests SOURCES tests/test_elastic_string.cpp ${PROJECT_SOURCE_DIR}/solver/tests/alloc_counter.cpp LIBS heavesim_elastic_string)
+
+# The parametric hull description (YAML) of heavesim hydro hull (geometry in hydro/semi_hull).
+add_library(heavesim_hull_file STATIC hull_file.cpp)
+target_include_directories(heavesim_hull_file PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(heavesim_hull_file PUBLIC heavesim_models heavesim_hydro)
+heavesim_add_tests(hull_file_tests SOURCES tests/test_hull_file.cpp LIBS heavesim_hull_file)
