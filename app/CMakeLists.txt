@@ -6,6 +6,8 @@ target_link_libraries(heavesim PRIVATE heavesim_seven_body)  # cmd_validate.cpp
 target_link_libraries(heavesim PRIVATE heavesim_rig)  # cmd_run.cpp, cmd_rig.cpp
 target_sources(heavesim PRIVATE cmd_hydro.cpp)  # heavesim hydro fit|rao (issue 4)
 target_link_libraries(heavesim PRIVATE heavesim_hydro)
+target_sources(heavesim PRIVATE cmd_hull.cpp)  # heavesim hydro hull (issue 13)
+target_link_libraries(heavesim PRIVATE heavesim_hull_file)
 
 heavesim_add_tests(cli_tests SOURCES tests/test_cli.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_tests PRIVATE HEAVESIM_EXE="$<TARGET_FILE:heavesim>")

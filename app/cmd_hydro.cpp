@@ -10,6 +10,7 @@
 #include <boost/program_options.hpp>
 #include <nlohmann/json.hpp>
 
+#include "app/commands.hpp"
 #include "app/common.hpp"
 #include "hydro/errors.hpp"
 #include "hydro/io/rao_table.hpp"
@@ -282,6 +283,7 @@ int cmdHydro(int argc, char** argv) {
   const std::string usage =
       "Usage: heavesim hydro fit DATABASE --out DIR   (state-space fit of the radiation kernels)\n"
       "       heavesim hydro rao DATABASE --out DIR   (frequency-domain RAOs)\n"
+      "       heavesim hydro hull HULL.yaml --out HULL.gdf   (parametric semi-submersible panel mesh)\n"
       "DATABASE: path of a WAMIT .1 file; .3 and .hst are read from beside it. --help after the verb for options.\n";
   if (argc < 2) throw UsageError("missing verb 'fit' or 'rao'\n" + usage);
   const std::string verb = argv[1];
@@ -292,11 +294,12 @@ int cmdHydro(int argc, char** argv) {
   try {
     if (verb == "fit") return fit(argc - 1, argv + 1);
     if (verb == "rao") return rao(argc - 1, argv + 1);
+    if (verb == "hull") return hydroHull(argc - 1, argv + 1);
   } catch (const HydroInputError& e) {
     std::cerr << e.what() << "\n";
     return kBadInput;
   }
-  throw UsageError("unknown verb '" + verb + "' (expected 'fit' or 'rao')\n" + usage);
+  throw UsageError("unknown verb '" + verb + "' (expected 'fit', 'rao' or 'hull')\n" + usage);
 }
 
 }  // namespace heavesim::app

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 #include "hydro/errors.hpp"
 #include "hydro/lid.hpp"
@@ -149,9 +150,61 @@ void validateSemiHull(const SemiHull& hull) {
   }
 }
 
-bem::PanelMesh buildSemiHull(const SemiHull& hull, double h) {
-  validateSemiHull(hull);
+bool mirrorSymmetric(const SemiHull& hull, int axis) {
+  const double tol = 1e-9 * (1.0 + hull.draft);
+  auto mirrorOf = [&](int i) {
+    const SemiColumn& a = hull.columns[i];
+    Vec2 m = axisOf(a);
+    m(axis) = -m(axis);
+    for (std::size_t j = 0; j < hull.columns.size(); ++j) {
+      const SemiColumn& b = hull.columns[j];
+      if ((axisOf(b) - m).norm() <= tol && b.shape == a.shape && b.radius == a.radius && b.width == a.width &&
+          b.corner_radius == a.corner_radius && b.z_top == a.z_top)
+        return static_cast<int>(j);
+    }
+    return -1;
+  };
+  std::vector<int> mirror;
+  for (std::size_t i = 0; i < hull.columns.size(); ++i) {
+    mirror.push_back(mirrorOf(static_cast<int>(i)));
+    if (mirror.back() < 0) return false;
+  }
+  for (const SemiPontoon& p : hull.pontoons) {
+    bool found = false;
+    for (const SemiPontoon& q : hull.pontoons)
+      found = found || (q.width == p.width && ((q.from == mirror[p.from] && q.to == mirror[p.to]) ||
+                                               (q.from == mirror[p.to] && q.to == mirror[p.from])));
+    if (!found) return false;
+  }
+  return true;
+}
+
+bem::PanelMesh buildSemiHull(const SemiHull& hull_in, double h, bool use_symmetry) {
+  validateSemiHull(hull_in);
   if (!(h > 0.0)) bad("panel_size", "must be positive");
+  // symmetry planes of the description (x = 0: axis 0, y = 0: axis 1); coordinates snapped so that
+  // columns on a plane are exactly on it and mirror pairs are exact mirror images
+  SemiHull hull = hull_in;
+  bool sym[2] = {false, false};
+  for (int axis : {0, 1}) {
+    if (!mirrorSymmetric(hull, axis)) continue;  // nodes on the planes whether cut or not: one body
+    sym[axis] = true;
+    const double tol = 1e-9 * (1.0 + hull.draft);
+    for (std::size_t i = 0; i < hull.columns.size(); ++i) {
+      double& ci = axis == 0 ? hull.columns[i].x : hull.columns[i].y;
+      if (std::abs(ci) <= tol) ci = 0.0;
+      for (std::size_t j = 0; j < i; ++j) {
+        const double cj = axis == 0 ? hull.columns[j].x : hull.columns[j].y;
+        const double oi = axis == 0 ? hull.columns[i].y : hull.columns[i].x;
+        const double oj = axis == 0 ? hull.columns[j].y : hull.columns[j].x;
+        if (std::abs(ci + cj) <= tol && std::abs(oi - oj) <= tol) {
+          ci = -cj;
+          (axis == 0 ? hull.columns[i].y : hull.columns[i].x) = oj;
+        }
+      }
+    }
+  }
+  auto onPlane = [&](const SemiColumn& c, int axis) { return sym[axis] && (axis == 0 ? c.x : c.y) == 0.0; };
   const int nc = static_cast<int>(hull.columns.size());
   const double zk = -hull.draft, zp = -hull.draft + hull.pontoon_height;
   // z nodes of the walls: keel .. pontoon top .. waterline
@@ -178,9 +231,11 @@ bem::PanelMesh buildSemiHull(const SemiHull& hull, double h) {
     const Vec2 u = (axisOf(B) - axisOf(A)).normalized(), n(-u.y(), u.x());
     // lateral offsets: uniform, then intervals halved until the chords on both outlines are <= h
     // (the outline turns away from the pontoon near the window's edges)
+    // (a pontoon lying in a symmetry plane: the half [0, w/2] refined and mirrored, so t = 0 is a node)
+    const bool in_plane = (onPlane(A, 0) && onPlane(B, 0)) || (onPlane(A, 1) && onPlane(B, 1));
     std::vector<double> ts;
-    const int n0 = pieces(p.width, h);
-    for (int j = 0; j <= n0; ++j) ts.push_back(-0.5 * p.width + p.width * j / n0);
+    const int n0 = pieces(in_plane ? 0.5 * p.width : p.width, h);
+    for (int j = 0; j <= n0; ++j) ts.push_back(in_plane ? 0.5 * p.width * j / n0 : -0.5 * p.width + p.width * j / n0);
     auto at = [&](const SemiColumn& c, const Vec2& dir, double t) { return toOutline(c, t * n, dir); };
     for (std::size_t j = 0; j + 1 < ts.size();) {
       const double chord = std::max((at(A, u, ts[j + 1]) - at(A, u, ts[j])).norm(), (at(B, -u, ts[j + 1]) - at(B, -u, ts[j])).norm());
@@ -188,6 +243,12 @@ bem::PanelMesh buildSemiHull(const SemiHull& hull, double h) {
         ts.insert(ts.begin() + j + 1, 0.5 * (ts[j] + ts[j + 1]));
       else
         ++j;
+    }
+    if (in_plane) {
+      std::vector<double> full;
+      for (std::size_t j = ts.size() - 1; j > 0; --j) full.push_back(-ts[j]);
+      full.insert(full.end(), ts.begin(), ts.end());
+      ts = full;
     }
     const int nt = static_cast<int>(ts.size()) - 1;
     for (double t : ts) {
@@ -234,10 +295,35 @@ bem::PanelMesh buildSemiHull(const SemiHull& hull, double h) {
         in_window.push_back(0);
       }
     };
+    // where the outline crosses a symmetry plane through the column's axis: a node exactly there
+    std::vector<double> forced;
+    if (onPlane(c, 1)) forced.insert(forced.end(), {0.0, kPi});
+    if (onPlane(c, 0)) forced.insert(forced.end(), {0.5 * kPi, 1.5 * kPi});
+    auto forcedNode = [&](double a) {
+      Vec2 q = toOutline(c, Vec2::Zero(), Vec2(std::cos(a), std::sin(a)));
+      if (std::abs(std::sin(a)) < 0.5) q.y() = 0.0; else q.x() = 0.0;
+      pts.push_back(q);
+      in_window.push_back(0);
+    };
+    auto arcWithBreaks = [&](double a0, double a1, int min_pieces) {
+      std::vector<double> br;
+      for (double f : forced)
+        for (double g : {f - 2 * kPi, f, f + 2 * kPi, f + 4 * kPi})
+          if (g > a0 + 1e-12 && g < a1 - 1e-12) br.push_back(g);
+      std::sort(br.begin(), br.end());
+      double from = a0;
+      for (double g : br) {
+        arcNodes(from, g, 1);
+        forcedNode(g);
+        from = g;
+      }
+      arcNodes(from, a1, br.empty() ? min_pieces : 1);
+    };
     if (win.empty()) {
       pts.push_back(toOutline(c, Vec2::Zero(), Vec2(1.0, 0.0)));
+      if (onPlane(c, 1)) pts.back().y() = 0.0;
       in_window.push_back(0);
-      arcNodes(0.0, 2 * kPi, 8);
+      arcWithBreaks(0.0, 2 * kPi, 8);
     } else {
       for (std::size_t w = 0; w < win.size(); ++w) {
         for (std::size_t j = 0; j < win[w].nodes.size(); ++j) {
@@ -245,7 +331,7 @@ bem::PanelMesh buildSemiHull(const SemiHull& hull, double h) {
           in_window.push_back(j + 1 < win[w].nodes.size());
         }
         const double next = win[(w + 1) % win.size()].a_start + (w + 1 == win.size() ? 2 * kPi : 0.0);
-        arcNodes(win[w].a_end, next, 1);
+        arcWithBreaks(win[w].a_end, next, 1);
       }
     }
     const int m = static_cast<int>(pts.size());
@@ -276,7 +362,11 @@ bem::PanelMesh buildSemiHull(const SemiHull& hull, double h) {
     const int nt = static_cast<int>(e.a.size()) - 1;
     double len = 0.0;
     for (int j = 0; j <= nt; ++j) len = std::max(len, (e.b[j] - e.a[j]).norm());
-    const int ns = pieces(len, h);
+    int ns = pieces(len, h);
+    const SemiColumn& A = hull.columns[hull.pontoons[k].from];
+    const SemiColumn& B = hull.columns[hull.pontoons[k].to];
+    const bool crosses = (sym[0] && A.x == -B.x && A.x != 0.0) || (sym[1] && A.y == -B.y && A.y != 0.0);
+    if (crosses) ns += ns % 2;  // a station in the plane
     auto P = [&](int i, int j, double z) {
       const Vec2 q = e.a[j] + (e.b[j] - e.a[j]) * (static_cast<double>(i) / ns);
       return Vec3(q.x(), q.y(), z);
@@ -292,6 +382,24 @@ bem::PanelMesh buildSemiHull(const SemiHull& hull, double h) {
         addQuad(mesh, P(i, nt, z0), P(i, nt, z1), P(i + 1, nt, z1), P(i + 1, nt, z0));  // side t = +w/2
       }
     }
+  }
+  if (use_symmetry && (sym[0] || sym[1])) {
+    bem::PanelMesh half;
+    half.isx = sym[0];
+    half.isy = sym[1];
+    const double tol = 1e-9 * (1.0 + hull.draft);
+    for (const bem::Panel& p : mesh.panels) {
+      bool keep = true;
+      for (int axis : {0, 1}) {
+        if (!sym[axis]) continue;
+        double lo = 0.0, hi = 0.0;
+        for (int v = 0; v < p.nvert; ++v) lo = std::min(lo, p.v[v](axis)), hi = std::max(hi, p.v[v](axis));
+        if (lo < -tol && hi > tol) throw std::logic_error("buildSemiHull: a panel straddles a symmetry plane");
+        keep = keep && p.centroid(axis) > 0.0;
+      }
+      if (keep) half.panels.push_back(p);
+    }
+    return half;
   }
   return mesh;
 }

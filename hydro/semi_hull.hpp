@@ -42,11 +42,19 @@ struct SemiHull {
 /// wall, a pontoon from a column to itself or to a column that does not exist.
 void validateSemiHull(const SemiHull& hull);
 
-/// The wetted-surface panel mesh (full body, isx = isy = 0, no lid; see buildLid in lid.hpp),
-/// outward normals, panel size about `panel_size` (m) everywhere: column outlines and pontoon
-/// widths divided into ceil(length / panel_size) pieces, heights likewise. Vertices of the
-/// polygons lie on the true curves, so volume and waterplane converge at second order.
-bem::PanelMesh buildSemiHull(const SemiHull& hull, double panel_size);
+/// The wetted-surface panel mesh (no lid; see buildLid in lid.hpp), outward normals, every edge
+/// at most `panel_size` (m): column outlines, pontoon widths and heights divided into
+/// ceil(length / panel_size) pieces (window chords refined). Vertices of the polygons lie on the
+/// true curves, so volume and waterplane converge at second order. With use_symmetry, the
+/// description's mirror symmetries about y = 0 and x = 0 are detected (columns with mirror images
+/// of the same shape, pontoons likewise) and only the half (or quarter) with y > 0 (x > 0) is
+/// returned with isy (isx) set: nodes are placed where columns and pontoons cross the planes, so no
+/// panel straddles them (those nodes are placed without use_symmetry too, so the full mesh is the
+/// mirrored half exactly). Otherwise the full body, isx = isy = 0.
+bem::PanelMesh buildSemiHull(const SemiHull& hull, double panel_size, bool use_symmetry = false);
+
+/// True if the description is mirror-symmetric about the plane x = 0 (axis 0) or y = 0 (axis 1).
+bool mirrorSymmetric(const SemiHull& hull, int axis);
 
 /// Closed-form displaced volume (m^3) and waterplane area (m^2) of the primitives (pontoon ends
 /// cut by the true column curves): what buildSemiHull converges to.

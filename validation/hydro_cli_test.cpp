@@ -15,6 +15,7 @@
 #include "app/common.hpp"
 #include "hydro/io/rao_table.hpp"
 #include "hydro/io/wamit.hpp"
+#include "models/yaml_input.hpp"
 
 namespace heavesim::app {
 int cmdHydro(int argc, char** argv);
@@ -112,4 +113,38 @@ TEST(HydroCli, BadInputIsReportedWithExitCodeOrUsageError) {
   testing::internal::CaptureStderr();
   EXPECT_EQ(hydro({"rao", database(), "--out", dir.string(), "--mass", "-5"}), app::kBadInput);
   EXPECT_NE(testing::internal::GetCapturedStderr().find("platform: mass: must be positive"), std::string::npos);
+}
+
+// `heavesim hydro hull`: the example hull meshed, written as a .gdf that reads back through the
+// panel reader and its checks, with the lid (WAMIT IRR = 1 convention: in the same file).
+TEST(HydroCli, HullWritesACheckedGdfWithItsLid) {
+  const char* s = std::getenv("HEAVESIM_SOURCE_DIR");
+  const std::string example = std::string(s ? s : ".") + "/examples/semi_hull.yaml";
+  const auto dir = outDir("hull");
+  std::filesystem::create_directories(dir);
+  const std::string gdf = (dir / "semi.gdf").string();
+  ASSERT_EQ(hydro({"hull", example, "--out", gdf, "--panel-size", "3"}), app::kOk);
+  const GdfMesh g = readGdfPanels(gdf);
+  EXPECT_FALSE(g.mesh.isx);
+  EXPECT_TRUE(g.mesh.isy);  // the example is symmetric about y = 0
+  EXPECT_GT(g.mesh.bodyCount(), 250);
+  EXPECT_GT(g.mesh.size() - g.mesh.bodyCount(), 25);
+  ASSERT_EQ(hydro({"hull", example, "--out", gdf, "--panel-size", "3", "--symmetry", "none"}), app::kOk);
+  const GdfMesh full = readGdfPanels(gdf);
+  EXPECT_FALSE(full.mesh.isx || full.mesh.isy);
+  EXPECT_NEAR(static_cast<double>(full.mesh.bodyCount()) / g.mesh.bodyCount(), 2.0, 0.05);
+  ASSERT_EQ(hydro({"hull", example, "--out", gdf, "--lid", "none"}), app::kOk);
+  EXPECT_EQ(readGdfPanels(gdf).mesh.bodyCount(), readGdfPanels(gdf).mesh.size());
+  EXPECT_THROW(hydro({"hull", example, "--out", gdf, "--lid", "maybe"}), app::UsageError);
+  EXPECT_THROW(hydro({"hull", example}), app::UsageError);
+  // a bad hull file: InputError (exit code 2 in main) naming file:line:column and the key
+  const std::string bad = (dir / "bad.yaml").string();
+  std::ofstream(bad) << "draft: 20\npontoon_height: 7\ncolumns:\n  - {shape: circle, x: 0, y: 0, radius: 5, z_top: 15, colour: red}\n";
+  try {
+    hydro({"hull", bad, "--out", gdf});
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(bad + ":4:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("colour"), std::string::npos) << e.what();
+  }
 }

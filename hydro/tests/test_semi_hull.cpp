@@ -173,3 +173,35 @@ TEST(SemiHull, ImpossibleGeometryNamesTheField) {
   expectError([&] { buildSemiHull(h, 2.0); }, {"hull: columns[3].radius: must be positive"});
   expectError([&] { buildSemiHull(volturnusLike(), 0.0); }, {"hull: panel_size: must be positive"});
 }
+
+// With use_symmetry: the half (quarter) mesh with ISY (and ISX), conforming, cut cleanly at the
+// planes, and the same body as the full mesh.
+TEST(SemiHull, SymmetricHalvesAreTheFullBody) {
+  EXPECT_TRUE(mirrorSymmetric(volturnusLike(), 1));
+  EXPECT_FALSE(mirrorSymmetric(volturnusLike(), 0));
+  EXPECT_TRUE(mirrorSymmetric(ringSemi(), 0) && mirrorSymmetric(ringSemi(), 1));
+  SemiHull lopsided = ringSemi();
+  lopsided.pontoons[1].width = 5.0;
+  EXPECT_FALSE(mirrorSymmetric(lopsided, 0));
+  EXPECT_TRUE(mirrorSymmetric(lopsided, 1));
+  for (const SemiHull& h : {volturnusLike(), ringSemi()}) {
+    const bem::PanelMesh full = buildSemiHull(h, 2.0);
+    const bem::PanelMesh half = buildSemiHull(h, 2.0, true);
+    EXPECT_TRUE(half.isy);
+    EXPECT_EQ(half.isx, mirrorSymmetric(h, 0));
+    const int copies = half.isx ? 4 : 2;
+    EXPECT_NEAR(static_cast<double>(half.size()) / full.size(), 1.0 / copies, 0.02);
+    const MeshCheckReport r = checkPanelMesh(half, "half");
+    EXPECT_EQ(r.nonconforming_edges, 0);
+    EXPECT_GT(r.symmetry_edges, 0);
+    const MeshHydrostatics hf = meshHydrostatics(toTriMesh(full), kRho, kG);
+    const MeshHydrostatics hh = meshHydrostatics(toTriMesh(half), kRho, kG);
+    EXPECT_NEAR(hh.volume / hf.volume, 1.0, 1e-9);
+    EXPECT_NEAR(hh.integrals.vol.x() / hh.volume, 1.0, 1e-12);
+    EXPECT_NEAR(hh.integrals.wp_area / hf.integrals.wp_area, 1.0, 1e-9);
+    EXPECT_NEAR(hh.C(4, 4) / hf.C(4, 4), 1.0, 1e-9);
+    double lid = 0.0;
+    for (const bem::Panel& p : buildLid(half)) lid += copies * p.area;
+    EXPECT_NEAR(lid / hh.integrals.wp_area, 1.0, 1e-12);
+  }
+}
