@@ -141,7 +141,7 @@ std::vector<bem::Panel> buildLid(const bem::PanelMesh& mesh, double panel_size, 
   for (const auto& loop : loops) {
     double area = 0.0;
     const Vec3 c = areaCentroid(loop, area);
-    if (!(area > 0.0)) throw HydroInputError("mesh", 0, "lid", "a waterline loop runs clockwise seen from above (inverted normals?)");
+    if (!(area > 0.0)) throw HydroInputError("mesh", 0, "lid", "a waterline loop runs clockwise seen from above: a hole in the waterplane (a moonpool) or inverted normals; the ring lid covers simple waterplanes only");
     double radius = 0.0, edge = 0.0;
     for (const Segment& s : loop) {
       radius += (s.a - c).norm();

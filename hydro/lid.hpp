@@ -22,8 +22,9 @@ std::vector<std::vector<Vec3>> waterlineLoops(const bem::PanelMesh& mesh, double
 /// waterplane area exactly; n = ceil(R / h) with R the mean radius of the loop and h the target
 /// panel size (panel_size > 0) or the mean waterline edge length of the loop (panel_size = 0).
 /// Only the panels on the stored side of active symmetry planes are returned (like the body).
-/// Requires each loop to be star-shaped about its centroid (columns, rounded squares: yes);
-/// throws HydroInputError("mesh", 0, "lid", ...) otherwise.
+/// Requires each loop to be star-shaped about its centroid (columns, rounded squares: yes) and
+/// the waterplane to have no holes (a moonpool's inner, clockwise loop is refused); throws
+/// HydroInputError("mesh", 0, "lid", ...) otherwise.
 std::vector<bem::Panel> buildLid(const bem::PanelMesh& mesh, double panel_size = 0.0, double vertex_tol = 1e-6);
 
 /// Ring panels covering the polygon `loop` (anticlockwise seen from above, in a horizontal plane,

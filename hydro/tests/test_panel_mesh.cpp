@@ -365,3 +365,25 @@ TEST(WamitWriters, GdfRoundTrip) {
   EXPECT_LT(d, 1e-7);
   EXPECT_NO_THROW(checkPanelMesh(g2.mesh, p));
 }
+
+// A barge with a moonpool: the mesh is fine (checks pass, the annular waterplane closes it), but
+// the ring lid cannot cover a waterplane with a hole and says so.
+TEST(Lid, MoonpoolIsRefused) {
+  auto outer = boxPanels(4, 4, 1, 0, -2, 1);
+  auto inner = boxPanels(2, 2, 1, 0, -1, 1);
+  std::vector<Quad> q(outer.begin() + 1, outer.end());  // outer walls
+  for (std::size_t k = 1; k < inner.size(); ++k) q.push_back({inner[k][0], inner[k][3], inner[k][2], inner[k][1]});
+  auto bottom = [&](double x0, double x1, double y0, double y1) {
+    q.push_back({Vec3(x0, y0, -1), Vec3(x0, y1, -1), Vec3(x1, y1, -1), Vec3(x1, y0, -1)});
+  };
+  bottom(-2, 2, -2, -1);
+  bottom(-2, 2, 1, 2);
+  bottom(-2, -1, -1, 1);
+  bottom(1, 2, -1, 1);
+  const GdfMesh g = readText("moonpool.gdf", gdfText(q));
+  const MeshCheckReport r = checkPanelMesh(g.mesh, "moonpool");
+  EXPECT_EQ(r.nonconforming_edges, 0);  // the bottom's T-junctions at the moonpool corners are covered
+  EXPECT_GT(r.waterline_edges, 4);
+  EXPECT_NEAR(meshHydrostatics(toTriMesh(g.mesh), kRho, kG).volume, 12.0, 1e-12);
+  expectError([&] { buildLid(g.mesh); }, {"mesh: lid: a waterline loop runs clockwise", "moonpool"});
+}
