@@ -16,6 +16,7 @@
 #include "hydro/io/rao_table.hpp"
 #include "hydro/bem/shapes.hpp"
 #include "hydro/io/wamit.hpp"
+#include "models/input/yaml_input.hpp"
 #include "models/vessel/volturnus.hpp"
 
 namespace heavesim::app {
@@ -169,4 +170,38 @@ TEST(HydroCli, BemBadInput) {
   const std::string err = testing::internal::GetCapturedStderr();
   EXPECT_NE(err.find("up.gdf:5: panel 1"), std::string::npos) << err;
   EXPECT_FALSE(std::filesystem::exists(o));
+}
+
+// `heavesim hydro hull`: the example hull meshed, written as a .gdf that reads back through the
+// panel reader and its checks, with the lid (WAMIT IRR = 1 convention: in the same file).
+TEST(HydroCli, HullWritesACheckedGdfWithItsLid) {
+  const char* s = std::getenv("HEAVESIM_SOURCE_DIR");
+  const std::string example = std::string(s ? s : ".") + "/examples/semi_hull.yaml";
+  const auto dir = outDir("hull");
+  std::filesystem::create_directories(dir);
+  const std::string gdf = (dir / "semi.gdf").string();
+  ASSERT_EQ(hydro({"hull", example, "--out", gdf, "--panel-size", "3"}), app::kOk);
+  const GdfMesh g = readGdfPanels(gdf);
+  EXPECT_FALSE(g.mesh.isx);
+  EXPECT_TRUE(g.mesh.isy);  // the example is symmetric about y = 0
+  EXPECT_GT(g.mesh.bodyCount(), 250);
+  EXPECT_GT(g.mesh.size() - g.mesh.bodyCount(), 25);
+  ASSERT_EQ(hydro({"hull", example, "--out", gdf, "--panel-size", "3", "--symmetry", "none"}), app::kOk);
+  const GdfMesh full = readGdfPanels(gdf);
+  EXPECT_FALSE(full.mesh.isx || full.mesh.isy);
+  EXPECT_NEAR(static_cast<double>(full.mesh.bodyCount()) / g.mesh.bodyCount(), 2.0, 0.05);
+  ASSERT_EQ(hydro({"hull", example, "--out", gdf, "--lid", "none"}), app::kOk);
+  EXPECT_EQ(readGdfPanels(gdf).mesh.bodyCount(), readGdfPanels(gdf).mesh.size());
+  EXPECT_THROW(hydro({"hull", example, "--out", gdf, "--lid", "maybe"}), app::UsageError);
+  EXPECT_THROW(hydro({"hull", example}), app::UsageError);
+  // a bad hull file: InputError (exit code 2 in main) naming file:line:column and the key
+  const std::string bad = (dir / "bad.yaml").string();
+  std::ofstream(bad) << "draft: 20\npontoon_height: 7\ncolumns:\n  - {shape: circle, x: 0, y: 0, radius: 5, z_top: 15, colour: red}\n";
+  try {
+    hydro({"hull", bad, "--out", gdf});
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(bad + ":4:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("colour"), std::string::npos) << e.what();
+  }
 }
