@@ -24,3 +24,8 @@ heavesim_add_tests(cli_studies_tests SOURCES tests/test_cli_studies.cpp LIBS nlo
 target_compile_definitions(cli_studies_tests PRIVATE HEAVESIM_EXE="$<TARGET_FILE:heavesim>")
 target_include_directories(cli_studies_tests PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(cli_studies_tests heavesim)
+
+heavesim_add_tests(cli_results_tests SOURCES tests/test_cli_results.cpp LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(cli_results_tests PRIVATE HEAVESIM_EXE="$<TARGET_FILE:heavesim>")
+target_include_directories(cli_results_tests PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(cli_results_tests heavesim)

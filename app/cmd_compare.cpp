@@ -1,5 +1,5 @@
 // heavesim compare [SCENARIO.yaml] --integrators rk4,cvode-adams,cvode-bdf,cvode-bdf-klu,ida,ida-klu
-//                  --tolerances 1e-4,1e-6,1e-8 [--rk4-steps 0.02,0.01,0.005] [--rk4-stable-fractions 1,0.5]
+//                  --tolerances 1e-4,1e-6,1e-8 [--rk4-step 0.02,0.01,0.005] [--rk4-stable-fractions 1,0.5]
 //                  [--reference cvode-bdf|cvode-bdf-klu] [--reference-rtol 1e-11] [--out DIR]
 // The integrator comparison: every integrator at every tolerance (RK4 at every step) on the same
 // rig scenario (rigid or elastic drill string), error of the crown-block heave and the hook load
@@ -23,6 +23,7 @@
 #include "app/plot.hpp"
 #include "models/rig_run.hpp"
 #include "models/scenario.hpp"
+#include "solver/format.hpp"
 
 namespace po = boost::program_options;
 namespace fs = std::filesystem;
@@ -90,6 +91,13 @@ double maxAbs(const std::vector<double>& a) {
   return m;
 }
 
+/// 3 significant digits (for the recommendation line).
+std::string sci(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3g", v);
+  return b;
+}
+
 std::vector<std::string> splitList(const std::string& s) {
   std::vector<std::string> out;
   std::stringstream ss(s);
@@ -112,14 +120,17 @@ int cmdCompare(int argc, char** argv) {
        "differences), ida (the rig's DAE form, constraints exact; dense), ida-klu (KLU)")
       ("tolerances", po::value<std::string>()->default_value("1e-4,1e-6,1e-8"),
        "CVODE / IDA tolerances (rtol = atol, atol in state units), comma-separated")
-      ("rk4-steps", po::value<std::string>()->default_value("0.02,0.01,0.005"), "RK4 steps, s, comma-separated")
+      ("rk4-step", po::value<std::string>()->default_value("0.02,0.01,0.005"), "RK4 steps, s, comma-separated")
       ("rk4-stable-fractions", po::value<std::string>(),
        "also RK4 at these fractions (-) of its stable step 2.78 / spectral radius (s), estimated at the initial "
        "state, comma-separated (e.g. 1,0.5)")
       ("reference", po::value<std::string>(),
        "integrator of the reference run: cvode-bdf or cvode-bdf-klu (default: cvode-bdf-klu with the elastic "
        "string, cvode-bdf otherwise)")
-      ("reference-rtol", po::value<double>()->default_value(1e-11), "tolerance (rtol = atol) of the reference run")
+      ("reference-rtol", po::value<double>()->default_value(1e-11, "1e-11"), "tolerance (rtol = atol) of the reference run")
+      ("accuracy", po::value<double>()->default_value(1e-6, "1e-6"),
+       "requested accuracy: largest crown-block heave error relative to its largest value (-); the last line "
+       "recommends the integrator that met it with the least CPU time")
       ("set", po::value<std::vector<std::string>>()->composing(), "override a scenario key (repeatable)")
       ("out,o", po::value<std::string>(), "write compare.csv and the work-precision plot here")
       ("no-plots", "skip the plot");
@@ -141,7 +152,7 @@ int cmdCompare(int argc, char** argv) {
     }
   }
   const Eigen::VectorXd tols = parseNumberList(vm["tolerances"].as<std::string>(), "--tolerances");
-  Eigen::VectorXd steps = parseNumberList(vm["rk4-steps"].as<std::string>(), "--rk4-steps");
+  Eigen::VectorXd steps = parseNumberList(vm["rk4-step"].as<std::string>(), "--rk4-step");
   const bool elastic = sc.rig.string_model == DrillStringModel::Elastic;
   const int states = [&] {
     Rig rig(sc.rig);
@@ -170,8 +181,10 @@ int cmdCompare(int argc, char** argv) {
   for (double t : tols)
     if (!(t > 0.0)) throw UsageError("--tolerances: expected positive numbers");
   for (double h : steps)
-    if (!(h > 0.0)) throw UsageError("--rk4-steps: expected positive steps in s");
+    if (!(h > 0.0)) throw UsageError("--rk4-step: expected positive steps in s");
   const double ref_tol = vm["reference-rtol"].as<double>();
+  const double accuracy = vm["accuracy"].as<double>();
+  if (!(accuracy > 0.0)) throw UsageError("--accuracy: expected a positive relative error");
   if (!(ref_tol > 0.0)) throw UsageError("--reference-rtol: expected a positive tolerance");
   fs::path out;
   if (vm.count("out")) {
@@ -190,6 +203,8 @@ int cmdCompare(int argc, char** argv) {
          "hook_load_relative_error,efficiency,steps,rhs_evaluations,jacobian_evaluations,wall_time_s,"
          "jacobian_rhs_evaluations,linear_solver_setups,linear_solves,cpu_time_s,states,error\n";
   const bool quiet = level == Verbosity::Quiet;
+  std::string best;
+  double best_cpu = 1e300, lo_cpu = 1e300, hi_cpu = 0.0, lo_err = 1e300, hi_err = 0.0;
   if (!quiet)
     std::cout << (elastic ? "elastic drill string, " + std::to_string(sc.rig.elastic_string.segments) + " segments, "
                           : std::string("rigid drill string, "))
@@ -199,8 +214,11 @@ int cmdCompare(int argc, char** argv) {
                                    : std::string())
               << "\nreference: " << ref_name << " rtol = atol = " << ref_tol << ", " << ref.summary.stats.steps << " steps, "
               << ref.summary.wall_time << " s wall, efficiency " << ref.summary.efficiency << "\n"
-              << std::left << std::setw(15) << "integrator" << std::setw(10) << "tol/step" << std::right << std::setw(12)
-              << "crown err" << std::setw(12) << "hook err" << std::setw(10) << "steps" << std::setw(10) << "RHS"
+              << "errors: largest difference from the reference at the output times, and relative to the largest |value| ("
+              << crown_scale << " m crown-block heave, " << hook_scale / 1e3 << " kN hook load)\n"
+              << std::left << std::setw(15) << "integrator" << std::setw(10) << "tol/step" << std::right << std::setw(13)
+              << "crown err m" << std::setw(11) << "crown rel" << std::setw(13) << "hook err kN" << std::setw(11)
+              << "hook rel" << std::setw(10) << "steps" << std::setw(10) << "RHS"
               << std::setw(8) << "Jac" << std::setw(10) << "lin.solv" << std::setw(11) << "wall s" << std::setw(11)
               << "CPU s" << "\n";
   for (const IntegratorChoice& m : methods) {
@@ -216,26 +234,43 @@ int cmdCompare(int argc, char** argv) {
       const Trace tr = runOnce(sc, o, &cpu);
       const double ec = maxAbsDiff(tr.crown, ref.crown), eh = maxAbsDiff(tr.hook, ref.hook);
       const auto& st = tr.summary.stats;
-      std::ostringstream v;
-      v << std::setprecision(10) << value;  // to_string would print 1e-7 as 0.000000
-      csv << m.name << "," << (rk4 ? "" : v.str()) << "," << (rk4 ? v.str() : "")
-          << "," << ec << "," << ec / crown_scale << "," << eh << "," << eh / hook_scale << "," << tr.summary.efficiency
-          << "," << st.steps << "," << st.rhs_evaluations << "," << st.jacobian_evaluations << ","
-          << tr.summary.wall_time << "," << st.jacobian_rhs_evaluations << "," << st.linear_solver_setups << ","
-          << st.linear_solves << "," << cpu << "," << states << ",\""
+      const std::string v = shortest(value);
+      csv << m.name << "," << (rk4 ? "" : v) << "," << (rk4 ? v : "") << "," << shortest(ec) << ","
+          << shortest(ec / crown_scale) << "," << shortest(eh) << "," << shortest(eh / hook_scale) << ","
+          << shortest(tr.summary.efficiency) << "," << st.steps << "," << st.rhs_evaluations << ","
+          << st.jacobian_evaluations << "," << shortest(tr.summary.wall_time) << "," << st.jacobian_rhs_evaluations
+          << "," << st.linear_solver_setups << "," << st.linear_solves << "," << shortest(cpu) << "," << states << ",\""
           << tr.summary.error << "\"\n";
       if (!quiet) {
         char tag[32];
         std::snprintf(tag, sizeof tag, "%.3g%s", value, rk4 ? " s" : "");
         std::cout << std::left << std::setw(15) << m.name << std::setw(10) << tag << std::right
-                  << std::setprecision(3) << std::scientific << std::setw(12) << ec << std::setw(12) << eh
-                  << std::defaultfloat << std::setw(10) << st.steps << std::setw(10) << st.rhs_evaluations
+                  << std::setprecision(3) << std::scientific << std::setw(13) << ec << std::setw(11)
+                  << ec / crown_scale << std::setw(13) << eh / 1e3 << std::setw(11) << eh / hook_scale << std::defaultfloat << std::setw(10) << st.steps << std::setw(10) << st.rhs_evaluations
                   << std::setw(8) << st.jacobian_evaluations << std::setw(10) << st.linear_solves << std::setw(11)
                   << std::setprecision(4) << tr.summary.wall_time << std::setw(11) << cpu
                   << (tr.summary.error.empty() ? "" : "  FAILED: " + tr.summary.error) << "\n";
       }
       if (level == Verbosity::Verbose) printStats(std::cerr, st, "    ");
+      if (std::isfinite(ec)) {
+        lo_cpu = std::min(lo_cpu, cpu), hi_cpu = std::max(hi_cpu, cpu);
+        if (ec > 0.0) lo_err = std::min(lo_err, ec), hi_err = std::max(hi_err, ec);
+      }
+      if (tr.summary.error.empty() && ec / crown_scale <= accuracy && cpu < best_cpu) {
+        best_cpu = cpu;
+        best = m.name + (rk4 ? " with step " + shortest(value) + " s" : " at rtol = atol = " + shortest(value)) +
+               " (crown-block heave relative error " + shortest(std::stod(sci(ec / crown_scale))) + ", " +
+               shortest(std::stod(sci(cpu))) + " s CPU)";
+      }
     }
+  }
+  if (!quiet) {
+    if (best.empty())
+      std::cout << "recommendation: none of these runs met the requested accuracy " << shortest(accuracy)
+                << " (relative crown-block heave error): tighten the tolerances or shorten the RK4 steps\n";
+    else
+      std::cout << "recommendation: " << best << ", the cheapest run that met the requested accuracy "
+                << shortest(accuracy) << "\n";
   }
   if (!out.empty()) {
     AtomicFile f(out / "compare.csv");
@@ -253,6 +288,9 @@ int cmdCompare(int argc, char** argv) {
             << (std::string(ext) == "png" ? "set terminal pngcairo size 900,600\n" : "set terminal svg size 900,600\n")
             << "set output '" << (out / "work_precision.").string() << ext << "'\n"
             << "set title 'work-precision: crown-block heave' noenhanced\nset xlabel 'CPU time (s)'\n"
+            // framed with a factor of margin on each side (log axes): no point on the border
+            << (hi_cpu > 0.0 ? "set xrange [" + shortest(lo_cpu / 1.5) + ":" + shortest(hi_cpu * 1.5) + "]\n" : "")
+            << (hi_err > 0.0 ? "set yrange [" + shortest(lo_err / 3.0) + ":" + shortest(hi_err * 3.0) + "]\n" : "")
             << "set ylabel 'max |crown-block heave error| (m)'\nplot ";
           for (size_t k = 0; k < methods.size(); ++k)
             s << (k ? ", " : "") << "'" << (out / "compare.csv").string() << "' every ::1 using "

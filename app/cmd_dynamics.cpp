@@ -48,7 +48,7 @@ int cmdDynamics(int argc, char** argv) {
       ("passive", "add the model's joint springs and dampers to tau");
   po::variables_map vm;
   if (!parseCommandLine(argc, argv, opts, "model", 1, vm)) return kOk;
-  if (!vm.count("model")) throw UsageError("dynamics: missing MODEL.yaml");
+  if (!vm.count("model")) throw UsageError("missing MODEL.yaml");
   const Model model = loadModelFile(vm["model"].as<std::string>());
   Eigen::VectorXd q = vectorOption(vm, "q", model.neutralConfiguration(), "nq");
   normalizeConfiguration(model, q);

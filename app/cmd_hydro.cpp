@@ -39,10 +39,10 @@ std::string pairName(const PairFit& f) { return std::to_string(f.i + 1) + std::t
 
 void addCommonOptions(po::options_description& o) {
   o.add_options()("help,h", "show this help")
-      ("out", po::value<std::string>(), "output directory (created if missing)")
-      ("rho", po::value<double>()->default_value(1025.0), "water density used by WAMIT's nondimensionalisation, kg/m^3")
-      ("g", po::value<double>()->default_value(9.80665), "gravity, m/s^2")
-      ("ulen", po::value<double>()->default_value(1.0), "WAMIT length scale ULEN, m");
+      ("out,o", po::value<std::string>(), "output directory (created if missing)")
+      ("rho", po::value<double>()->default_value(1025.0, "1025"), "water density used by WAMIT's nondimensionalisation, kg/m^3")
+      ("g", po::value<double>()->default_value(9.80665, "9.80665"), "gravity, m/s^2")
+      ("ulen", po::value<double>()->default_value(1.0, "1"), "WAMIT length scale ULEN, m");
 }
 
 po::variables_map parse(int argc, char** argv, const po::options_description& opts) {
@@ -83,13 +83,13 @@ int fit(int argc, char** argv) {
       "database values against the fit (and, for A, the Ogilvie transform of the kernel).\n"
       "Options");
   addCommonOptions(opts);
-  opts.add_options()("r2", po::value<double>()->default_value(0.995), "R^2 threshold for B(omega) and A(omega), 0..1")
+  opts.add_options()("r2", po::value<double>()->default_value(0.995, "0.995"), "R^2 threshold for B(omega) and A(omega), 0..1")
       ("max-order", po::value<int>()->default_value(20), "largest state-space order tried per pair")
-      ("significance", po::value<double>()->default_value(0.01),
+      ("significance", po::value<double>()->default_value(0.01, "0.01"),
        "fit pair (i,j) if max|B_ij| >= this * sqrt(max|B_ii| max|B_jj|)")
-      ("kernel-dt", po::value<double>()->default_value(0.05), "kernel sample step, s")
-      ("memory", po::value<double>()->default_value(60.0), "kernel length (convolution memory), s")
-      ("tail-power", po::value<double>()->default_value(3.0),
+      ("kernel-dt", po::value<double>()->default_value(0.05, "0.05"), "kernel sample step, s")
+      ("memory", po::value<double>()->default_value(60.0, "60"), "kernel length (convolution memory), s")
+      ("tail-power", po::value<double>()->default_value(3.0, "3"),
        "B ~ omega^-p beyond the last frequency (0 = truncate)");
   const po::variables_map vm = parse(argc, argv, opts);
   if (vm.count("help")) {
@@ -234,7 +234,7 @@ int rao(int argc, char** argv) {
       "overridden; C includes the gravity terms -m g z_G and the station-keeping springs.\n"
       "Options");
   addCommonOptions(opts);
-  opts.add_options()("heading", po::value<double>()->default_value(0.0), "wave heading (propagation direction), rad")
+  opts.add_options()("heading", po::value<double>()->default_value(0.0, "0"), "wave heading (propagation direction), rad")
       ("mass", po::value<double>(), "platform total mass, kg (default: rho V of the VolturnUS-S hull)")
       ("com-z", po::value<double>(), "centre of mass height above the still-water plane, m")
       ("inertia", po::value<std::string>(), "Ixx,Iyy,Izz about the centre of mass, kg m^2");

@@ -94,9 +94,9 @@ int calibrate(int argc, char** argv) {
       "--factor-neutral (the technical note: 96.7 % at 1.0, neutral at 1.8). Prints YAML to paste.\n"
       "Options");
   opts.add_options()("help,h", "show this help")
-      ("efficiency", po::value<double>()->default_value(0.967), "target efficiency, -")
-      ("factor-efficiency", po::value<double>()->default_value(1.0), "APV factor of the efficiency target, -")
-      ("factor-neutral", po::value<double>()->default_value(1.8), "APV factor where the mechanism is neutral, -")
+      ("efficiency", po::value<double>()->default_value(0.967, "0.967"), "target efficiency, -")
+      ("factor-efficiency", po::value<double>()->default_value(1.0, "1"), "APV factor of the efficiency target, -")
+      ("factor-neutral", po::value<double>()->default_value(1.8, "1.8"), "APV factor where the mechanism is neutral, -")
       ("set", po::value<std::vector<std::string>>()->composing(), "override a scenario key (repeatable)");
   const Parsed p = parse(argc, argv, opts);
   if (p.help) return kOk;
@@ -121,7 +121,7 @@ int cmdRig(int argc, char** argv) {
     std::cout << "Usage: heavesim rig stiffness|calibrate [SCENARIO.yaml] [options]   (--help for each)\n";
     return kOk;
   }
-  throw UsageError("rig: expected a subcommand 'stiffness' or 'calibrate', got '" + sub + "'");
+  throw UsageError("expected a subcommand 'stiffness' or 'calibrate', got '" + sub + "'");
 }
 
 }  // namespace heavesim::app

@@ -14,6 +14,7 @@
 #include "app/vtk.hpp"
 #include "models/rig_run.hpp"
 #include "models/scenario.hpp"
+#include "solver/format.hpp"
 
 namespace po = boost::program_options;
 namespace fs = std::filesystem;
@@ -23,6 +24,66 @@ namespace heavesim::app {
 namespace {
 
 nlohmann::json numberOrNull(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+/// The whole motion of each signal over the analysis window as flat summary keys
+/// (<signal>_<figure>_<unit>), so that sweep.csv takes them as columns.
+void addMotion(nlohmann::json& s, const RigRunSummary& r) {
+  struct Item {
+    const char* name;
+    const char* unit;
+    const SignalStats* stats;
+  };
+  std::vector<Item> items = {{"platform_heave", "m", &r.platform_heave}, {"crown_block_heave", "m", &r.crown_heave},
+                             {"stroke", "m", &r.stroke},         {"hook_load", "n", &r.hook_load},
+                             {"gas_pressure", "pa", &r.gas_pressure}};
+  if (r.has_weight_on_bit) items.push_back({"weight_on_bit", "n", &r.weight_on_bit});
+  for (const Item& it : items) {
+    const std::string n = it.name, u = std::string("_") + it.unit;
+    const SignalStats& x = *it.stats;
+    s[n + "_mean" + u] = numberOrNull(x.mean);
+    s[n + "_min" + u] = numberOrNull(x.min);
+    s[n + "_max" + u] = numberOrNull(x.max);
+    s[n + "_peak_to_peak" + u] = numberOrNull(x.peak_to_peak);
+    s[n + "_std" + u] = numberOrNull(x.std);
+    s[n + "_first_harmonic" + u] = numberOrNull(x.first_harmonic);
+    s[n + "_low_frequency_peak_to_peak" + u] = numberOrNull(x.lf_peak_to_peak);
+    s[n + "_low_frequency_period_s"] = numberOrNull(x.lf_period);
+  }
+}
+
+/// The console table of the whole motion (kN, MPa).
+void printMotion(std::ostream& out, const RigRunSummary& r) {
+  if (!std::isfinite(r.window_start)) return;
+  out << "  analysis window " << shortest(r.window_start) << " .. " << shortest(r.window_end) << " s, sampled every "
+      << shortest(r.analysis_step) << " s (independent of the output step)\n";
+  if (std::isfinite(r.efficiency))
+    out << "  efficiency " << 100.0 * r.efficiency << " % (first harmonic), " << 100.0 * r.efficiency_std
+        << " % (standard deviation), " << 100.0 * r.efficiency_peak_to_peak << " % (peak to peak)\n";
+  out << "  " << std::left << std::setw(22) << "" << std::right;
+  for (const char* h : {"mean", "min", "max", "p-p", "std", "1st harm.", "low-f p-p", "low-f T"}) out << std::setw(11) << h;
+  out << "\n";
+  auto row = [&](const char* name, const char* unit, double scale, const SignalStats& x) {
+    out << "  " << std::left << std::setw(22) << (std::string(name) + " (" + unit + ")") << std::right;
+    for (double v : {x.mean, x.min, x.max, x.peak_to_peak, x.std, x.first_harmonic, x.lf_peak_to_peak})
+      out << std::setw(11) << std::setprecision(4) << v / scale;
+    out << std::setw(11) << (std::isfinite(x.lf_period) ? std::to_string(static_cast<int>(std::lround(x.lf_period))) + " s" : "-")
+        << std::setprecision(6) << "\n";
+  };
+  row("platform heave", "m", 1.0, r.platform_heave);
+  row("crown-block heave", "m", 1.0, r.crown_heave);
+  row("stroke", "m", 1.0, r.stroke);
+  row("hook load", "kN", 1e3, r.hook_load);
+  if (r.has_weight_on_bit) row("weight on bit", "kN", 1e3, r.weight_on_bit);
+  row("gas pressure", "MPa", 1e6, r.gas_pressure);
+  out << "  whole run: stroke " << r.stroke_min << " .. " << r.stroke_max << " m, gas pressure "
+      << r.min_gas_pressure / 1e6 << " .. " << r.max_gas_pressure / 1e6 << " MPa, peak forces: cylinder "
+      << r.max_cylinder_force / 1e3 << " kN, seal friction " << r.max_friction_force / 1e3 << " kN, end stop "
+      << r.max_end_stop_force / 1e3 << " kN";
+  if (r.ahc_force_limit > 0.0)
+    out << ", AHC " << r.max_ahc_force / 1e3 << " kN of " << r.ahc_force_limit / 1e3 << " kN ("
+        << 100.0 * r.ahc_saturated_fraction << " % of the window at the limit)";
+  out << "\n";
+}
 
 /// --verbose: the rig's derived figures and the integrator settings, before the run.
 void printRigSettings(std::ostream& out, const Scenario& sc, Rig& rig) {
@@ -63,13 +124,14 @@ int cmdRun(int argc, char** argv) {
       ("out,o", po::value<std::string>(), "output directory (created if missing)")
       ("set", po::value<std::vector<std::string>>()->composing(),
        "override a scenario key, e.g. --set waves.amplitude=8 (m) --set dsc.apv_factor=1.4 (repeatable)")
+      ("strict", "exit 5 when the run's status is not ok (any warning or failed check, summary.json warnings)")
       ("no-plots", "do not render the PNG/SVG plots (gnuplot) of the time series")
       ("vtk", "write a VTK time series of the mechanism (DIR/vtk/animation.pvd + .vtp frames, earth frame) for ParaView")
-      ("vtk-step", po::value<double>()->default_value(0.25), "interval of the VTK frames, s");
+      ("vtk-step", po::value<double>()->default_value(0.25, "0.25"), "interval of the VTK frames, s");
   addVerbosityOptions(opts, "no report on stdout");
   po::variables_map vm;
   if (!parseCommandLine(argc, argv, opts, "scenario", 1, vm)) return kOk;
-  if (!vm.count("out")) throw UsageError("run: --out DIR is required");
+  if (!vm.count("out")) throw UsageError("--out DIR is required");
   const std::vector<std::string> sets = vm.count("set") ? vm["set"].as<std::vector<std::string>>() : std::vector<std::string>{};
   const std::string path = vm.count("scenario") ? vm["scenario"].as<std::string>() : std::string();
   const Scenario sc = loadScenario(vm.count("scenario") ? &path : nullptr, sets);
@@ -79,6 +141,13 @@ int cmdRun(int argc, char** argv) {
   if (level == Verbosity::Verbose) printRigSettings(std::cerr, sc, rig);
   const std::filesystem::path out = vm["out"].as<std::string>();
   makeOutputDirectory(out);
+  {
+    AtomicFile y(out / "scenario.yaml");  // the effective scenario: file and overrides, every key
+    y.stream() << "# effective scenario of this run: " << sc.name;
+    for (const std::string& k : sets) y.stream() << " --set " << k;
+    y.stream() << "\n" << scenarioYaml(sc);
+    y.commit();
+  }
 
   std::unique_ptr<AtomicFile> csv;
   if (sc.write_timeseries) {
@@ -129,17 +198,29 @@ int cmdRun(int argc, char** argv) {
                                    if (rig.elasticString())
                                      csv->stream() << ',' << o.string_kinetic_energy << ',' << o.string_elastic_energy;
                                    csv->stream() << '\n';
-                                 });
+                                 },
+                                 sc.checks);
   if (csv) csv->commit();
   if (vtk) vtk->finish();
   if (csv && !vm.count("no-plots")) {
     const fs::path ts = out / "timeseries.csv";
+    const EndStopParams& es = sc.rig.end_stops;
     const PlotSpec plots[] = {
-        {"platform and crown-block heave (earth frame)", "t (s)", "heave (m)", "t_s",
-         {"platform_heave_m", "crown_block_heave_m"}},
-        {"compensator stroke", "t (s)", "stroke (m)", "t_s", {"stroke_m"}},
-        {"gas pressure", "t (s)", "pressure (Pa)", "t_s", {"gas_pressure_Pa"}},
-        {"forces", "t (s)", "force (N)", "t_s", {"cylinder_force_N", "friction_force_N", "ahc_force_N", "hook_load_N"}},
+        {"platform and crown-block heave (earth frame)", "t (s)", "heave (m)", "t_s", {}, false,
+         {{"platform_heave_m", "platform heave (m)"}, {"crown_block_heave_m", "crown-block heave (m)"}}},
+        {"compensator stroke and its end stops", "t (s)", "stroke (m)", "t_s", {}, false,
+         {{"stroke_m", "stroke (m)"}},
+         {{es.upper_limit, "upper end stop (" + shortest(es.upper_limit) + " m)"},
+          {es.lower_limit, "lower end stop (" + shortest(es.lower_limit) + " m)"}}},
+        {"gas pressure", "t (s)", "pressure (MPa)", "t_s", {}, false, {{"gas_pressure_Pa", "gas pressure (MPa)", 1e-6}}},
+        {"forces (hook load on the right-hand axis)", "t (s)", "force (kN)", "t_s", {}, false,
+         {{"cylinder_force_N", "cylinder gas force, each (kN)", 1e-3},
+          {"friction_force_N", "seal friction (kN)", 1e-3},
+          {"end_stop_force_N", "end-stop force (kN)", 1e-3},
+          {"ahc_force_N", "AHC force (kN)", 1e-3},
+          {"hook_load_N", "hook load (kN, right axis)", 1e-3, true}},
+         {},
+         "hook load (kN)"},
     };
     const char* names[] = {"heave", "stroke", "gas_pressure", "forces"};
     std::string msg;
@@ -153,12 +234,19 @@ int cmdRun(int argc, char** argv) {
   const RigLinearResponse lin = linearResponse(sc.rig, sc.rig.platform.period);
   nlohmann::json s;
   s["scenario"] = sc.name;
+  s["status"] = r.status();
   s["platform_mode"] = sc.platform_mode;
-  s["wave_amplitude_m"] = sc.rig.platform.waves ? sc.rig.platform.amplitude : 0.0;
-  s["wave_period_s"] = sc.rig.platform.period;
-  s["apv_factor"] = sc.rig.gas.apv_factor;
-  s["friction"] = sc.rig.friction_enabled;
-  s["ahc"] = rig.ahc().enabled;
+  // the main inputs under their scenario keys (an object: sweep.csv, which takes the scalar keys,
+  // has them once, as the swept columns)
+  s["inputs"] = {{"waves.enabled", sc.rig.platform.waves},
+                 {"waves.amplitude", sc.rig.platform.amplitude},
+                 {"waves.period", sc.rig.platform.period},
+                 {"platform.heave_rao", sc.rig.platform.heave_rao},
+                 {"platform.rao_period", sc.rig.platform.rao_period},
+                 {"dsc.apv_factor", sc.rig.gas.apv_factor},
+                 {"friction.enabled", sc.rig.friction_enabled},
+                 {"ahc.enabled", rig.ahc().enabled},
+                 {"simulation.output_step", sc.output_step}};
   s["reference_pressure_pa"] = rig.referencePressure();
   s["moving_mass_kg"] = rig.movingMass();
   s["static_load_n"] = rig.gas().piston_area * rig.referencePressure() * 2.0;
@@ -168,26 +256,51 @@ int cmdRun(int argc, char** argv) {
   s["platform_heave_amplitude_m"] = numberOrNull(r.platform.amplitude);
   s["crown_block_heave_amplitude_m"] = numberOrNull(r.crown.amplitude);
   s["efficiency"] = numberOrNull(r.efficiency);
-  s["analysis_window_s"] = {r.platform.window_start, r.platform.window_end};
+  s["efficiency_std"] = numberOrNull(r.efficiency_std);
+  s["efficiency_peak_to_peak"] = numberOrNull(r.efficiency_peak_to_peak);
+  s["analysis_window_s"] = {numberOrNull(r.window_start), numberOrNull(r.window_end)};
+  s["analysis_step_s"] = r.analysis_step;
+  addMotion(s, r);
   s["stroke_min_m"] = r.stroke_min;
   s["stroke_max_m"] = r.stroke_max;
   s["stroke_range_m"] = r.stroke_max - r.stroke_min;
   s["min_gas_pressure_pa"] = r.min_gas_pressure;
   s["max_gas_pressure_pa"] = r.max_gas_pressure;
+  s["gas_pressure_rating_pa"] = r.gas_pressure_rating;
   s["min_hook_load_n"] = r.min_hook_load;
   s["max_hook_load_n"] = r.max_hook_load;
+  s["max_cylinder_force_n"] = r.max_cylinder_force;
+  s["cylinder_force_rating_n"] = r.cylinder_force_rating;
+  s["max_end_stop_force_n"] = r.max_end_stop_force;
+  s["max_friction_force_n"] = r.max_friction_force;
+  if (rig.ahc().enabled) {
+    s["max_ahc_force_n"] = r.max_ahc_force;
+    s["ahc_force_limit_n"] = r.ahc_force_limit;
+    s["ahc_saturated_fraction"] = r.ahc_saturated_fraction;
+  }
   s["max_constraint_residual"] = r.max_constraint_residual;
   s["end_stop_hits"] = r.end_stop_hits.size();
   nlohmann::json hits = nlohmann::json::array();
   for (const EndStopHit& h : r.end_stop_hits) hits.push_back({{"t_s", h.time}, {"stop", h.upper ? "upper" : "lower"}});
   s["end_stop_hit_list"] = hits;
+  nlohmann::json warnings = nlohmann::json::array();
+  std::string codes;
+  for (const RunWarning& w : r.warnings) {
+    warnings.push_back({{"code", w.code}, {"failure", w.failure}, {"message", w.message}});
+    codes += (codes.empty() ? "" : " ") + w.code;
+  }
+  s["warnings"] = warnings;
+  s["warning_codes"] = codes;
   nlohmann::json dropped = nlohmann::json::array();
   for (const std::string& m : rig.redundancy().messages) dropped.push_back(m);
   s["redundant_constraint_rows"] = dropped;
   s["integrator"] = methodName(sc.integrator.method);
   s["rtol"] = sc.integrator.rtol;
   s["atol"] = sc.integrator.atol;
-  if (sc.integrator.method == Method::RK4) s["rk4_step_s"] = sc.integrator.dt;
+  if (sc.integrator.method == Method::RK4) {
+    s["rk4_step_s"] = sc.integrator.dt;
+    s["rk4_step_used_s"] = r.rk4_step_used;
+  }
   if (sc.integrator.method == Method::Ida || sc.integrator.method == Method::CvodeBdf)
     s["linear_solver"] = sc.integrator.linear_solver == LinearSolver::Klu ? "klu" : "dense";
   if (sc.integrator.method == Method::Ida) s["multiplier_atol"] = sc.integrator.multiplier_atol;
@@ -207,17 +320,21 @@ int cmdRun(int argc, char** argv) {
     std::cout << "heavesim run: " << sc.name << ": " << r.t_end << " s with " << methodName(sc.integrator.method)
               << " in " << r.wall_time << " s wall (" << r.stats.steps << " steps, " << r.stats.rhs_evaluations
               << " RHS evaluations)\n";
+    if (!sets.empty()) {
+      std::cout << "  overrides:";
+      for (const std::string& k : sets) std::cout << " " << k;
+      std::cout << "\n";
+    }
     std::cout << "  " << rig.redundancy().dropped.size() << " redundant planar constraint rows removed, "
               << rig.system().nc() << " active\n";
-    if (std::isfinite(r.efficiency))
-      std::cout << "  platform heave " << r.platform.amplitude << " m, crown block " << r.crown.amplitude
-                << " m (first harmonic over " << r.platform.window_start << ".." << r.platform.window_end
-                << " s): efficiency " << 100.0 * r.efficiency << " %\n";
-    std::cout << "  stroke " << r.stroke_min << " .. " << r.stroke_max << " m, gas pressure " << r.min_gas_pressure
-              << " .. " << r.max_gas_pressure << " Pa, end-stop hits " << r.end_stop_hits.size() << "\n"
-              << "  wrote " << (csv ? (out / "timeseries.csv").string() + " and " : std::string())
-              << (out / "summary.json").string() << "\n";
+    printMotion(std::cout, r);
+    std::cout << "  status " << r.status() << ", end-stop hits " << r.end_stop_hits.size() << "\n"
+              << "  wrote " << (csv ? (out / "timeseries.csv").string() + ", " : std::string())
+              << (out / "scenario.yaml").string() << " and " << (out / "summary.json").string() << "\n";
   }
+  if (level != Verbosity::Quiet)
+    for (const RunWarning& w : r.warnings)
+      std::cerr << "heavesim run: " << (w.failure ? "FAILED" : "warning") << " (" << w.code << "): " << w.message << "\n";
   if (level == Verbosity::Verbose) {
     std::cerr << "integrator statistics (" << methodName(sc.integrator.method) << "):\n";
     printStats(std::cerr, r.stats);
@@ -227,6 +344,7 @@ int cmdRun(int argc, char** argv) {
     std::cerr << "heavesim run: " << r.error << "\n";
     return kSolverFailure;
   }
+  if (vm.count("strict") && r.status() != "ok") return kStrictWarnings;
   return kOk;
 }
 

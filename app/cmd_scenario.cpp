@@ -29,7 +29,7 @@ int cmdScenario(int argc, char** argv) {
     std::cout << scenarioYaml(Scenario{});
     return kOk;
   }
-  if (!vm.count("check")) throw UsageError("scenario: expected --print-default or --check SCENARIO.yaml");
+  if (!vm.count("check")) throw UsageError("expected --print-default or --check SCENARIO.yaml");
   const std::vector<std::string> sets =
       vm.count("set") ? vm["set"].as<std::vector<std::string>>() : std::vector<std::string>{};
   const std::string path = vm.count("scenario") ? vm["scenario"].as<std::string>() : std::string();

@@ -34,16 +34,16 @@ int cmdSimulate(int argc, char** argv) {
       "Options");
   opts.add_options()("help,h", "show this help")
       ("out,o", po::value<std::string>(), "output directory (created if missing)")
-      ("duration", po::value<double>()->default_value(10.0), "simulated time, s")
-      ("output-step", po::value<double>()->default_value(0.01), "output interval, s")
+      ("duration", po::value<double>()->default_value(10.0, "10"), "simulated time, s")
+      ("output-step", po::value<double>()->default_value(0.01, "0.01"), "output interval, s")
       ("q0", po::value<std::string>(), "initial configuration, nq values (rad, m)")
       ("integrator", po::value<std::string>()->default_value("cvode-bdf"), "rk4 | cvode-adams | cvode-bdf")
-      ("rtol", po::value<double>()->default_value(1e-10), "CVODE relative tolerance (-)")
-      ("atol", po::value<double>()->default_value(1e-10), "CVODE absolute tolerance (state units)")
-      ("dt", po::value<double>()->default_value(1e-3), "RK4 step, s");
+      ("rtol", po::value<double>()->default_value(1e-10, "1e-10"), "CVODE relative tolerance (-)")
+      ("atol", po::value<double>()->default_value(1e-10, "1e-10"), "CVODE absolute tolerance (state units)")
+      ("rk4-step", po::value<double>()->default_value(1e-3, "1e-3"), "RK4 step, s (integrator rk4)");
   po::variables_map vm;
   if (!parseCommandLine(argc, argv, opts, "model", 1, vm)) return kOk;
-  if (!vm.count("out")) throw UsageError("simulate: --out DIR is required");
+  if (!vm.count("out")) throw UsageError("--out DIR is required");
   const double duration = vm["duration"].as<double>(), dt_out = vm["output-step"].as<double>();
   if (!(duration > 0.0)) throw UsageError("--duration: expected a positive time in s");
   if (!(dt_out > 0.0)) throw UsageError("--output-step: expected a positive time in s");
@@ -58,9 +58,9 @@ int cmdSimulate(int argc, char** argv) {
                      "ODE), got ida");
   opt.rtol = vm["rtol"].as<double>();
   opt.atol = vm["atol"].as<double>();
-  opt.dt = vm["dt"].as<double>();
+  opt.dt = vm["rk4-step"].as<double>();
   if (!(opt.rtol > 0.0) || !(opt.atol > 0.0)) throw UsageError("--rtol/--atol: expected positive tolerances");
-  if (!(opt.dt > 0.0)) throw UsageError("--dt: expected a positive step in s");
+  if (!(opt.dt > 0.0)) throw UsageError("--rk4-step: expected a positive step in s");
 
   const bool demo = !vm.count("model");
   const std::string model_name = demo ? "built-in triple pendulum" : vm["model"].as<std::string>();

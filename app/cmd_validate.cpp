@@ -1,5 +1,5 @@
 // heavesim validate CASE --out DIR [--integrator ida|cvode-bdf|cvode-adams|rk4]
-//                              [--rtol R --atol A | --dt H] [--linear-solver dense|klu] [--project]
+//                              [--rtol R --atol A | --rk4-step H] [--linear-solver dense|klu] [--project]
 // Runs a physics validation case and writes its results to DIR. Cases are a table: add a row
 // to kCases (name, summary, runner) for a new one.
 //   seven-body  Andrews' seven-body mechanism (closed kinematic loops), t in [0, 0.03] s:
@@ -122,19 +122,19 @@ int cmdValidate(int argc, char** argv) {
   po::options_description opts(
       "Usage: heavesim validate [--out DIR]\n"
       "       heavesim validate CASE --out DIR [--integrator ida|cvode-bdf|cvode-adams|rk4]\n"
-      "                         [--rtol R --atol A | --dt H] [--linear-solver dense|klu] [--project]\n"
+      "                         [--rtol R --atol A | --rk4-step H] [--linear-solver dense|klu] [--project]\n"
       "Without CASE: runs every validation check of the project (seven-body mechanism, floating platform,\n"
       "rig) and prints case, quantity, reference, measured, error, tolerance, pass/fail; --out DIR writes\n"
       "DIR/validation.csv and DIR/validation.json. Exit code 4 when a check fails.\n"
       "With CASE: runs that case and writes its results to DIR.\nCases:" +
       cases + "\nOptions");
   opts.add_options()("help,h", "show this help")
-      ("out", po::value<std::string>(), "output directory (created if missing)")
+      ("out,o", po::value<std::string>(), "output directory (created if missing)")
       ("integrator", po::value<std::string>()->default_value("ida"),
        "ida (stabilised index-2 DAE), cvode-bdf, cvode-adams or rk4 (ODE with multipliers + Baumgarte)")
       ("rtol", po::value<double>(), "relative tolerance (ida, cvode-*; default 1e-10)")
       ("atol", po::value<double>(), "absolute tolerance, rad and rad/s (ida, cvode-*; default 1e-10)")
-      ("dt", po::value<double>(), "fixed step, s (rk4 only; default 1e-5)")
+      ("rk4-step", po::value<double>(), "fixed RK4 step, s (rk4 only; default 1e-5)")
       ("linear-solver", po::value<std::string>()->default_value("dense"), "dense or klu (ida only)")
       ("project", "coordinate projection onto g = 0, G v = 0 at every output time (cvode-*, rk4)");
   addVerbosityOptions(opts, "without CASE: no table, only the exit code (4 when a check fails)");
@@ -147,8 +147,8 @@ int cmdValidate(int argc, char** argv) {
   const ValidationCase* vc = nullptr;
   for (const ValidationCase& c : kCases)
     if (name == c.name) vc = &c;
-  if (!vc) throw UsageError("validate: unknown case '" + name + "' (cases:" + cases + ")");
-  if (!vm.count("out")) throw UsageError("validate: --out DIR is required");
+  if (!vc) throw UsageError("unknown case '" + name + "' (cases:" + cases + ")");
+  if (!vm.count("out")) throw UsageError("--out DIR is required");
 
   Settings s;
   s.integrator = vm["integrator"].as<std::string>();
@@ -159,18 +159,18 @@ int cmdValidate(int argc, char** argv) {
   }
   const bool rk4 = s.integrator == "rk4";
   s.tolerances_given = vm.count("rtol") || vm.count("atol");
-  s.dt_given = vm.count("dt") > 0;
+  s.dt_given = vm.count("rk4-step") > 0;
   if (rk4 && s.tolerances_given)
-    throw UsageError("--rtol/--atol do not apply to --integrator rk4 (fixed step): use --dt");
+    throw UsageError("--rtol/--atol do not apply to --integrator rk4 (fixed step): use --rk4-step");
   if (!rk4 && s.dt_given)
-    throw UsageError("--dt applies to --integrator rk4 only: use --rtol and --atol with " + s.integrator);
+    throw UsageError("--rk4-step applies to --integrator rk4 only: use --rtol and --atol with " + s.integrator);
   if (vm.count("rtol")) s.rtol = vm["rtol"].as<double>();
   if (vm.count("atol")) s.atol = vm["atol"].as<double>();
-  if (vm.count("dt")) s.dt = vm["dt"].as<double>();
+  if (vm.count("rk4-step")) s.dt = vm["rk4-step"].as<double>();
   if (!(s.rtol > 0.0) || !(s.rtol < 1.0)) throw UsageError("--rtol must be in (0, 1), got " + std::to_string(s.rtol));
   if (!(s.atol > 0.0)) throw UsageError("--atol must be > 0 (rad), got " + std::to_string(s.atol));
   if (!(s.dt > 0.0) || !(s.dt <= 1e-4))
-    throw UsageError("--dt must be in (0, 1e-4] s (the output spacing), got " + std::to_string(s.dt));
+    throw UsageError("--rk4-step must be in (0, 1e-4] s (the output spacing), got " + std::to_string(s.dt));
   s.linear_solver = vm["linear-solver"].as<std::string>();
   if (s.linear_solver != "dense" && s.linear_solver != "klu")
     throw UsageError("--linear-solver must be dense or klu, got '" + s.linear_solver + "'");

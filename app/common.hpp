@@ -21,6 +21,8 @@ enum ExitCode : int {
   kBadInput = 2,       ///< bad command line, scenario or data file: nothing was run
   kSolverFailure = 3,  ///< the integrator failed; results up to the failure were written
   kValidationFailed = 4,  ///< `heavesim validate`: a check is outside its tolerance
+  kStrictWarnings = 5,    ///< `run --strict`: the run finished with warnings or failed checks (status not ok)
+  kInterrupted = 130,     ///< `heavesim sweep` interrupted by SIGINT/SIGTERM (rerun to resume)
 };
 
 /// Usage error: printed with the command's help hint, exit code 2.

@@ -38,8 +38,10 @@ void usage(std::ostream& os) {
         "Usage: heavesim <command> [options]   (heavesim <command> --help for details)\n\nCommands:\n";
   for (const Command& c : kCommands) os << "  " << c.name << std::string(12 - std::strlen(c.name), ' ') << c.summary << "\n";
   os << "\nOptions: --help, --version\n"
-        "Exit codes: 0 success, 1 internal error, 2 bad input (command line, scenario, data file),\n"
-        "            3 solver failure (results up to the failure are written)\n";
+        "Exit codes: 0 success, 1 internal error, 2 bad input (command line, scenario, data file: nothing run),\n"
+        "            3 solver failure (results up to the failure are written),\n"
+        "            4 validate: a check outside its tolerance, 5 run --strict: status not ok (warnings or failed\n"
+        "            checks, summary.json warnings), 130 sweep interrupted (rerun to resume)\n";
 }
 
 }  // namespace

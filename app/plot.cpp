@@ -1,6 +1,9 @@
 #include "app/plot.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <system_error>
@@ -24,6 +27,50 @@ int columnOf(const std::vector<std::string>& cols, const std::string& name) {
     if (cols[k] == name) return static_cast<int>(k) + 1;
   return 0;
 }
+/// [min, max] of the scaled values of each curve's column, per axis (0: y1, 1: y2).
+struct Range {
+  double lo = 1e300, hi = -1e300;
+  void add(double v) {
+    if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
+  }
+  bool valid() const { return lo <= hi; }
+  /// "[lo:hi]" widened by 8 % of the range (or of the value for a constant) on each side.
+  std::string padded() const {
+    double r = hi - lo;
+    if (!(r > 0.0)) r = std::max(std::abs(hi), 1e-12);
+    std::ostringstream o;
+    o.precision(8);
+    o << "[" << lo - 0.08 * r << ":" << hi + 0.08 * r << "]";
+    return o.str();
+  }
+};
+
+void dataRanges(const fs::path& csv, const std::vector<std::string>& cols, const std::vector<PlotCurve>& curves,
+                Range ranges[2]) {
+  std::vector<std::pair<int, const PlotCurve*>> use;
+  for (const PlotCurve& c : curves)
+    for (size_t k = 0; k < cols.size(); ++k)
+      if (cols[k] == c.column) use.push_back({static_cast<int>(k), &c});
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  std::vector<double> row;
+  while (std::getline(in, line)) {
+    row.clear();
+    const char* p = line.c_str();
+    for (;;) {
+      char* end = nullptr;
+      const double v = std::strtod(p, &end);
+      row.push_back(end == p ? std::nan("") : v);
+      p = std::strchr(end, ',');
+      if (!p) break;
+      ++p;
+    }
+    for (const auto& [k, c] : use)
+      if (k < static_cast<int>(row.size())) ranges[c->y2 ? 1 : 0].add(row[k] * c->scale);
+  }
+}
+
 std::string quoted(const std::string& s) {
   std::string q = "'";
   for (char c : s) q += (c == '\'' ? std::string("''") : std::string(1, c));
@@ -45,18 +92,28 @@ bool renderPlot(const fs::path& csv, const PlotSpec& spec, const fs::path& stem,
     return false;
   }
   std::ostringstream plot;
-  bool any = false;
-  for (const auto& y : spec.y_columns) {
-    const int yc = columnOf(cols, y);
+  bool any = false, y2 = false;
+  std::vector<PlotCurve> curves;
+  for (const auto& y : spec.y_columns) curves.push_back({y, y, 1.0, false});
+  curves.insert(curves.end(), spec.curves.begin(), spec.curves.end());
+  for (const PlotCurve& c : curves) {
+    const int yc = columnOf(cols, c.column);
     if (!yc) continue;
-    plot << (any ? ", " : "plot ") << quoted(csv.string()) << " using " << xc << ":" << yc << " with "
-         << (spec.points ? "linespoints pt 7" : "lines") << " lw 1.5 title " << quoted(y);
+    plot << (any ? ", " : "plot ") << quoted(csv.string()) << " using " << xc << ":($" << yc << "*" << c.scale
+         << ") axes " << (c.y2 ? "x1y2" : "x1y1") << " with " << (spec.points ? "linespoints pt 7" : "lines")
+         << (c.y2 ? " lc rgb 'black'" : "") << " lw 1.5 title " << quoted(c.title.empty() ? c.column : c.title);
     any = true;
+    y2 = y2 || c.y2;
   }
+  for (const PlotLine& l : spec.lines)
+    if (any) plot << ", " << l.y << " with lines dt 2 lw 2 lc rgb 'red' title " << quoted(l.title);
   if (!any) {
     message = "plot '" + spec.title + "': none of its columns is in " + csv.string();
     return false;
   }
+  Range ranges[2];
+  dataRanges(csv, cols, curves, ranges);
+  for (const PlotLine& l : spec.lines) ranges[0].add(l.y);
   const fs::path script = stem.string() + ".gp";
   for (const char* ext : {"png", "svg"}) {
     const std::string out = stem.string() + "." + ext;
@@ -66,6 +123,12 @@ bool renderPlot(const fs::path& csv, const PlotSpec& spec, const fs::path& stem,
        << (std::string(ext) == "png" ? "set terminal pngcairo size 1000,600\n" : "set terminal svg size 1000,600\n")
        << "set output " << quoted(tmp) << "\nset title " << quoted(spec.title) << " noenhanced\nset xlabel "
        << quoted(spec.xlabel) << " noenhanced\nset ylabel " << quoted(spec.ylabel) << " noenhanced\nset key noenhanced\n"
+       // margins: 8 % of the data range above and below the curves (and reference lines)
+       << "set format y '%g'\n"
+       << (ranges[0].valid() ? "set yrange " + ranges[0].padded() + "\n" : std::string())
+       << (y2 ? "set ytics nomirror\nset y2tics\nset format y2 '%g'\nset y2label " + quoted(spec.y2label) +
+                    " noenhanced\n" + (ranges[1].valid() ? "set y2range " + ranges[1].padded() + "\n" : std::string())
+              : std::string())
        << plot.str() << "\nunset output\n";
     gp.close();
     const std::string cmd = "gnuplot " + quoted(script.string()) + " > /dev/null 2>&1";

@@ -2,6 +2,7 @@
 platform:
   mode: prescribed            # prescribed: heave = RAO x wave | hydrodynamic: floating platform body
   heave_rao: 0.1491          # platform heave amplitude / wave amplitude, m/m (prescribed)
+  rao_period: 10            # wave period heave_rao was given for, s (warning at another period)
   phase: 0                 # rad (prescribed: of the heave; hydrodynamic: of the wave)
   ramp_duration: 60        # smooth start of the motion (hydrodynamic: of the wave), s
   crown_height: 70         # hydrodynamic: crown block at mid-stroke above the still-water plane, m
@@ -66,7 +67,7 @@ drill_string:              # string in mud below the hook
   mud_density: 1438        # kg/m^3
   elastic:                 # used with model: elastic
     segments: 200           # N lumped segments (>= 1 per non-empty section)
-    youngs_modulus: 2e+11   # steel E, Pa
+    youngs_modulus: 200000000000   # steel E, Pa
     drill_line_stiffness: 29000000  # crown block to travelling block, N/m
     drill_line_damping: 0      # N s/m
     linear_drag: 5            # mud drag, N s/m per m of string
@@ -105,5 +106,10 @@ integrator:
   stability_limit_detection: false  # CVODE BDF: lower the order on weakly damped oscillatory modes
   baumgarte_alpha: 2       # constraint stabilisation, 1/s
   baumgarte_beta: 2        # 1/s
+checks:                    # ratings and thresholds of the run's warnings (summary.json warnings, status)
+  gas_pressure_rating: 0   # Pa (0: 1.5 x reference pressure)
+  cylinder_force_rating: 0 # N per cylinder (0: 1.5 x static cylinder force)
+  ahc_saturation_fraction: 0.05  # largest fraction of the window with the AHC at its limit, -
+  transient_fraction: 0.1   # largest low-frequency / whole crown-block peak to peak, -
 outputs:
   timeseries: true          # write timeseries.csv

@@ -23,7 +23,7 @@ add_library(heavesim_rig STATIC rig.cpp rig_platform.cpp scenario.cpp rig_run.cp
 target_include_directories(heavesim_rig PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(heavesim_rig PUBLIC heavesim_constraints heavesim_pneumatics heavesim_drillstring heavesim_elastic_string heavesim_models heavesim_hydro)
 target_compile_definitions(heavesim_rig PRIVATE HEAVESIM_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
-heavesim_add_tests(rig_tests SOURCES tests/test_rig.cpp tests/test_rig_dae.cpp tests/test_rig_elastic.cpp tests/test_scenario.cpp ${PROJECT_SOURCE_DIR}/solver/tests/alloc_counter.cpp LIBS heavesim_rig)
+heavesim_add_tests(rig_tests SOURCES tests/test_rig.cpp tests/test_rig_dae.cpp tests/test_rig_elastic.cpp tests/test_scenario.cpp tests/test_run_analysis.cpp ${PROJECT_SOURCE_DIR}/solver/tests/alloc_counter.cpp LIBS heavesim_rig)
 
 # Elastic drill string (issue 7): axial lumped-mass model, standalone OdeSystem and embeddable component.
 add_library(heavesim_elastic_string STATIC elastic_string.cpp)

@@ -197,7 +197,13 @@ void validate(const RigParams& p) {
   requirePositive("gravity", d.gravity, "an acceleration > 0 m/s^2");
   const PlatformMotion& w = p.platform;
   requireNonNegative("waves.amplitude", w.amplitude, "an amplitude >= 0 m");
+  // below a micrometre the response is lost in the integrator's absolute tolerances (atol 1e-9 m)
+  if (w.amplitude > 0.0 && w.amplitude < kMinWaveAmplitude)
+    throw RigParameterError("waves.amplitude", "expected 0 (calm water) or an amplitude >= " + num(kMinWaveAmplitude) +
+                                                   " m (smaller waves are lost in the integrator's tolerances), got " +
+                                                   num(w.amplitude));
   requirePositive("waves.period", w.period, "a period > 0 s");
+  requirePositive("platform.rao_period", w.rao_period, "a period > 0 s");
   requireNonNegative("platform.heave_rao", w.heave_rao, "a RAO >= 0 m/m");
   requireNonNegative("platform.ramp_duration", w.ramp_duration, "a duration >= 0 s");
   if (!std::isfinite(w.phase)) throw RigParameterError("platform.phase", "expected a finite phase in rad, got " + num(w.phase));
@@ -795,6 +801,11 @@ std::string RigOde::componentName(int k) const {
 
 RigOutputs RigOde::outputs(double t, const Eigen::VectorXd& x) {
   rhs(t, x.data(), xdot_.data());
+  return outputs(t, x, xdot_, true);
+}
+
+RigOutputs RigOde::outputs(double t, const Eigen::VectorXd& x, const Eigen::VectorXd& xdot_given, bool energies) {
+  if (&xdot_given != &xdot_) xdot_ = xdot_given;
   const RigLayout& L = rig_.layout_;
   const Rig& r = rig_;
   RigOutputs o;
@@ -834,6 +845,7 @@ RigOutputs RigOde::outputs(double t, const Eigen::VectorXd& x) {
     const TopPoint top = r.extras_->stringTop(x.head(nq_), x.segment(nq_, nv_), t);
     const double* xs = x.data() + nq_ + nv_ + r.extra_layout_.string;
     o.hook_load = r.string_->topForce(top, xs);
+    o.weight_on_bit = r.string_->weightOnBit(xs);
     const StringEnergy en = r.string_->energy(top, xs);
     o.string_kinetic_energy = en.kinetic;
     o.string_elastic_energy = en.elastic;
@@ -844,6 +856,7 @@ RigOutputs RigOde::outputs(double t, const Eigen::VectorXd& x) {
     o.hook_load = r.load_.string_mass * (g + o.platform.zdd + o.stroke_acceleration) - r.buoyancy_;
   }
   o.constraint_residual = sys.positionResidual(x.head(nq_));
+  if (!energies) return o;
   forwardKinematics(m, sys.data(), x.head(nq_), x.segment(nq_, nv_));
   o.kinetic_energy = kineticEnergy(m, sys.data());
   o.potential_energy = potentialEnergy(m, sys.data());

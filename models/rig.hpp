@@ -107,9 +107,13 @@ struct PlatformMotion {
   double amplitude = 4.0;       ///< wave amplitude, m
   double period = 10.0;         ///< s
   double heave_rao = 0.1491;    ///< platform heave / wave amplitude at the period, m/m
+  double rao_period = 10.0;     ///< wave period the heave_rao was given for, s (the run warns at any other period)
   double phase = 0.0;           ///< rad
   double ramp_duration = 60.0;  ///< s (>= 0)
 };
+
+/// Smallest non-zero wave amplitude a run accepts, m.
+constexpr double kMinWaveAmplitude = 1e-6;
 
 struct PlatformState {
   double z = 0.0, zd = 0.0, zdd = 0.0;  ///< m, m/s, m/s^2
@@ -248,6 +252,7 @@ struct RigOutputs {
   /// Rigid string: force in the hook carrying the drill string (weight in mud + inertia), N.
   /// Elastic string: the drill-line tension (string, travelling block and top drive), N.
   double hook_load = 0.0;
+  double weight_on_bit = 0.0;           ///< elastic string on bottom: the bit-rock contact force, N (else 0)
   double constraint_residual = 0.0;     ///< max |g|, m or rad
   /// J (platform frame; potential incl. buoyancy). Hydrodynamic mode: earth frame, all bodies
   /// including the platform and its added inertia, no hydrostatic energy.
@@ -379,6 +384,9 @@ class RigOde : public OdeSystem {
   /// Output quantities at (t, x) (evaluates the right-hand side once; not for the hot path).
   /// Also for the DAE form: x = the first nq + nv + ne entries of its y.
   RigOutputs outputs(double t, const Eigen::VectorXd& x);
+  /// The same with x'(t) given (the integrator's interpolant derivative; the DAE's first nq + nv +
+  /// ne entries of y'): no right-hand-side evaluation. `energies` false skips the energies.
+  RigOutputs outputs(double t, const Eigen::VectorXd& x, const Eigen::VectorXd& xdot, bool energies = true);
   int stringOffset() const { return nq_ + nv_ + rig_.extraLayout().string; }  ///< index of u_0 of the elastic string
 
  private:

@@ -1,6 +1,9 @@
 #include "models/scenario.hpp"
 
+#include <cmath>
 #include <sstream>
+
+#include "solver/format.hpp"
 
 namespace heavesim {
 
@@ -63,11 +66,30 @@ void parseElasticString(const InputNode& n, ElasticStringParams& e) {
   node.failMessage(rest + " (default or derived value): " + e.message);
 }
 
-std::string fmt(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
+std::string fmt(double v) { return shortest(v); }
+
+/// The analysis grid (models/rig_run.hpp) and the RK4 steps must stay within their limits: a
+/// wave period far below the contact period, a huge duration or a tiny RK4 step is refused here,
+/// with the figures, before anything runs.
+void checkRunSize(const InputNode& root, const Scenario& s, double moving_mass) {
+  const double dt_a = analysisStep(s.rig, moving_mass), samples = s.duration / dt_a;
+  auto at = [&](const char* section, const char* key) {
+    auto n = root.optional(section);
+    return n && n->has(key) ? (*n)[key] : n ? *n : root;
+  };
+  if (!(samples <= kMaxAnalysisSamples)) {
+    const bool period = root.optional("waves") && root["waves"].has("period");
+    at(period ? "waves" : "simulation", period ? "period" : "duration")
+        .failMessage("expected a run of at most " + fmt(kMaxAnalysisSamples) + " analysis samples, got " +
+                     fmt(std::ceil(samples)) + " (one every " + fmt(dt_a) + " s, 1/64 of the wave period " +
+                     fmt(s.rig.platform.period) + " s or 1/4 of the end-stop contact period, over " + fmt(s.duration) +
+                     " s)");
+  }
+  if (s.integrator.method == Method::RK4 && !(s.duration / s.integrator.dt <= kMaxRk4Steps))
+    at("integrator", "rk4_step")
+        .failMessage("expected an RK4 step giving at most " + fmt(kMaxRk4Steps) + " steps over " + fmt(s.duration) +
+                     " s, got " + fmt(s.integrator.dt) + " s (" + fmt(std::ceil(s.duration / s.integrator.dt)) +
+                     " steps)");
 }
 
 }  // namespace
@@ -86,12 +108,14 @@ Scenario parseScenario(const InputNode& root) {
   s.name = "";
   if (!root.isMap()) root.fail("a map of scenario sections");
   root.checkKeys({"platform", "waves", "dsc", "geometry", "end_stops", "friction", "ahc", "drill_string", "masses",
-                  "gravity", "simulation", "integrator", "outputs"});
+                  "gravity", "simulation", "integrator", "outputs", "checks"});
   RigParams& r = s.rig;
   if (auto n = section(root, "platform")) {
-    n->checkKeys({"mode", "heave_rao", "phase", "ramp_duration", "crown_height", "radiation", "hydrostatics"});
+    n->checkKeys({"mode", "heave_rao", "rao_period", "phase", "ramp_duration", "crown_height", "radiation",
+                  "hydrostatics"});
     if (auto m = n->optional("mode")) s.platform_mode = m->asChoice({"prescribed", "hydrodynamic"});
     get(*n, "heave_rao", r.platform.heave_rao);
+    get(*n, "rao_period", r.platform.rao_period);
     get(*n, "phase", r.platform.phase);
     get(*n, "ramp_duration", r.platform.ramp_duration);
     HydroPlatformSpec& h = r.hydrodynamic;
@@ -233,6 +257,13 @@ Scenario parseScenario(const InputNode& root) {
     get(*n, "baumgarte_alpha", r.baumgarte_alpha);
     get(*n, "baumgarte_beta", r.baumgarte_beta);
   }
+  if (auto n = section(root, "checks")) {
+    n->checkKeys({"gas_pressure_rating", "cylinder_force_rating", "ahc_saturation_fraction", "transient_fraction"});
+    if (auto c = n->optional("gas_pressure_rating")) s.checks.gas_pressure_rating = c->asDouble(0.0, 1e300);
+    if (auto c = n->optional("cylinder_force_rating")) s.checks.cylinder_force_rating = c->asDouble(0.0, 1e300);
+    if (auto c = n->optional("ahc_saturation_fraction")) s.checks.ahc_saturation_fraction = c->asDouble(0.0, 1.0);
+    if (auto c = n->optional("transient_fraction")) s.checks.transient_fraction = c->asDouble(0.0, 1.0);
+  }
   if (auto n = section(root, "outputs")) {
     n->checkKeys({"timeseries"});
     get(*n, "timeseries", s.write_timeseries);
@@ -248,6 +279,7 @@ Scenario parseScenario(const InputNode& root) {
     mechanism.hydrodynamic.enabled = false;  // the platform's database and radiation fit are loaded by the run
     Rig rig(mechanism);                      // assembly and static balance (cheap)
     if (s.rig.hydrodynamic.enabled) validateHydrodynamicPlatform(s.rig);
+    checkRunSize(root, s, rig.movingMass());
   } catch (const RigParameterError& e) {
     reportAt(root, e);
   }
@@ -267,6 +299,13 @@ Scenario loadScenarioString(const std::string& text, const std::string& name) {
 }
 
 Scenario loadScenario(const std::string* path, const std::vector<std::string>& overrides) {
+  // first the form of every override: `--set KEY VALUE` would otherwise take VALUE as the scenario file
+  for (const std::string& o : overrides) {
+    const size_t eq = o.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw InputError("--set " + o + ": expected KEY=VALUE in one argument (e.g. --set waves.amplitude=8), got '" +
+                       o + "'" + (eq == std::string::npos && path ? " followed by '" + *path + "'" : std::string()));
+  }
   if (overrides.empty()) {
     if (path) return loadScenarioFile(*path);
     Scenario s;
@@ -279,8 +318,6 @@ Scenario loadScenario(const std::string* path, const std::vector<std::string>& o
   YAML::Node root = YAML::Clone(base.raw());
   for (const std::string& o : overrides) {
     const size_t eq = o.find('=');
-    if (eq == std::string::npos || eq == 0)
-      throw InputError("--set " + o + ": expected key.path=value, got '" + o + "'");
     const std::string key = o.substr(0, eq), value = o.substr(eq + 1);
     YAML::Node v;
     try {
@@ -327,6 +364,7 @@ std::string scenarioYaml(const Scenario& s) {
        "platform:\n"
        "  mode: " << s.platform_mode << "            # prescribed: heave = RAO x wave | hydrodynamic: floating platform body\n"
        "  heave_rao: " << fmt(r.platform.heave_rao) << "          # platform heave amplitude / wave amplitude, m/m (prescribed)\n"
+       "  rao_period: " << fmt(r.platform.rao_period) << "            # wave period heave_rao was given for, s (warning at another period)\n"
        "  phase: " << fmt(r.platform.phase) << "                 # rad (prescribed: of the heave; hydrodynamic: of the wave)\n"
        "  ramp_duration: " << fmt(r.platform.ramp_duration) << "        # smooth start of the motion (hydrodynamic: of the wave), s\n"
        "  crown_height: " << fmt(r.hydrodynamic.crown_height) << "         # hydrodynamic: crown block at mid-stroke above the still-water plane, m\n"
@@ -440,6 +478,11 @@ std::string scenarioYaml(const Scenario& s) {
     << "  # CVODE BDF: lower the order on weakly damped oscillatory modes\n"
        "  baumgarte_alpha: " << fmt(r.baumgarte_alpha) << "       # constraint stabilisation, 1/s\n"
        "  baumgarte_beta: " << fmt(r.baumgarte_beta) << "        # 1/s\n"
+       "checks:                    # ratings and thresholds of the run's warnings (summary.json warnings, status)\n"
+       "  gas_pressure_rating: " << fmt(s.checks.gas_pressure_rating) << "   # Pa (0: 1.5 x reference pressure)\n"
+       "  cylinder_force_rating: " << fmt(s.checks.cylinder_force_rating) << " # N per cylinder (0: 1.5 x static cylinder force)\n"
+       "  ahc_saturation_fraction: " << fmt(s.checks.ahc_saturation_fraction) << "  # largest fraction of the window with the AHC at its limit, -\n"
+       "  transient_fraction: " << fmt(s.checks.transient_fraction) << "   # largest low-frequency / whole crown-block peak to peak, -\n"
        "outputs:\n"
        "  timeseries: " << b(s.write_timeseries) << "          # write timeseries.csv\n";
   return o.str();

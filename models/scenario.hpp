@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "models/rig.hpp"
+#include "models/rig_run.hpp"
 #include "models/yaml_input.hpp"
 #include "solver/integrator.hpp"
 
@@ -27,6 +28,7 @@ struct Scenario {
   double analysis_start = 120.0; ///< start of the steady-state window for the first-harmonic amplitudes, s
   IntegratorOptions integrator;  ///< method, rtol, atol, dt (RK4 step), max_step
   bool write_timeseries = true;
+  RunChecks checks;              ///< ratings and thresholds of the run's warnings (section `checks`)
   Scenario();
 };
 

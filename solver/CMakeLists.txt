@@ -5,12 +5,13 @@ add_library(heavesim_solver STATIC
   integrator.cpp
   sparse_jacobian.cpp
   multibody_system.cpp
+  format.cpp
 )
 target_include_directories(heavesim_solver PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(heavesim_solver PUBLIC Eigen3::Eigen heavesim_sundials)
 
 heavesim_add_tests(solver_tests
-  SOURCES tests/test_spatial.cpp tests/test_dynamics.cpp tests/test_integrator.cpp tests/test_no_alloc.cpp tests/alloc_counter.cpp tests/random_models.cpp
+  SOURCES tests/test_spatial.cpp tests/test_dynamics.cpp tests/test_integrator.cpp tests/test_format.cpp tests/test_no_alloc.cpp tests/alloc_counter.cpp tests/random_models.cpp
   LIBS heavesim_solver)
 
 # Closed kinematic loops and DAE integration (issue 3): loop-closure constraints, the IDA driver,

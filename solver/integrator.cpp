@@ -83,8 +83,25 @@ int firstNonFinite(const double* x, int n) {
   return -1;
 }
 
+/// One of the two observers is set; with the derivative observer x'(t) is delivered too.
+struct Observers {
+  const Observer* plain = nullptr;
+  const DerivativeObserver* derivative = nullptr;
+};
+
+/// f(t, x) for an observer, a failure reported like the integrator's own.
+void observerRhs(OdeSystem& sys, double t, const Eigen::VectorXd& x, Eigen::VectorXd& f, const IntegratorStats& st) {
+  try {
+    sys.rhs(t, x.data(), f.data());
+  } catch (const std::exception& e) {
+    IntegrationError err(t, "", std::string("right-hand side failed: ") + e.what());
+    err.stats = st;
+    throw err;
+  }
+}
+
 IntegratorStats integrateRk4(OdeSystem& sys, const Eigen::VectorXd& x0, const std::vector<double>& times,
-                             const IntegratorOptions& opt, const Observer& observe) {
+                             const IntegratorOptions& opt, const Observers& obs) {
   if (!(opt.dt > 0.0)) throw std::invalid_argument("RK4 step dt must be > 0 s");
   const int n = sys.size();
   if (opt.rk4_stability_iterations < 0) throw std::invalid_argument("rk4_stability_iterations must be >= 0");
@@ -100,7 +117,15 @@ IntegratorStats integrateRk4(OdeSystem& sys, const Eigen::VectorXd& x0, const st
     st.rhs_evaluations += 2L * opt.rk4_stability_iterations + 1;
     if (st.spectral_radius > 0.0) st.rk4_stable_step = kRk4StabilityRadius / st.spectral_radius;
   }
-  observe(times[0], x);
+  bool have_k1 = false;  // k1 = f(t, x) at the current point, computed for the derivative observer
+  auto deliver = [&](double t) {
+    if (obs.plain) return (*obs.plain)(t, x);
+    observerRhs(sys, t, x, k1, st);
+    st.rhs_evaluations += 1;
+    have_k1 = true;
+    (*obs.derivative)(t, x, k1);
+  };
+  deliver(times[0]);
   for (size_t m = 1; m < times.size(); ++m) {
     const double ta = times[m - 1], tb = times[m];
     const long steps = std::max(1L, std::lround(std::ceil((tb - ta) / opt.dt - 1e-9)));
@@ -109,7 +134,7 @@ IntegratorStats integrateRk4(OdeSystem& sys, const Eigen::VectorXd& x0, const st
       const double t = ta + static_cast<double>(s) * h;
       double t_eval = t;  // time of the evaluation under way, for failure reports
       try {
-        sys.rhs(t, x.data(), k1.data());
+        if (!have_k1) sys.rhs(t, x.data(), k1.data());
         tmp = x + 0.5 * h * k1;
         sys.rhs(t_eval = t + 0.5 * h, tmp.data(), k2.data());
         tmp = x + 0.5 * h * k2;
@@ -123,7 +148,8 @@ IntegratorStats integrateRk4(OdeSystem& sys, const Eigen::VectorXd& x0, const st
       }
       x += (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
       st.steps += 1;
-      st.rhs_evaluations += 4;
+      st.rhs_evaluations += have_k1 ? 3 : 4;
+      have_k1 = false;
       st.last_step = h;
       const int bad = firstNonFinite(x.data(), n);
       if (bad >= 0) {
@@ -134,7 +160,7 @@ IntegratorStats integrateRk4(OdeSystem& sys, const Eigen::VectorXd& x0, const st
         throw err;
       }
     }
-    observe(tb, x);
+    deliver(tb);
   }
   return st;
 }
@@ -231,7 +257,7 @@ void cvodeErrHandler(int, const char* module, const char* function, char* msg, v
 }
 
 IntegratorStats integrateCvode(OdeSystem& sys, const Eigen::VectorXd& x0, const std::vector<double>& times,
-                               const IntegratorOptions& opt, const Observer& observe) {
+                               const IntegratorOptions& opt, const Observers& obs) {
   if (!(opt.rtol > 0.0) || !(opt.atol > 0.0)) throw std::invalid_argument("CVODE needs rtol > 0 and atol > 0");
   const int n = sys.size();
   const bool bdf = opt.method == Method::CvodeBdf;
@@ -314,8 +340,14 @@ IntegratorStats integrateCvode(OdeSystem& sys, const Eigen::VectorXd& x0, const 
     check(CVodeSetNonlinearSolver(mem.get(), NLS.get()), "CVodeSetNonlinearSolver");
   }
 
-  Eigen::VectorXd x = x0;
-  observe(times[0], x);
+  Eigen::VectorXd x = x0, xdot(obs.derivative ? n : 0);
+  sundials::Vector dky(obs.derivative ? n : 1, ctx.get());
+  if (obs.plain) {
+    (*obs.plain)(times[0], x);
+  } else {
+    observerRhs(sys, times[0], x, xdot, IntegratorStats{});
+    (*obs.derivative)(times[0], x, xdot);
+  }
   auto stats = [&]() {
     IntegratorStats st;
     long v = 0;
@@ -370,7 +402,13 @@ IntegratorStats integrateCvode(OdeSystem& sys, const Eigen::VectorXd& x0, const 
       throw err;
     }
     x = Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(y.get()), n);
-    observe(times[m], x);
+    if (obs.plain) {
+      (*obs.plain)(times[m], x);
+    } else {
+      check(CVodeGetDky(mem.get(), times[m], 1, dky.get()), "CVodeGetDky");
+      xdot = Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(dky.get()), n);
+      (*obs.derivative)(times[m], x, xdot);
+    }
   }
   return stats();
 }
@@ -382,8 +420,19 @@ IntegratorStats integrate(OdeSystem& system, const Eigen::VectorXd& x0, const st
   checkTimes(times, system.size(), x0);
   if (options.method == Method::Ida)
     throw std::invalid_argument("integrate: ida integrates DAE systems (integrateDae), not an OdeSystem");
-  if (options.method == Method::RK4) return integrateRk4(system, x0, times, options, observe);
-  return integrateCvode(system, x0, times, options, observe);
+  const Observers obs{&observe, nullptr};
+  if (options.method == Method::RK4) return integrateRk4(system, x0, times, options, obs);
+  return integrateCvode(system, x0, times, options, obs);
+}
+
+IntegratorStats integrate(OdeSystem& system, const Eigen::VectorXd& x0, const std::vector<double>& times,
+                          const IntegratorOptions& options, const DerivativeObserver& observe) {
+  checkTimes(times, system.size(), x0);
+  if (options.method == Method::Ida)
+    throw std::invalid_argument("integrate: ida integrates DAE systems (integrateDae), not an OdeSystem");
+  const Observers obs{nullptr, &observe};
+  if (options.method == Method::RK4) return integrateRk4(system, x0, times, options, obs);
+  return integrateCvode(system, x0, times, options, obs);
 }
 
 }  // namespace heavesim

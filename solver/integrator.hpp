@@ -113,6 +113,16 @@ using Observer = std::function<void(double t, const Eigen::VectorXd& x)>;
 IntegratorStats integrate(OdeSystem& system, const Eigen::VectorXd& x0, const std::vector<double>& times,
                           const IntegratorOptions& options, const Observer& observe);
 
+/// Called at each requested time with the state and its time derivative there: CVODE's
+/// interpolant and its derivative (CVodeGetDky, k = 1; between internal steps, accurate to the
+/// integrator's tolerance), RK4 f(t, x) (reused as the next step's first stage). Lets an observer
+/// evaluate accelerations without another right-hand-side evaluation.
+using DerivativeObserver = std::function<void(double t, const Eigen::VectorXd& x, const Eigen::VectorXd& xdot)>;
+
+/// As integrate() above; `observe` also receives x'(t). The integrator's steps are the same.
+IntegratorStats integrate(OdeSystem& system, const Eigen::VectorXd& x0, const std::vector<double>& times,
+                          const IntegratorOptions& options, const DerivativeObserver& observe);
+
 /// Equally spaced output times t0, t0 + dt_out, ..., t1 (t1 included).
 std::vector<double> outputTimes(double t0, double t1, double dt_out);
 

@@ -85,7 +85,7 @@ TEST(ValidateCli, SevenBodyWritesCsvAndSummary) {
 
 TEST(ValidateCli, Rk4AndCvodeRun) {
   const fs::path dir = freshDir("rk4");
-  ASSERT_EQ(call({"seven-body", "--out", dir.string(), "--integrator", "rk4", "--dt", "2e-5"}), 0);
+  ASSERT_EQ(call({"seven-body", "--out", dir.string(), "--integrator", "rk4", "--rk4-step", "2e-5"}), 0);
   std::ifstream in(dir / "summary.json");
   const nlohmann::json j = nlohmann::json::parse(in);
   EXPECT_EQ(j["integrator"], "rk4");
@@ -137,10 +137,10 @@ TEST(ValidateCli, UsageErrorsNameTheProblem) {
   expectError({"seven-body"}, "--out DIR is required");
   expectError({"seven-body", "--out", out, "--integrator", "euler"}, "unknown integrator 'euler'");
   expectError({"seven-body", "--out", out, "--integrator", "rk4", "--rtol", "1e-6"}, "do not apply to --integrator rk4");
-  expectError({"seven-body", "--out", out, "--dt", "1e-5"}, "--dt applies to --integrator rk4 only");
+  expectError({"seven-body", "--out", out, "--rk4-step", "1e-5"}, "--rk4-step applies to --integrator rk4 only");
   expectError({"seven-body", "--out", out, "--rtol", "0"}, "--rtol must be in (0, 1)");
   expectError({"seven-body", "--out", out, "--atol", "-1"}, "--atol must be > 0");
-  expectError({"seven-body", "--out", out, "--integrator", "rk4", "--dt", "0.01"}, "--dt must be in (0, 1e-4]");
+  expectError({"seven-body", "--out", out, "--integrator", "rk4", "--rk4-step", "0.01"}, "--rk4-step must be in (0, 1e-4]");
   expectError({"seven-body", "--out", out, "--linear-solver", "lu"}, "--linear-solver must be dense or klu");
   expectError({"seven-body", "--out", out, "--integrator", "cvode-bdf", "--linear-solver", "klu"},
               "--linear-solver applies to --integrator ida only");

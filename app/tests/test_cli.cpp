@@ -105,7 +105,7 @@ TEST(Cli, SimulateReportsSolverFailureWithExitCode3AndKeepsResults) {
     m << "gravity: [0, 0, 0]\nbodies:\n  - {name: s, parent: world, joint: {type: prismatic, axis: [1, 0, 0], "
          "stiffness: 1.0e8}, mass: 1.0}\n";
   }
-  const Result r = run("simulate " + (dir / "stiff.yaml").string() + " --q0 0.01 --integrator rk4 --dt 0.01 --duration 50 --out " +
+  const Result r = run("simulate " + (dir / "stiff.yaml").string() + " --q0 0.01 --integrator rk4 --rk4-step 0.01 --duration 50 --out " +
                        (dir / "out").string());
   EXPECT_EQ(r.code, 3) << r.output;
   EXPECT_NE(r.output.find("non-finite"), std::string::npos) << r.output;

@@ -56,7 +56,7 @@ TEST(CliScenario, PrintDefaultRoundTripsAndCheckValidates) {
 TEST(CliCompare, TableErrorsShrinkWithTolerance) {
   const auto dir = tempDir("compare");
   const auto r = run(std::string("compare ") + kShort +
-                     " --integrators cvode-bdf,ida,rk4 --tolerances 1e-4,1e-8 --rk4-steps 0.02 --no-plots --out " +
+                     " --integrators cvode-bdf,ida,rk4 --tolerances 1e-4,1e-8 --rk4-step 0.02 --no-plots --out " +
                      dir.string());
   ASSERT_EQ(r.code, 0) << r.output;
   const auto rows = readCsv(dir / "compare.csv");
@@ -80,7 +80,7 @@ TEST(CliCompare, ElasticStringWithKluAgreesWithDenseAndReportsLinearSolves) {
   const auto r = run(std::string("compare ") + kShort +
                      " --set drill_string.model=elastic --set drill_string.elastic.segments=20"
                      " --set drill_string.elastic.rayleigh_beta=0.01 --integrators cvode-bdf,cvode-bdf-klu,rk4"
-                     " --tolerances 1e-8 --rk4-steps 0.01 --rk4-stable-fractions 0.5 --reference-rtol 1e-11"
+                     " --tolerances 1e-8 --rk4-step 0.01 --rk4-stable-fractions 0.5 --reference-rtol 1e-11"
                      " --no-plots --out " + dir.string());
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("elastic drill string, 20 segments, 62 states, RK4 stable step"), std::string::npos)

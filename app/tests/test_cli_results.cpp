@@ -1,0 +1,146 @@
+// End-to-end tests of the results a designer reads (issue 17) and of the command-line
+// conventions: summary with the whole motion and warnings, status and --strict, effective
+// scenario.yaml, overrides echoed, compare's relative errors and recommendation, shortest numbers,
+// -o/--out everywhere, defaults as written, exit codes in the help, no doubled prefixes,
+// `--set KEY VALUE` refused with a message that says KEY=VALUE.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "app/tests/cli_harness.hpp"
+
+using heavesim::testcli::Result;
+using heavesim::testcli::run;
+using heavesim::testcli::tempDir;
+namespace fs = std::filesystem;
+
+namespace {
+
+nlohmann::json readJson(const fs::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
+}
+
+std::string readText(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+const char* kCommandsWithOut[] = {"run", "simulate", "compare", "sweep", "validate", "rig stiffness", "hydro fit",
+                                  "hydro rao"};
+const char* kAllCommands[] = {"run", "simulate", "compare", "sweep", "validate", "rig stiffness", "rig calibrate",
+                              "hydro fit", "hydro rao", "scenario", "dynamics"};
+
+}  // namespace
+
+TEST(CliResults, FailedCompensatorIsFlaggedAndStrictExitsFive) {
+  const fs::path d = tempDir("results_failed");
+  const std::string sets = "--set waves.period=12 --set waves.amplitude=6 --set platform.heave_rao=0.51 --no-plots";
+  const Result r = run("run " + sets + " --out " + d.string());
+  EXPECT_EQ(r.code, 0) << r.output;  // without --strict a failed check is reported, not an exit code
+  EXPECT_NE(r.output.find("FAILED (end_stop_contact)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("FAILED (drill_line_compression)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("warning (rao_period)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("overrides: waves.period=12 waves.amplitude=6 platform.heave_rao=0.51"), std::string::npos)
+      << r.output;
+  const nlohmann::json s = readJson(d / "summary.json");
+  EXPECT_EQ(s["status"], "failed");
+  ASSERT_TRUE(s["warnings"].is_array());
+  EXPECT_GE(s["warnings"].size(), 3u);
+  EXPECT_LT(s["min_hook_load_n"].get<double>(), 0.0);
+  for (const char* k : {"crown_block_heave_std_m", "crown_block_heave_peak_to_peak_m", "stroke_mean_m",
+                        "hook_load_min_n", "gas_pressure_max_pa", "efficiency_std", "efficiency_peak_to_peak",
+                        "crown_block_heave_low_frequency_peak_to_peak_m", "max_friction_force_n"})
+    EXPECT_TRUE(s.contains(k)) << k;
+  // the effective scenario: every key, the overrides applied; it reproduces the run
+  const std::string yaml = readText(d / "scenario.yaml");
+  EXPECT_NE(yaml.find("heave_rao: 0.51"), std::string::npos);
+  EXPECT_NE(yaml.find("rao_period: 10"), std::string::npos);
+  EXPECT_EQ(run("scenario --check " + (d / "scenario.yaml").string()).code, 0);
+  const Result strict = run("run " + sets + " --strict -q --out " + (d / "strict").string());
+  EXPECT_EQ(strict.code, 5) << strict.output;
+  fs::remove_all(d);
+}
+
+TEST(CliResults, ActiveCompensatorRunIsOkUnderStrictAndReportsTheWholeMotion) {
+  const fs::path d = tempDir("results_default");
+  const Result r = run("run --strict --no-plots --set ahc.enabled=true --set outputs.timeseries=false --out " + d.string());
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("status ok"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("crown-block heave (m)"), std::string::npos) << r.output;
+  const nlohmann::json s = readJson(d / "summary.json");
+  EXPECT_EQ(s["status"], "ok");
+  EXPECT_TRUE(s["warnings"].empty());
+  EXPECT_NEAR(s["platform_heave_peak_to_peak_m"].get<double>(), 2 * 0.1491 * 4, 1e-3);
+  fs::remove_all(d);
+}
+
+TEST(CliResults, SetWithASpaceIsRefusedWithKeyEqualsValue) {
+  const fs::path d = tempDir("results_set");
+  const Result r = run("run --set waves.amplitude 8 --out " + d.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("expected KEY=VALUE in one argument"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("cannot open"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(d / "summary.json"));
+  fs::remove_all(d);
+}
+
+TEST(CliResults, HelpListsEveryExitCodeAndDefaultsAsWritten) {
+  const Result h = run("--help");
+  for (const char* code : {"0 success", "1 internal error", "2 bad input", "3 solver failure", "4 validate",
+                           "5 run --strict", "130 sweep interrupted"})
+    EXPECT_NE(h.output.find(code), std::string::npos) << code;
+  // no floating-point noise like 0.96699999999999997 in any help text
+  const std::regex noise("[0-9]\\.[0-9]*(0000000|9999999)[0-9]");
+  for (const char* c : kAllCommands) {
+    const Result r = run(std::string(c) + " --help");
+    EXPECT_EQ(r.code, 0) << c;
+    EXPECT_FALSE(std::regex_search(r.output, noise)) << c << ":\n" << r.output;
+  }
+  EXPECT_NE(run("rig calibrate --help").output.find("=0.967)"), std::string::npos);
+}
+
+TEST(CliResults, OutIsDashOEverywhereAndTheRk4StepHasOneName) {
+  for (const char* c : kCommandsWithOut) {
+    const Result r = run(std::string(c) + " --help");
+    EXPECT_NE(r.output.find("-o [ --out ]"), std::string::npos) << c << ":\n" << r.output;
+  }
+  EXPECT_NE(run("simulate --help").output.find("--rk4-step"), std::string::npos);
+  EXPECT_NE(run("compare --help").output.find("--rk4-step"), std::string::npos);
+  EXPECT_EQ(run("simulate --help").output.find("--dt"), std::string::npos);
+}
+
+TEST(CliResults, MessagesCarryTheCommandPrefixOnce) {
+  for (const char* c : {"run", "simulate", "dynamics", "scenario"}) {
+    const Result r = run(c);
+    EXPECT_EQ(r.code, 2) << c;
+    const std::string twice = std::string("heavesim ") + c + ": " + c + ":";
+    EXPECT_EQ(r.output.find(twice), std::string::npos) << r.output;
+  }
+}
+
+TEST(CliResults, CompareGivesRelativeErrorsWithUnitsAndARecommendation) {
+  const fs::path d = tempDir("results_compare");
+  const Result r = run("compare --integrators cvode-bdf,cvode-adams --tolerances 1e-4,1e-8 --reference-rtol 1e-10 --accuracy 1e-3 "
+                       "--set simulation.duration=40 --set simulation.analysis_start=20 --no-plots -o " + d.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("crown err m"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("crown rel"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("hook err kN"), std::string::npos) << r.output;
+  const size_t rec = r.output.find("recommendation: ");
+  ASSERT_NE(rec, std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("at rtol = atol = 1e-08", rec), std::string::npos) << r.output;  // 1e-4 is not accurate enough
+  // CSV numbers in their shortest round-trip form
+  const std::string csv = readText(d / "compare.csv");
+  EXPECT_NE(csv.find("cvode-bdf,1e-08,"), std::string::npos) << csv;
+  EXPECT_EQ(csv.find("9999999"), std::string::npos) << csv;
+  fs::remove_all(d);
+}
