@@ -15,7 +15,7 @@ target_compile_definitions(cli_tests PRIVATE HEAVESIM_EXE="$<TARGET_FILE:heavesi
 target_include_directories(cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(cli_tests heavesim)
 
-heavesim_add_tests(sweep_tests SOURCES tests/test_sweep.cpp ${HEAVESIM_SWEEP_SOURCES} common.cpp
+heavesim_add_tests(sweep_tests SOURCES tests/test_sweep.cpp ${HEAVESIM_SWEEP_SOURCES} common.cpp ${PROJECT_SOURCE_DIR}/solver/format.cpp
   LIBS yaml-cpp nlohmann_json::nlohmann_json Eigen3::Eigen Boost::program_options)
 target_compile_definitions(sweep_tests PRIVATE HEAVESIM_VERSION="${PROJECT_VERSION}")
 target_include_directories(sweep_tests PRIVATE ${PROJECT_SOURCE_DIR})

@@ -109,6 +109,13 @@ int cmdSweep(int argc, char** argv) {
     std::string msg;
     for (const auto& p : o.params) {
       PlotSpec spec{"efficiency vs " + p.path, p.path, "efficiency (-)", p.path, {"efficiency"}, true};
+      if (o.params.size() == 2) {  // one curve per value of the other parameter, with a legend
+        const SweepParam& q = &p == &o.params[0] ? o.params[1] : o.params[0];
+        spec.y_columns.clear();
+        spec.title += " (one curve per " + q.path + ")";
+        for (const std::string& v : q.values)
+          spec.curves.push_back({"efficiency", q.path + " = " + v, 1.0, false, q.path, v});
+      }
       std::string name = p.path;
       std::replace(name.begin(), name.end(), '.', '_');
       if (!renderPlot(o.out / "sweep.csv", spec, o.out / ("efficiency_vs_" + name), msg)) {

@@ -46,7 +46,7 @@ struct Range {
 };
 
 void dataRanges(const fs::path& csv, const std::vector<std::string>& cols, const std::vector<PlotCurve>& curves,
-                Range ranges[2]) {
+                int x_index, Range ranges[3]) {
   std::vector<std::pair<int, const PlotCurve*>> use;
   for (const PlotCurve& c : curves)
     for (size_t k = 0; k < cols.size(); ++k)
@@ -68,7 +68,39 @@ void dataRanges(const fs::path& csv, const std::vector<std::string>& cols, const
     }
     for (const auto& [k, c] : use)
       if (k < static_cast<int>(row.size())) ranges[c->y2 ? 1 : 0].add(row[k] * c->scale);
+    if (x_index < static_cast<int>(row.size())) ranges[2].add(row[x_index]);
   }
+}
+
+std::vector<std::string> splitRow(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  for (std::string c; std::getline(ss, c, ',');) out.push_back(c);
+  return out;
+}
+
+/// The (x, y) rows of a filtered curve, sorted by x, written to `path` (CSV with a header line, as
+/// the plot script reads every file).
+bool writeFiltered(const fs::path& csv, int xc, int yc, int fc, const std::string& value, const fs::path& path) {
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::pair<double, double>> pts;
+  while (std::getline(in, line)) {
+    const auto f = splitRow(line);
+    const size_t need = static_cast<size_t>(std::max({xc, yc, fc}));
+    if (f.size() < need || f[fc - 1] != value) continue;
+    char* e1 = nullptr;
+    char* e2 = nullptr;
+    const double x = std::strtod(f[xc - 1].c_str(), &e1), y = std::strtod(f[yc - 1].c_str(), &e2);
+    if (e1 != f[xc - 1].c_str() && e2 != f[yc - 1].c_str()) pts.push_back({x, y});
+  }
+  std::sort(pts.begin(), pts.end());
+  std::ofstream out(path);
+  out.precision(17);
+  out << "x,y\n";
+  for (const auto& [x, y] : pts) out << x << "," << y << "\n";
+  return static_cast<bool>(out);
 }
 
 std::string quoted(const std::string& s) {
@@ -96,9 +128,21 @@ bool renderPlot(const fs::path& csv, const PlotSpec& spec, const fs::path& stem,
   std::vector<PlotCurve> curves;
   for (const auto& y : spec.y_columns) curves.push_back({y, y, 1.0, false});
   curves.insert(curves.end(), spec.curves.begin(), spec.curves.end());
+  std::vector<fs::path> temporaries;
   for (const PlotCurve& c : curves) {
     const int yc = columnOf(cols, c.column);
     if (!yc) continue;
+    if (!c.filter_column.empty()) {
+      const int fc = columnOf(cols, c.filter_column);
+      if (!fc) continue;
+      const fs::path dat = stem.string() + ".curve" + std::to_string(temporaries.size()) + ".dat";
+      temporaries.push_back(dat);
+      if (!writeFiltered(csv, xc, yc, fc, c.filter_value, dat)) continue;
+      plot << (any ? ", " : "plot ") << quoted(dat.string()) << " using 1:($2*" << c.scale << ") axes "
+           << (c.y2 ? "x1y2" : "x1y1") << " with linespoints pt 7 lw 1.5 title " << quoted(c.title);
+      any = true;
+      continue;
+    }
     plot << (any ? ", " : "plot ") << quoted(csv.string()) << " using " << xc << ":($" << yc << "*" << c.scale
          << ") axes " << (c.y2 ? "x1y2" : "x1y1") << " with " << (spec.points ? "linespoints pt 7" : "lines")
          << (c.y2 ? " lc rgb 'black'" : "") << " lw 1.5 title " << quoted(c.title.empty() ? c.column : c.title);
@@ -111,8 +155,8 @@ bool renderPlot(const fs::path& csv, const PlotSpec& spec, const fs::path& stem,
     message = "plot '" + spec.title + "': none of its columns is in " + csv.string();
     return false;
   }
-  Range ranges[2];
-  dataRanges(csv, cols, curves, ranges);
+  Range ranges[3];  // y1, y2, x
+  dataRanges(csv, cols, curves, xc - 1, ranges);
   for (const PlotLine& l : spec.lines) ranges[0].add(l.y);
   const fs::path script = stem.string() + ".gp";
   for (const char* ext : {"png", "svg"}) {
@@ -126,6 +170,8 @@ bool renderPlot(const fs::path& csv, const PlotSpec& spec, const fs::path& stem,
        // margins: 8 % of the data range above and below the curves (and reference lines)
        << "set format y '%g'\n"
        << (ranges[0].valid() ? "set yrange " + ranges[0].padded() + "\n" : std::string())
+       // points (a sweep): a margin on x too, no point on the border; time series span their time
+       << (spec.points && ranges[2].valid() ? "set xrange " + ranges[2].padded() + "\n" : std::string())
        << (y2 ? "set ytics nomirror\nset y2tics\nset format y2 '%g'\nset y2label " + quoted(spec.y2label) +
                     " noenhanced\n" + (ranges[1].valid() ? "set y2range " + ranges[1].padded() + "\n" : std::string())
               : std::string())
@@ -135,6 +181,7 @@ bool renderPlot(const fs::path& csv, const PlotSpec& spec, const fs::path& stem,
     if (std::system(cmd.c_str()) != 0) {
       std::error_code ec;
       fs::remove(tmp, ec);
+      for (const fs::path& t : temporaries) fs::remove(t, ec);
       message = "gnuplot failed on " + script.string();
       return false;
     }
@@ -142,6 +189,7 @@ bool renderPlot(const fs::path& csv, const PlotSpec& spec, const fs::path& stem,
   }
   std::error_code ec;
   fs::remove(script, ec);
+  for (const fs::path& t : temporaries) fs::remove(t, ec);
   return true;
 }
 

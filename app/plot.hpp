@@ -16,6 +16,9 @@ struct PlotCurve {
   std::string title;     ///< legend entry (empty: the column name)
   double scale = 1.0;    ///< e.g. 1e-6 for Pa -> MPa, 1e-3 for N -> kN
   bool y2 = false;       ///< on the right-hand axis (its own range, ylabel2)
+  /// only the rows whose `filter_column` reads `filter_value` (e.g. one curve per value of a second
+  /// swept parameter), drawn in increasing x
+  std::string filter_column = {}, filter_value = {};
 };
 
 /// A horizontal reference line (in the plotted unit), e.g. an end stop.

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "app/common.hpp"
+#include "solver/format.hpp"
 
 namespace fs = std::filesystem;
 
@@ -32,11 +33,7 @@ void writeTextAtomic(const fs::path& p, const std::string& text) {
 
 std::string jsonScalar(const nlohmann::json& v) {
   if (v.is_string()) return v.get<std::string>();
-  if (v.is_number_float()) {
-    std::ostringstream o;
-    o << std::setprecision(17) << v.get<double>();
-    return o.str();
-  }
+  if (v.is_number_float()) return shortest(v.get<double>());  // 1.4, not 1.3999999999999999
   return v.dump();
 }
 

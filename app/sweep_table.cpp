@@ -51,8 +51,10 @@ std::vector<std::string> csvSplit(const std::string& line) {
 }
 
 /// The columns of sweep.csv after the parameters: preferred summary figures first.
-const char* kPreferred[] = {"efficiency", "platform_heave_amplitude_m", "crown_block_heave_amplitude_m",
-                            "stroke_range_m", "min_gas_pressure_pa", "max_gas_pressure_pa", "integrator",
+const char* kPreferred[] = {"warning_codes", "efficiency", "efficiency_std", "efficiency_peak_to_peak",
+                            "platform_heave_amplitude_m", "crown_block_heave_amplitude_m",
+                            "crown_block_heave_peak_to_peak_m", "crown_block_heave_low_frequency_peak_to_peak_m",
+                            "stroke_range_m", "min_hook_load_n", "min_gas_pressure_pa", "max_gas_pressure_pa", "integrator",
                             "steps", "rhs_evaluations", "wall_time_s"};
 
 }  // namespace
@@ -77,7 +79,11 @@ void writeSweepCsv(const fs::path& dir, const std::vector<SweepParam>& params) {
       for (const auto& [k, v] : meta["values"].items()) r.values[k] = v.get<std::string>();
       if (fs::exists(e.path() / "summary.json")) {
         r.summary = readJson(e.path() / "summary.json");
-        r.status = r.summary.is_object() && r.summary.contains("error") ? "failed" : "ok";
+        // the run's own status (ok, warning, failed: its checks, summary.json warnings); an error is failed
+        r.status = r.summary.is_object() && r.summary.contains("error") ? "failed"
+                   : r.summary.is_object() && r.summary.contains("status") && r.summary["status"].is_string()
+                       ? r.summary["status"].get<std::string>()
+                       : "ok";
       } else if (fs::exists(e.path() / "error.txt")) {
         std::ifstream in(e.path() / "error.txt");
         std::string msg((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -94,6 +100,8 @@ void writeSweepCsv(const fs::path& dir, const std::vector<SweepParam>& params) {
   }
   std::sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) { return a.index < b.index; });
   std::vector<std::string> cols;
+  keys.erase("status");  // the status column
+  for (const auto& p : params) keys.erase(p.path);  // a summary key named like a swept path: once
   for (const char* k : kPreferred)
     if (keys.erase(k)) cols.push_back(k);
   const bool has_error = keys.erase("error") > 0;

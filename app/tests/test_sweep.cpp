@@ -38,7 +38,9 @@ struct FakeRunner {
     EXPECT_EQ(s["dsc"]["kept"].as<std::string>(), "yes");  // the base scenario's other keys survive
     EXPECT_EQ(s["integrator"]["rtol"].as<double>(), 1e-7);  // --set applies to every case
     CaseResult r;
-    nlohmann::json j = {{"efficiency", 1.0 - 0.01 * f * a}, {"steps", 10}};
+    // the run's own status (a warning at amplitude 2), and a summary key named like a swept path
+    nlohmann::json j = {{"efficiency", 1.0 - 0.01 * f * a}, {"steps", 10}, {"status", a == 2.0 ? "warning" : "ok"},
+                        {"dsc.apv_volume_factor", f}};
     if (a == 8.0) {
       j["error"] = "integration failed at t = 3 s: too much work";
       r.status = CaseResult::Status::Failed;
@@ -121,7 +123,9 @@ TEST(Sweep, RunsRecordsFailuresAndResumes) {
   auto csv = lines(dir / "sweep.csv");
   ASSERT_EQ(csv.size(), 10u);
   EXPECT_EQ(csv[0], "case,status,dsc.apv_volume_factor,waves.amplitude,efficiency,steps,error");
-  EXPECT_EQ(csv[1], "0,ok,1,1,0.98999999999999999,10,");
+  // each column once, the run's status, numbers in the shortest round-trip form (not 0.98999999999999999)
+  EXPECT_EQ(csv[1], "0,ok,1,1,0.99,10,");
+  EXPECT_EQ(csv[2], "1,warning,1,2,0.98,10,");
   EXPECT_EQ(csv[3].substr(0, 17), "2,failed,1,8,0.92");
   EXPECT_NE(csv[3].find("too much work"), std::string::npos);
   EXPECT_FALSE(fs::exists(dir / "sweep.csv.tmp"));
