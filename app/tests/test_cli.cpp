@@ -233,9 +233,11 @@ TEST(Cli, RunRigRejectsBadScenariosBeforeWritingAnything) {
 
 TEST(Cli, RunRigSolverFailureExitCode3WritesPartialResultsAndError) {
   // a gas pressure far below static balance drops the crown block onto the lower end stop, whose
-  // contact (1e9 N/m on ~190 t: omega = 73 rad/s) RK4 with 0.1 s steps cannot follow
+  // contact damping (1e10 N s/m on ~190 t: rate 5e4 1/s) RK4 cannot follow at the analysis grid's
+  // steps (0.02 s, which resolve the contact's stiffness: the step is cut from 0.1 s to them)
   const auto dir = tempDir("rigfail");
   const Result r = run("run --set dsc.reference_pressure=1e6 --set integrator.method=rk4 --set integrator.rk4_step=0.1 "
+                       "--set end_stops.damping=1e10 "
                        "--set simulation.output_step=0.1 --set simulation.duration=60 --set simulation.analysis_start=10 "
                        "--quiet --out " + dir.string());
   EXPECT_EQ(r.code, 3) << r.output;
