@@ -12,8 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "models/rig/rig.hpp"
 #include "models/input/yaml_input.hpp"
+#include "models/rig/rig.hpp"
+#include "models/rig/run.hpp"
 #include "solver/integrator.hpp"
 
 namespace heavesim {
@@ -27,6 +28,7 @@ struct Scenario {
   double analysis_start = 120.0; ///< start of the steady-state window for the first-harmonic amplitudes, s
   IntegratorOptions integrator;  ///< method, rtol, atol, dt (RK4 step), max_step
   bool write_timeseries = true;
+  RunChecks checks;              ///< ratings and thresholds of the run's warnings (section `checks`)
   Scenario();
 };
 

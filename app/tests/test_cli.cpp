@@ -105,7 +105,7 @@ TEST(Cli, SimulateReportsSolverFailureWithExitCode3AndKeepsResults) {
     m << "gravity: [0, 0, 0]\nbodies:\n  - {name: s, parent: world, joint: {type: prismatic, axis: [1, 0, 0], "
          "stiffness: 1.0e8}, mass: 1.0}\n";
   }
-  const Result r = run("simulate " + (dir / "stiff.yaml").string() + " --q0 0.01 --integrator rk4 --dt 0.01 --duration 50 --out " +
+  const Result r = run("simulate " + (dir / "stiff.yaml").string() + " --q0 0.01 --integrator rk4 --rk4-step 0.01 --duration 50 --out " +
                        (dir / "out").string());
   EXPECT_EQ(r.code, 3) << r.output;
   EXPECT_NE(r.output.find("non-finite"), std::string::npos) << r.output;
@@ -233,9 +233,11 @@ TEST(Cli, RunRigRejectsBadScenariosBeforeWritingAnything) {
 
 TEST(Cli, RunRigSolverFailureExitCode3WritesPartialResultsAndError) {
   // a gas pressure far below static balance drops the crown block onto the lower end stop, whose
-  // contact (1e9 N/m on ~190 t: omega = 73 rad/s) RK4 with 0.1 s steps cannot follow
+  // contact damping (1e10 N s/m on ~190 t: rate 5e4 1/s) RK4 cannot follow at the analysis grid's
+  // steps (0.02 s, which resolve the contact's stiffness: the step is cut from 0.1 s to them)
   const auto dir = tempDir("rigfail");
   const Result r = run("run --set dsc.reference_pressure=1e6 --set integrator.method=rk4 --set integrator.rk4_step=0.1 "
+                       "--set end_stops.damping=1e10 "
                        "--set simulation.output_step=0.1 --set simulation.duration=60 --set simulation.analysis_start=10 "
                        "--quiet --out " + dir.string());
   EXPECT_EQ(r.code, 3) << r.output;

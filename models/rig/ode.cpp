@@ -51,6 +51,11 @@ std::string RigOde::componentName(int k) const {
 
 RigOutputs RigOde::outputs(double t, const Eigen::VectorXd& x) {
   rhs(t, x.data(), xdot_.data());
+  return outputs(t, x, xdot_, true);
+}
+
+RigOutputs RigOde::outputs(double t, const Eigen::VectorXd& x, const Eigen::VectorXd& xdot_given, bool energies) {
+  if (&xdot_given != &xdot_) xdot_ = xdot_given;
   const RigLayout& L = rig_.layout_;
   const Rig& r = rig_;
   RigOutputs o;
@@ -90,6 +95,7 @@ RigOutputs RigOde::outputs(double t, const Eigen::VectorXd& x) {
     const TopPoint top = r.extras_->stringTop(x.head(nq_), x.segment(nq_, nv_), t);
     const double* xs = x.data() + nq_ + nv_ + r.extra_layout_.string;
     o.hook_load = r.string_->topForce(top, xs);
+    o.weight_on_bit = r.string_->weightOnBit(xs);
     const StringEnergy en = r.string_->energy(top, xs);
     o.string_kinetic_energy = en.kinetic;
     o.string_elastic_energy = en.elastic;
@@ -100,6 +106,7 @@ RigOutputs RigOde::outputs(double t, const Eigen::VectorXd& x) {
     o.hook_load = r.load_.string_mass * (g + o.platform.zdd + o.stroke_acceleration) - r.buoyancy_;
   }
   o.constraint_residual = sys.positionResidual(x.head(nq_));
+  if (!energies) return o;
   forwardKinematics(m, sys.data(), x.head(nq_), x.segment(nq_, nv_));
   o.kinetic_energy = kineticEnergy(m, sys.data());
   o.potential_energy = potentialEnergy(m, sys.data());

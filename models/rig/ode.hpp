@@ -28,6 +28,7 @@ struct RigOutputs {
   /// Rigid string: force in the hook carrying the drill string (weight in mud + inertia), N.
   /// Elastic string: the drill-line tension (string, travelling block and top drive), N.
   double hook_load = 0.0;
+  double weight_on_bit = 0.0;           ///< elastic string on bottom: the bit-rock contact force, N (else 0)
   double constraint_residual = 0.0;     ///< max |g|, m or rad
   /// J (platform frame; potential incl. buoyancy). Hydrodynamic mode: earth frame, all bodies
   /// including the platform and its added inertia, no hydrostatic energy.
@@ -54,6 +55,9 @@ class RigOde : public OdeSystem {
   /// Output quantities at (t, x) (evaluates the right-hand side once; not for the hot path).
   /// Also for the DAE form: x = the first nq + nv + ne entries of its y.
   RigOutputs outputs(double t, const Eigen::VectorXd& x);
+  /// The same with x'(t) given (the integrator's interpolant derivative; the DAE's first nq + nv +
+  /// ne entries of y'): no right-hand-side evaluation. `energies` false skips the energies.
+  RigOutputs outputs(double t, const Eigen::VectorXd& x, const Eigen::VectorXd& xdot, bool energies = true);
   int stringOffset() const { return nq_ + nv_ + rig_.extraLayout().string; }  ///< index of u_0 of the elastic string
 
  private:

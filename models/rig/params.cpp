@@ -162,7 +162,13 @@ void validate(const RigParams& p) {
   requirePositive("gravity", d.gravity, "an acceleration > 0 m/s^2");
   const PlatformMotion& w = p.platform;
   requireNonNegative("waves.amplitude", w.amplitude, "an amplitude >= 0 m");
+  // below a micrometre the response is lost in the integrator's absolute tolerances (atol 1e-9 m)
+  if (w.amplitude > 0.0 && w.amplitude < kMinWaveAmplitude)
+    throw RigParameterError("waves.amplitude", "expected 0 (calm water) or an amplitude >= " + num(kMinWaveAmplitude) +
+                                                   " m (smaller waves are lost in the integrator's tolerances), got " +
+                                                   num(w.amplitude));
   requirePositive("waves.period", w.period, "a period > 0 s");
+  requirePositive("platform.rao_period", w.rao_period, "a period > 0 s");
   requireNonNegative("platform.heave_rao", w.heave_rao, "a RAO >= 0 m/m");
   requireNonNegative("platform.ramp_duration", w.ramp_duration, "a duration >= 0 s");
   if (!std::isfinite(w.phase)) throw RigParameterError("platform.phase", "expected a finite phase in rad, got " + num(w.phase));

@@ -59,9 +59,13 @@ struct PlatformMotion {
   double amplitude = 4.0;       ///< wave amplitude, m
   double period = 10.0;         ///< s
   double heave_rao = 0.1491;    ///< platform heave / wave amplitude at the period, m/m
+  double rao_period = 10.0;     ///< wave period the heave_rao was given for, s (the run warns at any other period)
   double phase = 0.0;           ///< rad
   double ramp_duration = 60.0;  ///< s (>= 0)
 };
+
+/// Smallest non-zero wave amplitude a run accepts, m.
+constexpr double kMinWaveAmplitude = 1e-6;
 
 struct PlatformState {
   double z = 0.0, zd = 0.0, zdd = 0.0;  ///< m, m/s, m/s^2
