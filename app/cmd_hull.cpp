@@ -8,7 +8,7 @@
 #include "hydro/io/wamit.hpp"
 #include "hydro/lid.hpp"
 #include "hydro/panel_check.hpp"
-#include "models/hull_file.hpp"
+#include "models/input/hull_file.hpp"
 
 namespace heavesim::app {
 
