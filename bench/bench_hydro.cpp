@@ -80,12 +80,43 @@ void BM_NonlinearHydrostatics(benchmark::State& state) {
 }
 BENCHMARK(BM_NonlinearHydrostatics)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
 
-// Whole platform right-hand side (kinematics, all force elements, ABA) for reference.
+// The same still-water load from the precomputed hull (HullHydrostatics: node sums of the panels'
+// surface moments, only the panels the waterline crosses clipped): arg 0 = refinement (as above),
+// arg 1 = pose: 0 the pose above, 1 heel 45 deg, 2 wholly submerged, 3 upright at rest.
+void BM_HullHydrostatics(benchmark::State& state) {
+  const TriMesh mesh = refine(setup().hull, static_cast<int>(state.range(0)));
+  const HullHydrostatics hull(mesh);
+  const SE3 poses[] = {SE3(axisAngle(Vec3(1, 1, 0).normalized(), 0.05), Vec3(0.3, -0.2, 0.8)),
+                       SE3(axisAngle(Vec3(1, 1, 0).normalized(), 0.25 * 3.141592653589793), Vec3(0.3, -0.2, 0.8)),
+                       SE3(axisAngle(Vec3(1, 1, 0).normalized(), 0.05), Vec3(0.0, 0.0, -80.0)), SE3::Identity()};
+  const SE3& X = poses[state.range(1)];
+  for (auto _ : state) {
+    const HydrostaticLoad h = hull.load(X, 1025.0, 9.80665);
+    benchmark::DoNotOptimize(h);
+  }
+  const HullHydrostatics::Work w = hull.work(X);
+  state.counters["triangles"] = mesh.size();
+  state.counters["cut"] = w.panels_cut;
+  state.counters["tested"] = w.panels_tested;
+  state.counters["nodes"] = w.nodes_visited;
+}
+BENCHMARK(BM_HullHydrostatics)
+    ->ArgsProduct({{0, 1, 2}, {0}})
+    ->Args({0, 1})
+    ->Args({0, 2})
+    ->Args({0, 3})
+    ->ArgNames({"refine", "pose"})
+    ->Unit(benchmark::kMicrosecond);
+
+// Whole platform right-hand side (kinematics, all force elements, ABA) for reference; nonlinear
+// hydrostatics in still water use the precomputed hull, with waves:1 every panel is clipped
+// against the incident-wave surface.
 void BM_PlatformRhs(benchmark::State& state) {
   PlatformOptions o;
   o.radiation = state.range(0) == 0 ? RadiationModel::StateSpace : RadiationModel::Convolution;
   o.hydrostatics = state.range(1) == 0 ? HydrostaticsModel::Linear : HydrostaticsModel::Nonlinear;
   o.hull = setup().hull;
+  o.hydrostatics_in_waves = state.range(2) == 1;
   o.waves = regularWave(1.0, 10.0, 0.0);
   FloatingPlatform sys(setup().db, volturnusDrillingPlatform(setup().db), setup().fit, o);
   Vec6 eta = Vec6::Zero();
@@ -97,7 +128,12 @@ void BM_PlatformRhs(benchmark::State& state) {
     benchmark::DoNotOptimize(xd.data());
   }
 }
-BENCHMARK(BM_PlatformRhs)->Args({0, 0})->Args({1, 0})->Args({0, 1})->ArgNames({"conv", "nonlin"});
+BENCHMARK(BM_PlatformRhs)
+    ->Args({0, 0, 0})
+    ->Args({1, 0, 0})
+    ->Args({0, 1, 0})
+    ->Args({0, 1, 1})
+    ->ArgNames({"conv", "nonlin", "waves"});
 
 // The platform alone (no rig), 600 s of the note's wave (4 m, 10 s, 60 s ramp), state-space
 // radiation, linear hydrostatics, outputs every 0.05 s, rtol 1e-8, atol 1e-9: CVODE Adams / BDF.

@@ -134,6 +134,8 @@ PlatformHydrodynamics::PlatformHydrodynamics(const HydroDatabase& db, const Plat
   if (opt_.waves) excitation_ = makeExcitation(db, *opt_.waves);
   if (opt_.hydrostatics == HydrostaticsModel::Nonlinear && opt_.hull.tri.empty())
     throw HydroInputError("platform", 0, "hull", "nonlinear hydrostatics needs a closed hull mesh");
+  if (opt_.hydrostatics == HydrostaticsModel::Nonlinear && !(opt_.hydrostatics_in_waves && opt_.waves))
+    hull_hydrostatics_ = HullHydrostatics(opt_.hull);
 }
 
 Mat6 PlatformHydrodynamics::addedInertia() const {
@@ -164,8 +166,10 @@ Vec6 PlatformHydrodynamics::wrench(double t, const SE3& X_world_body, const Moti
   if (opt_.hydrostatics == HydrostaticsModel::Linear) {
     F += linearHydrostatics(C_buoyancy_, p_.displaced_volume, rho_, g_, eta);
   } else {
+    // still water: the precomputed hull; up to the incident wave: every panel clipped
     const WaveField* w = (opt_.hydrostatics_in_waves && opt_.waves) ? &*opt_.waves : nullptr;
-    const HydrostaticLoad h = nonlinearHydrostatics(opt_.hull, X, rho_, g_, w, t);
+    const HydrostaticLoad h = w || hull_hydrostatics_.empty() ? nonlinearHydrostatics(opt_.hull, X, rho_, g_, w, t)
+                                                              : hull_hydrostatics_.load(X, rho_, g_);
     F.head<3>() += h.force;
     F.tail<3>() += h.moment;
   }

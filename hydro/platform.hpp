@@ -111,6 +111,7 @@ class PlatformHydrodynamics {
   PlatformOptions opt_;
   double rho_, g_;
   Mat6 C_buoyancy_, A_inf_;
+  HullHydrostatics hull_hydrostatics_;  ///< nonlinear still-water hydrostatics, precomputed
   RadiationStateSpace ss_;
   std::unique_ptr<ConvolutionRadiation> conv_;
   WaveExcitation excitation_;

@@ -3,7 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
+#include <limits>
 #include <numbers>
+#include <random>
+#include <string>
 
 #include "hydro/errors.hpp"
 #include "hydro/hydrostatics.hpp"
@@ -169,4 +173,113 @@ TEST(Hydrostatics, PrimitiveVolturnusHullMatchesItsOwnClosedForms) {
   EXPECT_NEAR(C(4, 4) / (kRho * kG * (S11 + V * zB)), 1.0, 1e-4);
   // the three-fold symmetric layout: C44 = C55
   EXPECT_NEAR(C(3, 3) / C(4, 4), 1.0, 1e-6);
+}
+
+namespace {
+
+// The precomputed hull (HullHydrostatics) against every panel clipped (nonlinearHydrostatics) at
+// one pose: force to `rel` of |F|, moment to `rel` of max(|M|, |F| x 1 m) (the moment about the
+// body origin vanishes upright, so |F| x 1 m sets its scale there), wetted area to `rel`.
+void expectSameLoad(const HullHydrostatics& fast, const TriMesh& mesh, const SE3& X, const std::string& what,
+                    double rel = 1e-10) {
+  const HydrostaticLoad ref = nonlinearHydrostatics(mesh, X, kRho, kG);
+  const HydrostaticLoad h = fast.load(X, kRho, kG);
+  const double F = ref.force.norm();
+  ASSERT_GT(F, 0.0) << what;
+  EXPECT_LE((h.force - ref.force).norm(), rel * F) << what << ": F " << ref.force.transpose();
+  EXPECT_LE((h.moment - ref.moment).norm(), rel * std::max(ref.moment.norm(), F * 1.0))
+      << what << ": M " << ref.moment.transpose() << " vs " << h.moment.transpose();
+  EXPECT_LE(std::abs(h.wetted_area - ref.wetted_area), rel * ref.wetted_area) << what;
+}
+
+SE3 heeled(std::mt19937& rng, double heel_min, double heel_max, double heave) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const double az = 2 * kPi * u(rng), yaw = 2 * kPi * u(rng);
+  const double heel = heel_min + (heel_max - heel_min) * u(rng);
+  const Mat3 R = axisAngle(Vec3(std::cos(az), std::sin(az), 0.0), heel) * axisAngle(Vec3::UnitZ(), yaw);
+  return SE3(R, Vec3(20.0 * (u(rng) - 0.5), 20.0 * (u(rng) - 0.5), heave));
+}
+
+// Height of the body origin at which the lowest vertex of the mesh lies `depth` below the water.
+double heaveForLowestDepth(const TriMesh& mesh, const Mat3& R, double depth) {
+  double zmin = std::numeric_limits<double>::infinity();
+  for (const Triangle& t : mesh.tri)
+    for (const Vec3* v : {&t.a, &t.b, &t.c}) zmin = std::min(zmin, R.row(2).dot(*v));
+  return -zmin - depth;
+}
+
+}  // namespace
+
+TEST(HullHydrostatics, MatchesEveryPanelClippedAtRandomPoses) {
+  const TriMesh hull = closeAboveWaterline(readGdf(test::volturnus("IEA-15-240-RWT.gdf")), 15.0);
+  std::mt19937 rng(15);
+  std::uniform_real_distribution<double> heave(-6.0, 6.0);
+  for (int leaf : {1, 4, 16}) {
+    const HullHydrostatics fast(hull, leaf);
+    ASSERT_EQ(fast.panels(), hull.size());
+    expectSameLoad(fast, hull, SE3::Identity(), "upright at rest");
+    for (int k = 0; k < 40; ++k) {  // small to moderate heel, heave +-6 m
+      expectSameLoad(fast, hull, heeled(rng, 0.0, 0.5, heave(rng)), "small heel " + std::to_string(k));
+    }
+    for (int k = 0; k < 40; ++k) {  // large heel 30-60 deg
+      expectSameLoad(fast, hull, heeled(rng, kPi / 6, kPi / 3, heave(rng)), "large heel " + std::to_string(k));
+    }
+    for (int k = 0; k < 10; ++k) {  // fully submerged (the hull is within 70 m of its origin)
+      const SE3 X = heeled(rng, 0.0, kPi, -80.0);
+      expectSameLoad(fast, hull, X, "submerged " + std::to_string(k));
+      EXPECT_NEAR(fast.load(X, kRho, kG).wetted_area / meshProperties(hull).area, 1.0, 1e-12);
+    }
+    // almost dry: only the lowest corner wet. Both computations round the depths to about 1e-14 m
+    // (coordinates of 50 m), so at 1 um the reference itself is good to ~1e-8 (force ~ depth^3)
+    for (const auto& [depth, rel] : {std::pair{0.5, 1e-10}, {1e-3, 1e-10}, {1e-6, 1e-6}}) {
+      for (int k = 0; k < 5; ++k) {
+        SE3 X = heeled(rng, 0.0, kPi / 3, 0.0);
+        X.p.z() = heaveForLowestDepth(hull, X.R, depth);
+        expectSameLoad(fast, hull, X, "almost dry, depth " + std::to_string(depth), rel);
+      }
+    }
+    const HydrostaticLoad dry = fast.load(SE3(Mat3::Identity(), Vec3(0, 0, 100.0)), kRho, kG);
+    EXPECT_EQ(dry.force.norm() + dry.moment.norm() + dry.wetted_area, 0.0);
+  }
+}
+
+TEST(HullHydrostatics, MatchesEveryPanelClippedOnPrimitiveHullsAndClosedForms) {
+  // the primitive VolturnUS-S (its columns' waterline crosses whole panels) and the box barge
+  // (at rest its waterline runs along panel edges): the same loads, and the barge's closed forms
+  const TriMesh prim = buildHull(volturnusPrimitiveHull());
+  const HullHydrostatics fast_prim(prim);
+  std::mt19937 rng(16);
+  for (int k = 0; k < 30; ++k)
+    expectSameLoad(fast_prim, prim, heeled(rng, 0.0, kPi / 3, -3.0 + 0.2 * k), "primitive " + std::to_string(k));
+  // the primitives are exactly closed: wholly submerged, rho g V in every orientation
+  const MeshProperties pp = meshProperties(prim);
+  for (int k = 0; k < 5; ++k) {
+    const HydrostaticLoad h = fast_prim.load(heeled(rng, 0.0, kPi, -80.0), kRho, kG);
+    EXPECT_NEAR(h.force.z() / (kRho * kG * pp.volume), 1.0, 1e-12);
+    EXPECT_NEAR(h.force.head<2>().norm() / (kRho * kG * pp.volume), 0.0, 1e-12);
+    EXPECT_NEAR(h.wetted_area / pp.area, 1.0, 1e-12);
+  }
+  const double L = 40.0, B = 12.0, H = 10.0, T = 6.0;
+  HullShape box;
+  box.pontoons.push_back({Vec3(0, 0, H / 2 - T), L, B, H, 0.0});
+  const TriMesh barge = buildHull(box);
+  const HullHydrostatics fast_barge(barge, 2);
+  expectSameLoad(fast_barge, barge, SE3::Identity(), "barge at rest");
+  EXPECT_NEAR(fast_barge.load(SE3::Identity(), kRho, kG).force.z() / (kRho * kG * L * B * T), 1.0, 1e-12);
+  const double phi = kPi / 6;  // the wall-sided heel formula (as above), here from the precomputed path
+  const SE3 X(axisAngle(Vec3::UnitX(), phi), Vec3::Zero());
+  expectSameLoad(fast_barge, barge, X, "barge at 30 deg");
+  const double V = L * B * T, BM = B * B / (12 * T);
+  const double expected = -kRho * kG * V * std::sin(phi) * (BM - T / 2 + 0.5 * BM * std::tan(phi) * std::tan(phi));
+  EXPECT_NEAR(fast_barge.load(X, kRho, kG).moment.x() / expected, 1.0, 1e-6);
+}
+
+TEST(HullHydrostatics, ClipsOnlyThePanelsNearTheWaterline) {
+  // the point of the tree: at the benchmark pose most panels are summed by whole nodes
+  const TriMesh hull = closeAboveWaterline(readGdf(test::volturnus("IEA-15-240-RWT.gdf")), 15.0);
+  const HullHydrostatics fast(hull);
+  const HullHydrostatics::Work w = fast.work(SE3(axisAngle(Vec3(1, 1, 0).normalized(), 0.05), Vec3(0.3, -0.2, 0.8)));
+  EXPECT_GT(w.panels_cut, 0);
+  EXPECT_LE(w.panels_tested, 4 * w.panels_cut);
+  EXPECT_LT(w.panels_tested, hull.size() / 4);
 }

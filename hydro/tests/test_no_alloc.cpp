@@ -45,19 +45,27 @@ TEST(HydroNoAllocation, RadiationExcitationHydrostaticsAndPlatformRhs) {
     F(0) += h.force.x();
     EXPECT_EQ(c.count(), 0);
   }
+  {
+    const HullHydrostatics fast(hull);  // built outside the window (it allocates), evaluated inside
+    Counting c;
+    const HydrostaticLoad h = fast.load(SE3(axisAngle(Vec3::UnitY(), 0.4), Vec3(0, 0, 0.3)), 1025.0, 9.80665);
+    F(0) += h.force.x();
+    EXPECT_EQ(c.count(), 0);
+  }
   for (RadiationModel rad : {RadiationModel::StateSpace, RadiationModel::Convolution}) {
-    for (HydrostaticsModel hs : {HydrostaticsModel::Linear, HydrostaticsModel::Nonlinear}) {
+    for (int hs_case : {0, 1, 2}) {  // linear, nonlinear in still water (precomputed), nonlinear in waves
+      const HydrostaticsModel hs = hs_case == 0 ? HydrostaticsModel::Linear : HydrostaticsModel::Nonlinear;
       PlatformOptions o;
       o.radiation = rad;
       o.hydrostatics = hs;
       o.hull = hull;
-      o.hydrostatics_in_waves = hs == HydrostaticsModel::Nonlinear;
+      o.hydrostatics_in_waves = hs_case == 2;
       o.waves = waves;
       FloatingPlatform sys(db, params, fit, o);
       Eigen::VectorXd x = sys.initialState(eta, u), xd(sys.size());
       Counting c;
       sys.rhs(3.0, x.data(), xd.data());
-      EXPECT_EQ(c.count(), 0) << "radiation " << static_cast<int>(rad) << " hydrostatics " << static_cast<int>(hs);
+      EXPECT_EQ(c.count(), 0) << "radiation " << static_cast<int>(rad) << " hydrostatics case " << hs_case;
       EXPECT_TRUE(xd.allFinite());
     }
   }
