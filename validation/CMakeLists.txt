@@ -1,7 +1,7 @@
 # validation/: see README.md
 
 # The named validation checks (checks.hpp): `heavesim validate` prints them, the tests below assert them.
-add_library(heavesim_checks STATIC checks.cpp seven_body_checks.cpp platform_checks.cpp rig_checks.cpp)
+add_library(heavesim_checks STATIC check_row.cpp checks.cpp seven_body_checks.cpp platform_checks.cpp rig_checks.cpp)
 target_include_directories(heavesim_checks PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(heavesim_checks PUBLIC heavesim_seven_body heavesim_seven_body_oracle heavesim_hydro heavesim_rig)
 target_compile_definitions(heavesim_checks PRIVATE HEAVESIM_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
@@ -27,10 +27,10 @@ target_compile_definitions(validation_cli PRIVATE HEAVESIM_VERSION="${PROJECT_VE
 heavesim_add_tests(validation_hydro
   SOURCES hydro_platform_validation.cpp
   LIBS heavesim_checks)
-# `heavesim hydro fit|rao` (app/cmd_hydro.cpp) called in-process
+# `heavesim hydro fit|rao|hull` (app/cmd_hydro.cpp, app/cmd_hull.cpp) called in-process
 heavesim_add_tests(validation_hydro_cli
-  SOURCES hydro_cli_test.cpp ${PROJECT_SOURCE_DIR}/app/cmd_hydro.cpp ${PROJECT_SOURCE_DIR}/app/common.cpp
-  LIBS heavesim_hydro Boost::program_options nlohmann_json::nlohmann_json)
+  SOURCES hydro_cli_test.cpp ${PROJECT_SOURCE_DIR}/app/cmd_hydro.cpp ${PROJECT_SOURCE_DIR}/app/cmd_hydro_bem.cpp ${PROJECT_SOURCE_DIR}/app/cmd_hull.cpp ${PROJECT_SOURCE_DIR}/app/common.cpp
+  LIBS heavesim_hydro heavesim_vessel heavesim_hull_file Boost::program_options nlohmann_json::nlohmann_json)
 target_compile_definitions(validation_hydro_cli PRIVATE HEAVESIM_VERSION="${PROJECT_VERSION}")
 # work-precision table of validation/README.md (a program, not a test)
 add_executable(seven_body_work_precision seven_body_work_precision.cpp)
@@ -43,3 +43,13 @@ heavesim_add_tests(validation_fuzz SOURCES fuzz_inputs_test.cpp LIBS heavesim_mo
 heavesim_add_tests(validation_rig SOURCES rig_validation_test.cpp LIBS heavesim_checks)
 # The rig on the hydrodynamic platform (issue 5): calm-water balance, coupled heave against the RAO.
 heavesim_add_tests(validation_rig_hydro SOURCES rig_hydro_validation_test.cpp LIBS heavesim_checks)
+
+# The panel solver (issue 13): VolturnUS-S mesh against the shipped WAMIT database (a program;
+# its table is in validation/README.md).
+add_executable(bem_volturnus bem_volturnus.cpp)
+target_link_libraries(bem_volturnus PRIVATE heavesim_hydro)
+target_compile_definitions(bem_volturnus PRIVATE HEAVESIM_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
+# Floating hemisphere against Hulme (1982): a 2 % test at two frequencies, and the table program.
+heavesim_add_tests(validation_bem SOURCES bem_hemisphere_test.cpp LIBS heavesim_hydro)
+add_executable(bem_hemisphere bem_hemisphere.cpp)
+target_link_libraries(bem_hemisphere PRIVATE heavesim_hydro)

@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "validation/checks.hpp"
+#include "validation/check_row.hpp"
 
 namespace heavesim::validation {
 

@@ -10,6 +10,7 @@
 
 #include "hydro/io/wamit.hpp"
 #include "hydro/platform.hpp"
+#include "models/vessel/vessel_ode.hpp"
 #include "validation/check_assertions.hpp"
 #include "validation/platform_checks.hpp"
 

@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "hydro/platform.hpp"
-#include "models/rig_run.hpp"  // firstHarmonic
-#include "validation/checks.hpp"
+#include "models/rig/run.hpp"  // firstHarmonic
+#include "validation/check_row.hpp"
 
 namespace heavesim::validation {
 

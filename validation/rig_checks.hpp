@@ -5,8 +5,8 @@
 
 #include <functional>
 
-#include "models/rig_run.hpp"
-#include "validation/checks.hpp"
+#include "models/rig/run.hpp"
+#include "validation/check_row.hpp"
 
 namespace heavesim::validation {
 

@@ -10,7 +10,8 @@
 #include <gtest/gtest.h>
 
 #include "hydro/platform.hpp"
-#include "models/rig_run.hpp"
+#include "models/rig/attached_rao.hpp"
+#include "models/rig/run.hpp"
 #include "solver/algorithms.hpp"
 #include "validation/check_assertions.hpp"
 #include "validation/rig_checks.hpp"

@@ -2,8 +2,8 @@
 // and validation_seven_body (checks.hpp).
 #pragma once
 
-#include "models/seven_body.hpp"
-#include "validation/checks.hpp"
+#include "models/seven_body/seven_body.hpp"
+#include "validation/check_row.hpp"
 
 namespace heavesim::validation {
 

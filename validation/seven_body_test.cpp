@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "models/seven_body.hpp"
+#include "models/seven_body/seven_body.hpp"
 #include "validation/check_assertions.hpp"
 #include "validation/seven_body_checks.hpp"
 #include "validation/seven_body_closed_form.hpp"

@@ -1,15 +1,14 @@
 // The hydrodynamic right-hand-side path allocates nothing: radiation (state space and
-// convolution), excitation, hydrostatics and the whole platform RHS run under a counting
-// global operator new.
+// convolution), excitation and hydrostatics run under a counting global operator new (the whole
+// platform RHS: models/vessel/tests/test_vessel_no_alloc.cpp).
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <cstdlib>
 #include <new>
 
-#include "hydro/io/wamit.hpp"
 #include "hydro/platform.hpp"
-#include "hydro/tests/test_support.hpp"
+#include "hydro/tests/no_alloc_case.hpp"
 
 #include "solver/tests/alloc_counter.hpp"
 
@@ -19,15 +18,12 @@ namespace {
 using Counting = heavesim::testutil::AllocationWindow;
 }  // namespace
 
-TEST(HydroNoAllocation, RadiationExcitationHydrostaticsAndPlatformRhs) {
-  const HydroDatabase db = loadWamitDatabase(test::volturnus1());
-  const RadiationFit fit = fitRadiation(db);
-  const TriMesh hull = closeAboveWaterline(readGdf(test::volturnus("IEA-15-240-RWT.gdf")), 15.0);
-  const PlatformParams params = volturnusDrillingPlatform(db);
-  const WaveField waves = irregularWave(makeSpectrum(4.0, 10.0, 3.3), 50, 0.2, 2.0, 7, 0.3, 0.0, 20.0);
-  Vec6 eta = Vec6::Zero();
-  eta(2) = 0.3;
-  eta(4) = 0.02;
+TEST(HydroNoAllocation, RadiationExcitationAndHydrostatics) {
+  const test::NoAllocCase k;
+  const HydroDatabase& db = k.db;
+  const RadiationFit& fit = k.fit;
+  const TriMesh& hull = k.hull;
+  const WaveField& waves = k.waves;
   const Vec6 u = Vec6::Constant(0.05);
 
   const RadiationStateSpace ss = makeRadiationStateSpace(fit);
@@ -51,22 +47,5 @@ TEST(HydroNoAllocation, RadiationExcitationHydrostaticsAndPlatformRhs) {
     const HydrostaticLoad h = fast.load(SE3(axisAngle(Vec3::UnitY(), 0.4), Vec3(0, 0, 0.3)), 1025.0, 9.80665);
     F(0) += h.force.x();
     EXPECT_EQ(c.count(), 0);
-  }
-  for (RadiationModel rad : {RadiationModel::StateSpace, RadiationModel::Convolution}) {
-    for (int hs_case : {0, 1, 2}) {  // linear, nonlinear in still water (precomputed), nonlinear in waves
-      const HydrostaticsModel hs = hs_case == 0 ? HydrostaticsModel::Linear : HydrostaticsModel::Nonlinear;
-      PlatformOptions o;
-      o.radiation = rad;
-      o.hydrostatics = hs;
-      o.hull = hull;
-      o.hydrostatics_in_waves = hs_case == 2;
-      o.waves = waves;
-      FloatingPlatform sys(db, params, fit, o);
-      Eigen::VectorXd x = sys.initialState(eta, u), xd(sys.size());
-      Counting c;
-      sys.rhs(3.0, x.data(), xd.data());
-      EXPECT_EQ(c.count(), 0) << "radiation " << static_cast<int>(rad) << " hydrostatics case " << hs_case;
-      EXPECT_TRUE(xd.allFinite());
-    }
   }
 }
