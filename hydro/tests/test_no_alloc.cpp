@@ -41,4 +41,11 @@ TEST(HydroNoAllocation, RadiationExcitationAndHydrostatics) {
     F(0) += h.force.x();
     EXPECT_EQ(c.count(), 0);
   }
+  {
+    const HullHydrostatics fast(hull);  // built outside the window (it allocates), evaluated inside
+    Counting c;
+    const HydrostaticLoad h = fast.load(SE3(axisAngle(Vec3::UnitY(), 0.4), Vec3(0, 0, 0.3)), 1025.0, 9.80665);
+    F(0) += h.force.x();
+    EXPECT_EQ(c.count(), 0);
+  }
 }

@@ -23,18 +23,19 @@ TEST(VesselNoAllocation, FloatingPlatformRhs) {
   eta(4) = 0.02;
   const Vec6 u = Vec6::Constant(0.05);
   for (RadiationModel rad : {RadiationModel::StateSpace, RadiationModel::Convolution}) {
-    for (HydrostaticsModel hs : {HydrostaticsModel::Linear, HydrostaticsModel::Nonlinear}) {
+    for (int hs_case : {0, 1, 2}) {  // linear, nonlinear in still water (precomputed hull), nonlinear in waves
+      const HydrostaticsModel hs = hs_case == 0 ? HydrostaticsModel::Linear : HydrostaticsModel::Nonlinear;
       PlatformOptions o;
       o.radiation = rad;
       o.hydrostatics = hs;
       o.hull = k.hull;
-      o.hydrostatics_in_waves = hs == HydrostaticsModel::Nonlinear;
+      o.hydrostatics_in_waves = hs_case == 2;
       o.waves = k.waves;
       FloatingPlatform sys(k.db, params, k.fit, o);
       Eigen::VectorXd x = sys.initialState(eta, u), xd(sys.size());
       Counting c;
       sys.rhs(3.0, x.data(), xd.data());
-      EXPECT_EQ(c.count(), 0) << "radiation " << static_cast<int>(rad) << " hydrostatics " << static_cast<int>(hs);
+      EXPECT_EQ(c.count(), 0) << "radiation " << static_cast<int>(rad) << " hydrostatics case " << hs_case;
       EXPECT_TRUE(xd.allFinite());
     }
   }
