@@ -15,6 +15,8 @@
 #include "hydro/io/rao_table.hpp"
 #include "hydro/io/wamit.hpp"
 #include "hydro/platform.hpp"
+#include "models/scenario.hpp"
+#include "models/vessel/vessel.hpp"
 #include "models/vessel/volturnus.hpp"
 #include "hydro/retardation.hpp"
 
@@ -229,29 +231,55 @@ int fit(int argc, char** argv) {
 int rao(int argc, char** argv) {
   po::options_description opts(
       "Usage: heavesim hydro rao DATABASE --out DIR [options]\n"
+      "       heavesim hydro rao --scenario SCENARIO.yaml --out DIR [--heading RAD]\n"
       "Solves [-w^2 (M + A(w)) + i w (B(w) + B_add) + C] xi = X(w, beta) at every database frequency and writes\n"
       "DIR/rao.csv (amplitude per unit wave amplitude: m/m, rad/m; phase relative to the wave crest at the\n"
       "origin: rad). Platform: the documented VolturnUS-S drilling variant (hydro/README.md) unless\n"
-      "overridden; C includes the gravity terms -m g z_G and the station-keeping springs.\n"
+      "overridden; its damping (5 % of critical in heave, roll, pitch) and station keeping are derived\n"
+      "from the overridden mass properties. C includes the gravity terms -m g z_G and the springs.\n"
+      "--scenario: the platform of a scenario file instead (platform.database, mass, centre_of_mass,\n"
+      "inertia, linear_damping, stiffness; water_density, gravity: docs/scenario.md), the same model\n"
+      "as the time domain; DATABASE, --rho, --g and the mass overrides are then not allowed.\n"
       "Options");
   addCommonOptions(opts);
   opts.add_options()("heading", po::value<double>()->default_value(0.0), "wave heading (propagation direction), rad")
       ("mass", po::value<double>(), "platform total mass, kg (default: rho V of the VolturnUS-S hull)")
       ("com-z", po::value<double>(), "centre of mass height above the still-water plane, m")
-      ("inertia", po::value<std::string>(), "Ixx,Iyy,Izz about the centre of mass, kg m^2");
+      ("inertia", po::value<std::string>(), "Ixx,Iyy,Izz about the centre of mass, kg m^2")
+      ("scenario", po::value<std::string>(), "scenario file whose platform is analysed (docs/scenario.md)");
   const po::variables_map vm = parse(argc, argv, opts);
   if (vm.count("help")) {
     std::cout << opts << "\n";
     return kOk;
   }
-  const HydroDatabase db = loadDatabase(vm);
-  PlatformParams p = volturnusDrillingPlatform(db);
+  HydroDatabase db;
+  PlatformParams p;
+  if (vm.count("scenario")) {
+    for (const char* o : {"database", "mass", "com-z", "inertia"})
+      if (vm.count(o))
+        throw UsageError(std::string("--scenario: the platform comes from the scenario file, got ") +
+                         (std::string(o) == "database" ? "DATABASE" : "--" + std::string(o)) + " as well");
+    for (const char* o : {"rho", "g", "ulen"})
+      if (!vm[o].defaulted()) throw UsageError(std::string("--scenario: got --") + o + " as well (the scenario sets water_density and gravity)");
+    if (!vm.count("out")) throw UsageError("missing --out DIR");
+    const Scenario s = loadScenarioFile(vm["scenario"].as<std::string>());
+    db = loadVesselDatabase(s.rig.hydrodynamic);
+    p = vesselBody(s.rig.hydrodynamic, db);
+  } else {
+    db = loadDatabase(vm);
+    p = volturnusDrillingPlatform(db);
+  }
   if (vm.count("mass")) p.mass = vm["mass"].as<double>();
   if (vm.count("com-z")) p.com.z() = vm["com-z"].as<double>();
   if (vm.count("inertia")) {
     const Eigen::VectorXd I = parseNumberList(vm["inertia"].as<std::string>(), "--inertia");
     if (I.size() != 3) throw UsageError("--inertia: expected 3 values Ixx,Iyy,Izz (kg m^2)");
     p.inertia_com = Vec3(I(0), I(1), I(2)).asDiagonal();
+  }
+  // the damping and station keeping follow the overridden mass properties (issue 18)
+  if (vm.count("mass") || vm.count("com-z") || vm.count("inertia")) {
+    validatePlatformParams(p);
+    deriveDrillingVariantDamping(db, p);
   }
   validatePlatformParams(p);
   const double beta = vm["heading"].as<double>();

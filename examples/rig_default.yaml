@@ -7,6 +7,14 @@ platform:
   crown_height: 70         # hydrodynamic: crown block at mid-stroke above the still-water plane, m
   radiation: state-space     # hydrodynamic: state-space | none
   hydrostatics: linear       # hydrodynamic: linear | nonlinear (hull mesh)
+  database: bundled        # hydrodynamic: WAMIT .1 (.3, .hst beside it) | bundled (VolturnUS-S)
+  mesh: bundled            # hydrodynamic, nonlinear hydrostatics: hull .gdf | bundled
+  mass: 20635300        # hydrodynamic: total mass carried by the hull, kg
+  centre_of_mass: [0, 0, -9.058976608]  # body frame (origin: WAMIT reference point), m
+  inertia: [1.626076311e+10, 1.626076311e+10, 2.3667e+10, 0, 0, 0]  # [Ixx, Iyy, Izz, Ixy, Ixz, Iyz] about the centre of mass, kg m^2
+  linear_damping: [348639.4106, 348640.4891, 1464645.714, 1112094435, 1112048792, 779896890.1]  # 6 (diagonal) or 36, WAMIT order: N s/m, N s, N m s/m, N m s/rad
+  quadratic_damping: [0, 0, 0, 0, 0, 0]  # diagonal: N s^2/m^2, N m s^2/rad^2
+  stiffness: [91273.58427, 91273.86661, 0, 0, 0, 306264792.6]  # station keeping, 6 or 36: N/m, N/rad, N m/m, N m/rad
 waves:
   enabled: true             # false: platform at rest (static balance)
   amplitude: 4              # regular wave amplitude, m
@@ -87,6 +95,7 @@ masses:                    # kg
   top_drive: 40000
   travelling_block: 30000
 gravity: 9.80665           # m/s^2
+water_density: 1025        # sea water, kg/m^3 (hydrodynamic platform)
 simulation:
   duration: 600              # s
   output_step: 0.05           # s

@@ -38,6 +38,7 @@ void validatePlatformParams(const PlatformParams& p) {
                                                    {"c_surge", p.c_surge}, {"c_sway", p.c_sway}, {"c_yaw", p.c_yaw}};
   for (const auto& [name, v] : nonneg)
     if (!(v >= 0.0)) bad(name, "must be >= 0");
+  if (!p.K_linear.allFinite()) bad("K_linear", "must be finite");
 }
 
 Mat6 rigidBodyMassMatrix(const PlatformParams& p) {
@@ -49,7 +50,7 @@ Mat6 totalRestoring(const HydroDatabase& db, const PlatformParams& p) {
   C(0, 0) += p.k_surge;
   C(1, 1) += p.k_sway;
   C(5, 5) += p.k_yaw;
-  return C;
+  return C + p.K_linear;
 }
 
 Mat6 additionalDamping(const PlatformParams& p) {
@@ -136,6 +137,7 @@ Vec6 PlatformHydrodynamics::wrench(double t, const SE3& X_world_body, const Moti
   F(0) -= p_.k_surge * eta(0) + p_.c_surge * u(0);
   F(1) -= p_.k_sway * eta(1) + p_.c_sway * u(1);
   F(5) -= p_.k_yaw * eta(5) + p_.c_yaw * u(5);
+  F.noalias() -= p_.K_linear * eta;
   return F;
 }
 

@@ -32,6 +32,9 @@ struct PlatformParams {
   double k_yaw = 0.0;                      ///< N m/rad
   double c_surge = 0.0, c_sway = 0.0;      ///< station-keeping dampers, N s/m
   double c_yaw = 0.0;                      ///< N m s/rad
+  /// Additional linear stiffness on the displacement (station keeping, mooring linearisation),
+  /// WAMIT order (N/m, N/rad, N m/m, N m/rad); added to the springs above.
+  Mat6 K_linear = Mat6::Zero();
 };
 
 /// Throws HydroInputError (source "platform", field name) for impossible values: mass <= 0,

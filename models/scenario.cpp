@@ -1,6 +1,11 @@
 #include "models/scenario.hpp"
 
+#include "models/vessel/vessel.hpp"
+
+#include <filesystem>
 #include <sstream>
+
+#include <Eigen/Eigenvalues>
 
 namespace heavesim {
 
@@ -63,11 +68,104 @@ void parseElasticString(const InputNode& n, ElasticStringParams& e) {
   node.failMessage(rest + " (default or derived value): " + e.message);
 }
 
+/// A file path from the scenario, relative to base_dir; the file must exist.
+std::string existingPath(const InputNode& n, const std::string& base_dir) {
+  const std::filesystem::path p(n.asString());
+  const std::string full = p.is_relative() && !base_dir.empty() ? (std::filesystem::path(base_dir) / p).string() : p.string();
+  if (!std::filesystem::is_regular_file(full)) n.failMessage("expected an existing file, got '" + full + "' (not found)");
+  return full;
+}
+
+/// A WAMIT .1 database with its .3 and .hst beside it.
+std::string wamitDatabase(const InputNode& n, const std::string& base_dir) {
+  const std::string path_1 = existingPath(n, base_dir);
+  const std::string stem = path_1.size() > 2 && path_1.compare(path_1.size() - 2, 2, ".1") == 0
+                               ? path_1.substr(0, path_1.size() - 2)
+                               : std::string();
+  if (stem.empty()) n.failMessage("expected a WAMIT .1 file, got '" + path_1 + "'");
+  for (const char* ext : {".3", ".hst"})
+    if (!std::filesystem::is_regular_file(stem + ext))
+      n.failMessage("expected " + stem + ext + " beside the WAMIT database " + path_1 + " (not found)");
+  return path_1;
+}
+
+/// 6 numbers (a diagonal) or 36 (a full matrix, row by row) in WAMIT order.
+Mat6 matrix6(const InputNode& n) {
+  if (!n.isSequence() || (n.size() != 6 && n.size() != 36)) n.fail("a list of 6 (diagonal) or 36 (row by row) numbers");
+  const std::vector<double> v = n.asDoubles();
+  Mat6 m = Mat6::Zero();
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j)
+      if (v.size() == 36) m(i, j) = v[6 * i + j];
+  if (v.size() == 6) m.diagonal() = Eigen::Map<const Vec6>(v.data());
+  return m;
+}
+
+/// Additional damping: positive semi-definite (it must not feed energy in).
+Mat6 damping6(const InputNode& n) {
+  const Mat6 B = matrix6(n);
+  const Mat6 Bs = 0.5 * (B + B.transpose());
+  if (Eigen::SelfAdjointEigenSolver<Mat6>(Bs).eigenvalues().minCoeff() < -1e-9 * (1.0 + Bs.norm()))
+    n.failMessage("expected a positive semi-definite damping matrix (it would feed energy in)");
+  return B;
+}
+
+/// Rotational inertia [Ixx, Iyy, Izz, Ixy, Ixz, Iyz] about the centre of mass: positive definite.
+Mat3 inertia3(const InputNode& n) {
+  if (!n.isSequence() || n.size() != 6) n.fail("a list of 6 numbers [Ixx, Iyy, Izz, Ixy, Ixz, Iyz]");
+  const std::vector<double> v = n.asDoubles();
+  Mat3 I;
+  I << v[0], v[3], v[4], v[3], v[1], v[5], v[4], v[5], v[2];
+  if (!I.allFinite() || Eigen::SelfAdjointEigenSolver<Mat3>(I).eigenvalues().minCoeff() <= 0.0)
+    n.failMessage("expected a positive-definite inertia matrix (kg m^2)");
+  return I;
+}
+
 std::string fmt(double v) {
   std::ostringstream s;
   s.precision(10);
   s << v;
   return s.str();
+}
+
+std::string list(const double* v, int n) {
+  std::string o = "[";
+  for (int i = 0; i < n; ++i) o += (i ? ", " : "") + fmt(v[i]);
+  return o + "]";
+}
+
+/// 6 numbers if diagonal, else 36 row by row.
+std::string matrixYaml(const Mat6& m) {
+  if ((m - Mat6(m.diagonal().asDiagonal())).isZero(0.0)) {
+    const Vec6 d = m.diagonal();
+    return list(d.data(), 6);
+  }
+  const Eigen::Matrix<double, 6, 6, Eigen::RowMajor> r = m;
+  return list(r.data(), 36);
+}
+
+/// The hydrodynamic platform's body keys with the numbers in use (the drilling variant's unless
+/// overridden). The database is loaded to derive them; if it cannot be, the keys are left out.
+std::string platformBodyYaml(const VesselParams& v) {
+  PlatformParams p;
+  try {
+    p = vesselBody(v, loadVesselDatabase(v));
+  } catch (const std::exception& e) {
+    return std::string("  # mass properties, damping and stiffness: the database could not be loaded (") + e.what() + ")\n";
+  }
+  Mat6 B = p.B_linear, K = p.K_linear;
+  B(0, 0) += p.c_surge, B(1, 1) += p.c_sway, B(5, 5) += p.c_yaw;
+  K(0, 0) += p.k_surge, K(1, 1) += p.k_sway, K(5, 5) += p.k_yaw;
+  const double I[6] = {p.inertia_com(0, 0), p.inertia_com(1, 1), p.inertia_com(2, 2),
+                       p.inertia_com(0, 1), p.inertia_com(0, 2), p.inertia_com(1, 2)};
+  std::ostringstream o;
+  o << "  mass: " << fmt(p.mass) << "        # hydrodynamic: total mass carried by the hull, kg\n"
+       "  centre_of_mass: " << list(p.com.data(), 3) << "  # body frame (origin: WAMIT reference point), m\n"
+       "  inertia: " << list(I, 6) << "  # [Ixx, Iyy, Izz, Ixy, Ixz, Iyz] about the centre of mass, kg m^2\n"
+       "  linear_damping: " << matrixYaml(B) << "  # 6 (diagonal) or 36, WAMIT order: N s/m, N s, N m s/m, N m s/rad\n"
+       "  quadratic_damping: " << list(p.B_quadratic.data(), 6) << "  # diagonal: N s^2/m^2, N m s^2/rad^2\n"
+       "  stiffness: " << matrixYaml(K) << "  # station keeping, 6 or 36: N/m, N/rad, N m/m, N m/rad\n";
+  return o.str();
 }
 
 }  // namespace
@@ -81,15 +179,16 @@ Scenario::Scenario() {
   integrator.ida_nonlinear_convergence = 0.03;
 }
 
-Scenario parseScenario(const InputNode& root) {
+Scenario parseScenario(const InputNode& root, const std::string& base_dir) {
   Scenario s;
   s.name = "";
   if (!root.isMap()) root.fail("a map of scenario sections");
   root.checkKeys({"platform", "waves", "dsc", "geometry", "end_stops", "friction", "ahc", "drill_string", "masses",
-                  "gravity", "simulation", "integrator", "outputs"});
+                  "gravity", "water_density", "simulation", "integrator", "outputs"});
   RigParams& r = s.rig;
   if (auto n = section(root, "platform")) {
-    n->checkKeys({"mode", "heave_rao", "phase", "ramp_duration", "crown_height", "radiation", "hydrostatics"});
+    n->checkKeys({"mode", "heave_rao", "phase", "ramp_duration", "crown_height", "radiation", "hydrostatics",
+                  "database", "mesh", "mass", "centre_of_mass", "inertia", "linear_damping", "quadratic_damping", "stiffness"});
     if (auto m = n->optional("mode")) s.platform_mode = m->asChoice({"prescribed", "hydrodynamic"});
     get(*n, "heave_rao", r.platform.heave_rao);
     get(*n, "phase", r.platform.phase);
@@ -101,6 +200,21 @@ Scenario parseScenario(const InputNode& root) {
     if (auto c = n->optional("hydrostatics"))
       h.hydrostatics =
           c->asChoice({"linear", "nonlinear"}) == "linear" ? HydrostaticsModel::Linear : HydrostaticsModel::Nonlinear;
+    // "bundled": the VolturnUS-S data shipped in hydro/data/volturnus_s
+    if (auto c = n->optional("database"); c && c->asString() != "bundled") h.database = wamitDatabase(*c, base_dir);
+    if (auto c = n->optional("mesh"); c && c->asString() != "bundled") h.hull_mesh = existingPath(*c, base_dir);
+    if (auto c = n->optional("mass")) h.mass = c->asPositive();
+    if (auto c = n->optional("centre_of_mass")) h.centre_of_mass = c->asVec3();
+    if (auto c = n->optional("inertia")) h.inertia = inertia3(*c);
+    if (auto c = n->optional("linear_damping")) h.linear_damping = damping6(*c);
+    if (auto c = n->optional("stiffness")) h.stiffness = matrix6(*c);
+    if (auto c = n->optional("quadratic_damping")) {
+      const Mat6 Bq = matrix6(*c);
+      if (!(Bq - Mat6(Bq.diagonal().asDiagonal())).isZero(0.0))
+        c->failMessage("expected a diagonal quadratic damping (6 numbers, or 36 with zero off-diagonal terms)");
+      if (!(Bq.diagonal().array() >= 0.0).all()) c->failMessage("expected quadratic damping >= 0 on every DOF");
+      h.quadratic_damping = Bq.diagonal();
+    }
   }
   r.hydrodynamic.enabled = s.platform_mode == "hydrodynamic";
   if (auto n = section(root, "waves")) {
@@ -197,6 +311,8 @@ Scenario parseScenario(const InputNode& root) {
     get(*n, "travelling_block", r.drill_string.travelling_block_mass);
   }
   get(root, "gravity", r.drill_string.gravity);
+  if (auto c = root.optional("water_density")) r.hydrodynamic.water_density = c->asPositive();
+  r.hydrodynamic.gravity = r.drill_string.gravity;
   if (auto n = section(root, "simulation")) {
     n->checkKeys({"duration", "output_step", "analysis_start"});
     if (auto c = n->optional("duration")) s.duration = c->asPositive();
@@ -254,8 +370,12 @@ Scenario parseScenario(const InputNode& root) {
   return s;
 }
 
+namespace {
+std::string directoryOf(const std::string& path) { return std::filesystem::path(path).parent_path().string(); }
+}  // namespace
+
 Scenario loadScenarioFile(const std::string& path) {
-  Scenario s = parseScenario(InputNode::loadFile(path));
+  Scenario s = parseScenario(InputNode::loadFile(path), directoryOf(path));
   s.name = path;
   return s;
 }
@@ -307,7 +427,8 @@ Scenario loadScenario(const std::string* path, const std::vector<std::string>& o
     }
     chain.back()[parts.back()] = v;
   }
-  Scenario s = parseScenario(InputNode(root, "", std::make_shared<const std::string>(name)));
+  Scenario s = parseScenario(InputNode(root, "", std::make_shared<const std::string>(name)),
+                             path ? directoryOf(*path) : std::string());
   s.name = name;
   return s;
 }
@@ -334,6 +455,11 @@ std::string scenarioYaml(const Scenario& s) {
     << "     # hydrodynamic: state-space | none\n"
        "  hydrostatics: " << (r.hydrodynamic.hydrostatics == HydrostaticsModel::Linear ? "linear" : "nonlinear")
     << "       # hydrodynamic: linear | nonlinear (hull mesh)\n"
+       "  database: " << (r.hydrodynamic.database.empty() ? "bundled" : r.hydrodynamic.database)
+    << "        # hydrodynamic: WAMIT .1 (.3, .hst beside it) | bundled (VolturnUS-S)\n"
+       "  mesh: " << (r.hydrodynamic.hull_mesh.empty() ? "bundled" : r.hydrodynamic.hull_mesh)
+    << "            # hydrodynamic, nonlinear hydrostatics: hull .gdf | bundled\n"
+    << platformBodyYaml(r.hydrodynamic) <<
        "waves:\n"
        "  enabled: " << b(r.platform.waves) << "             # false: platform at rest (static balance)\n"
        "  amplitude: " << fmt(r.platform.amplitude) << "              # regular wave amplitude, m\n"
@@ -418,6 +544,7 @@ std::string scenarioYaml(const Scenario& s) {
        "  top_drive: " << fmt(d.top_drive_mass) << "\n"
        "  travelling_block: " << fmt(d.travelling_block_mass) << "\n"
        "gravity: " << fmt(d.gravity) << "           # m/s^2\n"
+       "water_density: " << fmt(r.hydrodynamic.water_density) << "        # sea water, kg/m^3 (hydrodynamic platform)\n"
        "simulation:\n"
        "  duration: " << fmt(s.duration) << "              # s\n"
        "  output_step: " << fmt(s.output_step) << "           # s\n"

@@ -30,8 +30,10 @@ struct Scenario {
   Scenario();
 };
 
-/// Parses and validates (InputError with file:line:column on any problem).
-Scenario parseScenario(const InputNode& root);
+/// Parses and validates (InputError with file:line:column on any problem). Relative paths in
+/// the scenario (platform.database, platform.mesh) are taken relative to `base_dir` (the
+/// scenario file's directory; empty: the working directory).
+Scenario parseScenario(const InputNode& root, const std::string& base_dir = "");
 Scenario loadScenarioFile(const std::string& path);
 Scenario loadScenarioString(const std::string& text, const std::string& name);
 

@@ -6,6 +6,7 @@
 #include "hydro/io/wamit.hpp"
 #include "models/rig/extras.hpp"
 #include "models/rig/forces.hpp"
+#include "models/vessel/vessel.hpp"
 #include "models/vessel/volturnus.hpp"
 
 namespace heavesim {
@@ -114,8 +115,8 @@ double budgetStringBuoyancy(const RigParams& p, const DrillStringLoad& load) {
 void validateHydrodynamicPlatform(const RigParams& p) {
   const DrillStringLoad load = drillStringLoad(p.drill_string);
   try {
-    const HydroDatabase db = loadWamitDatabase(bundledHydroDatabase());
-    const PlatformParams drilling = volturnusDrillingPlatform(db);
+    const HydroDatabase db = loadVesselDatabase(p.hydrodynamic);
+    const PlatformParams drilling = vesselBody(p.hydrodynamic, db);
     RigPlatform::massBudget(db, drilling, drilling.displaced_volume, rigBodiesMass(p, load),
                             budgetStringBuoyancy(p, load), p.drill_string.gravity);
   } catch (const std::exception& e) {

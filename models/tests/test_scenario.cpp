@@ -1,12 +1,15 @@
 // Rig scenarios: the built-in default round-trips through its YAML, examples/rig_default.yaml is
 // that YAML, overrides, and every kind of input error with its file:line:column message.
+#include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include <gtest/gtest.h>
 
 #include "models/scenario.hpp"
+#include "models/vessel/vessel.hpp"
 
 using namespace heavesim;
 
@@ -265,4 +268,110 @@ TEST(Scenario, ElasticDrillStringKeysAreReadAndCheckedAtTheKey) {
   EXPECT_TRUE(bdf.integrator.stability_limit_detection);
   const std::string e8 = errorOf("integrator: {linear_solver: lapack}\n");
   EXPECT_NE(e8.find("integrator.linear_solver: expected one of"), std::string::npos) << e8;
+}
+
+namespace {
+
+/// A scratch directory with a WAMIT .1 that lacks its .3 / .hst, for the database errors.
+std::string scratchDir() {
+  const std::string d = ::testing::TempDir() + "/heavesim_scenario_db";
+  std::system(("mkdir -p " + d).c_str());
+  return d;
+}
+
+}  // namespace
+
+TEST(Scenario, PlatformBodyKeysAreReadAndReachTheVessel) {
+  const Scenario s = loadScenarioString(
+      "platform:\n  mode: hydrodynamic\n  mass: 2.0e7\n  centre_of_mass: [0, 0, -5]\n"
+      "  inertia: [1.3e10, 1.4e10, 2.3e10, 0, 0, 0]\n  linear_damping: [0, 0, 1e5, 0, 0, 0]\n"
+      "  quadratic_damping: [1, 2, 3, 4, 5, 6]\n  stiffness: [1e4, 1e4, 0, 0, 0, 1e6]\n"
+      "water_density: 1000\ngravity: 9.81\n",
+      "s.yaml");
+  const HydroPlatformSpec& h = s.rig.hydrodynamic;
+  ASSERT_TRUE(h.mass && h.centre_of_mass && h.inertia && h.linear_damping && h.quadratic_damping && h.stiffness);
+  EXPECT_EQ(*h.mass, 2.0e7);
+  EXPECT_EQ(h.centre_of_mass->z(), -5.0);
+  EXPECT_EQ((*h.inertia)(1, 1), 1.4e10);
+  EXPECT_EQ((*h.linear_damping)(2, 2), 1e5);
+  EXPECT_EQ((*h.linear_damping)(0, 0), 0.0);
+  EXPECT_EQ((*h.quadratic_damping)(5), 6.0);
+  EXPECT_EQ((*h.stiffness)(5, 5), 1e6);
+  EXPECT_EQ(h.water_density, 1000.0);
+  EXPECT_EQ(h.gravity, 9.81);
+  // the vessel's body takes them in place of the drilling variant's (its dampers and springs too)
+  const HydroDatabase db = loadVesselDatabase(h);
+  EXPECT_EQ(db.rho, 1000.0);
+  EXPECT_EQ(db.g, 9.81);
+  const PlatformParams p = vesselBody(h, db);
+  EXPECT_EQ(p.mass, 2.0e7);
+  EXPECT_EQ(p.c_surge, 0.0);
+  EXPECT_EQ(p.k_surge, 0.0);
+  EXPECT_EQ(p.K_linear(0, 0), 1e4);
+  // full matrices, 36 numbers row by row
+  std::string row36 = "[";
+  for (int i = 0; i < 36; ++i) row36 += (i ? ", " : "") + std::string(i == 2 * 6 + 4 ? "7" : i % 7 == 0 ? "100" : "0");
+  row36 += "]";
+  const Scenario f = loadScenarioString("platform:\n  stiffness: " + row36 + "\n", "f.yaml");
+  EXPECT_EQ((*f.rig.hydrodynamic.stiffness)(2, 4), 7.0);
+  EXPECT_EQ((*f.rig.hydrodynamic.stiffness)(4, 2), 0.0);
+  EXPECT_EQ((*f.rig.hydrodynamic.stiffness)(3, 3), 100.0);
+}
+
+TEST(Scenario, TheDefaultPlatformIsPrintedInTheBodyKeysWithItsNumbers) {
+  const Scenario d;
+  const HydroDatabase db = loadVesselDatabase(d.rig.hydrodynamic);
+  const PlatformParams drilling = vesselBody(d.rig.hydrodynamic, db);
+  // the printed keys, read back, give the drilling variant (to the 10 digits printed)
+  const Scenario p = loadScenarioString(scenarioYaml(d), "default.yaml");
+  const PlatformParams q = vesselBody(p.rig.hydrodynamic, db);
+  EXPECT_NEAR(q.mass, drilling.mass, 1e-9 * drilling.mass);
+  EXPECT_NEAR(q.com.z(), drilling.com.z(), 1e-9 * std::abs(drilling.com.z()));
+  EXPECT_TRUE(q.inertia_com.isApprox(drilling.inertia_com, 1e-9));
+  EXPECT_TRUE(additionalDamping(q).isApprox(additionalDamping(drilling), 1e-9));
+  EXPECT_TRUE(totalRestoring(db, q).isApprox(totalRestoring(db, drilling), 1e-9));
+}
+
+TEST(Scenario, PlatformBodyKeyErrorsNameFileLineColumn) {
+  auto expectError = [](const std::string& yaml, const std::string& part) {
+    const std::string e = errorOf(yaml);
+    EXPECT_NE(e.find(part), std::string::npos) << e;
+  };
+  expectError("platform:\n  mass: -1\n", "s.yaml:2:9: platform.mass: expected a positive number, got '-1'");
+  expectError("platform:\n  inertia: [1, 1, 1, 2, 0, 0]\n",
+              "s.yaml:2:12: platform.inertia: expected a positive-definite inertia matrix");
+  expectError("platform:\n  inertia: [1, 1, 1]\n", "s.yaml:2:12: platform.inertia: expected a list of 6 numbers");
+  expectError("platform:\n  centre_of_mass: [0, 0]\n", "platform.centre_of_mass: expected a list of 3 numbers");
+  expectError("platform:\n  linear_damping: [1, 1, -1, 0, 0, 0]\n",
+              "s.yaml:2:19: platform.linear_damping: expected a positive semi-definite damping matrix");
+  expectError("platform:\n  linear_damping: [1, 2, 3]\n",
+              "platform.linear_damping: expected a list of 6 (diagonal) or 36 (row by row) numbers");
+  expectError("platform:\n  quadratic_damping: [1, 1, -1, 0, 0, 0]\n",
+              "platform.quadratic_damping: expected quadratic damping >= 0");
+  expectError("platform:\n  stiffness: [1, 1, x, 0, 0, 0]\n", "platform.stiffness");
+  expectError("water_density: 0\n", "s.yaml:1:16: water_density: expected a positive number");
+  expectError("platform:\n  database: nowhere/hull.1\n",
+              "s.yaml:2:13: platform.database: expected an existing file, got 'nowhere/hull.1' (not found)");
+  expectError("platform:\n  mesh: nowhere.gdf\n", "platform.mesh: expected an existing file");
+  // a .1 without its .3 and .hst
+  const std::string dir = scratchDir();
+  std::filesystem::remove(dir + "/lonely.3");
+  std::ofstream(dir + "/lonely.1") << "-1 1 1 1\n";
+  expectError("platform:\n  database: " + dir + "/lonely.1\n",
+              "platform.database: expected " + dir + "/lonely.3 beside the WAMIT database");
+  std::ofstream(dir + "/lonely.3") << "\n";
+  expectError("platform:\n  database: " + dir + "/lonely.1\n",
+              "platform.database: expected " + dir + "/lonely.hst beside the WAMIT database");
+  std::ofstream(dir + "/lonely.txt") << "\n";
+  expectError("platform:\n  database: " + dir + "/lonely.txt\n", "platform.database: expected a WAMIT .1 file");
+}
+
+TEST(Scenario, RelativeDatabasePathsAreRelativeToTheScenarioFile) {
+  const std::string dir = scratchDir();
+  const char* src = std::getenv("HEAVESIM_SOURCE_DIR");
+  const std::string data = std::string(src ? src : ".") + "/hydro/data/volturnus_s";
+  std::system(("mkdir -p " + dir + "/case/db && cp " + data + "/IEA-15-240-RWT-UMaineSemi.* " + dir + "/case/db/").c_str());
+  std::ofstream(dir + "/case/s.yaml") << "platform:\n  database: db/IEA-15-240-RWT-UMaineSemi.1\n";
+  const Scenario s = loadScenarioFile(dir + "/case/s.yaml");
+  EXPECT_EQ(s.rig.hydrodynamic.database, dir + "/case/db/IEA-15-240-RWT-UMaineSemi.1");
 }

@@ -42,6 +42,23 @@ struct VesselParams {
   /// Mass properties, displaced volume, additional damping and station keeping; empty: the
   /// bundled drilling variant of the VolturnUS-S (volturnusDrillingPlatform).
   std::optional<PlatformParams> body;
+  /// Water density and gravity with which the WAMIT data are dimensionalised and the hydrostatics
+  /// and excitation computed (scenario: water_density, gravity).
+  double water_density = 1025.0;  ///< kg/m^3
+  double gravity = 9.80665;       ///< m/s^2
+  /// Scenario overrides of the body parameters (platform.mass, centre_of_mass, inertia,
+  /// linear_damping, quadratic_damping, stiffness), applied to `body` (or the bundled drilling variant) by
+  /// vesselBody(); quantities the drilling variant derives (its damping, station keeping) keep
+  /// their default values unless overridden themselves.
+  std::optional<double> mass;             ///< kg
+  std::optional<Vec3> centre_of_mass;     ///< m, body frame
+  std::optional<Mat3> inertia;            ///< about the centre of mass, kg m^2
+  /// WAMIT order, N s/m, N s, N m s/rad; replaces the drilling variant's linear damping and its
+  /// station-keeping dampers.
+  std::optional<Mat6> linear_damping;
+  std::optional<Vec6> quadratic_damping;  ///< diagonal, N s^2/m^2, N m s^2/rad^2
+  /// Station keeping / mooring linearisation, WAMIT order; replaces the drilling variant's springs.
+  std::optional<Mat6> stiffness;
   RadiationModel radiation = RadiationModel::StateSpace;
   HydrostaticsModel hydrostatics = HydrostaticsModel::Linear;
   double wave_heading = 0.0;  ///< direction of wave propagation from the x axis, rad

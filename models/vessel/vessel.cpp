@@ -30,10 +30,35 @@ class VesselHydroForce : public AppliedForces {
 
 }  // namespace
 
+HydroDatabase loadVesselDatabase(const VesselParams& params) {
+  WamitUnits u;
+  u.rho = params.water_density;
+  u.g = params.gravity;
+  return loadWamitDatabase(params.database.empty() ? bundledHydroDatabase() : params.database, u);
+}
+
+PlatformParams vesselBody(const VesselParams& params, const HydroDatabase& db) {
+  PlatformParams p = params.body ? *params.body : volturnusDrillingPlatform(db);
+  if (params.mass) p.mass = *params.mass;
+  if (params.centre_of_mass) p.com = *params.centre_of_mass;
+  if (params.inertia) p.inertia_com = *params.inertia;
+  if (params.linear_damping) {
+    p.B_linear = *params.linear_damping;
+    p.c_surge = p.c_sway = p.c_yaw = 0.0;
+  }
+  if (params.stiffness) {
+    p.K_linear = *params.stiffness;
+    p.k_surge = p.k_sway = p.k_yaw = 0.0;
+  }
+  if (params.quadratic_damping) p.B_quadratic = *params.quadratic_damping;
+  validatePlatformParams(p);
+  return p;
+}
+
 Vessel::Vessel(const VesselParams& params)
     : params_(params),
-      db_(loadWamitDatabase(params.database.empty() ? bundledHydroDatabase() : params.database)),
-      body_(params.body ? *params.body : volturnusDrillingPlatform(db_)),
+      db_(loadVesselDatabase(params)),
+      body_(vesselBody(params, db_)),
       inputs_(std::make_shared<VesselHydroInputs>()) {
   PlatformOptions o;
   o.radiation = params_.radiation;

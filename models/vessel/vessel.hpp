@@ -38,6 +38,13 @@ inline SE3 freeJointPose(const double* q) {
   return SE3(quat.normalized().toRotationMatrix(), Vec3(q[0], q[1], q[2]));
 }
 
+/// The vessel's body parameters: params.body (or the bundled drilling variant of `db`) with the
+/// scenario overrides of `params` applied; validated (HydroInputError).
+PlatformParams vesselBody(const VesselParams& params, const HydroDatabase& db);
+/// The vessel's database: params.database (or the bundled one) dimensionalised with
+/// params.water_density and params.gravity.
+HydroDatabase loadVesselDatabase(const VesselParams& params);
+
 class Vessel {
  public:
   /// Loads the database (and with nonlinear hydrostatics the hull mesh), fits the radiation
@@ -47,7 +54,7 @@ class Vessel {
 
   const VesselParams& params() const { return params_; }
   const HydroDatabase& database() const { return db_; }
-  /// The vessel's body parameters: params().body, or the bundled drilling variant.
+  /// The vessel's body parameters: vesselBody(params(), database()).
   const PlatformParams& body() const { return body_; }
   /// Displaced volume at the reference draft, m^3: body().displaced_volume, with nonlinear
   /// hydrostatics the closed hull mesh's own buoyancy volume at rest.

@@ -41,6 +41,12 @@ PlatformParams volturnusDrillingPlatform(const HydroDatabase& db) {
   p.inertia_com(0, 0) += m_hull * dh * dh + m_eq * de * de;
   p.inertia_com(1, 1) += m_hull * dh * dh + m_eq * de * de;
   p.displaced_volume = V;
+  deriveDrillingVariantDamping(db, p);
+  return p;
+}
+
+void deriveDrillingVariantDamping(const HydroDatabase& db, PlatformParams& p) {
+  p.B_linear = Mat6::Zero();
   // 5 % of critical (viscous) damping in heave, roll and pitch
   const Mat6 C = totalRestoring(db, p);
   const double M_dof[6] = {p.mass, p.mass, p.mass, p.inertia_com(0, 0) + p.mass * p.com.z() * p.com.z(),
@@ -60,7 +66,6 @@ PlatformParams volturnusDrillingPlatform(const HydroDatabase& db) {
   spring(1, p.mass, 120.0, p.k_sway, p.c_sway);
   spring(5, p.inertia_com(2, 2), 80.0, p.k_yaw, p.c_yaw);
   validatePlatformParams(p);
-  return p;
 }
 
 }  // namespace heavesim

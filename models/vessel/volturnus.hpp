@@ -28,5 +28,9 @@ inline constexpr double kVolturnusEquipmentHeight = 25.0;
 /// (V = 20132 m^3); 5 % of critical linear heave damping and station keeping with natural
 /// periods of 120 s in surge/sway and 80 s in yaw at 10 % of critical damping.
 PlatformParams volturnusDrillingPlatform(const HydroDatabase& db);
+/// The drilling variant's damping and station keeping derived from p's mass properties (and db):
+/// 5 % of critical linear damping in heave, roll and pitch, springs and dampers for 120 s
+/// surge/sway and 80 s yaw at 10 % of critical. Replaces p.B_linear and the springs.
+void deriveDrillingVariantDamping(const HydroDatabase& db, PlatformParams& p);
 
 }  // namespace heavesim
