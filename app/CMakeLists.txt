@@ -1,5 +1,5 @@
 # app/: the heavesim command line. One file per subcommand (cmd_*.cpp), dispatched in main.cpp.
-add_executable(heavesim main.cpp common.cpp plot.cpp sweep.cpp cmd_run.cpp cmd_simulate.cpp cmd_rig.cpp cmd_dynamics.cpp cmd_sweep.cpp cmd_validate.cpp cmd_compare.cpp cmd_scenario.cpp validate_all.cpp vtk.cpp)
+add_executable(heavesim main.cpp common.cpp plot.cpp sweep.cpp cmd_run.cpp cmd_simulate.cpp cmd_rig.cpp cmd_dynamics.cpp cmd_sweep.cpp cmd_validate.cpp cmd_compare.cpp cmd_scenario.cpp cmd_platform.cpp validate_all.cpp vtk.cpp)
 target_compile_definitions(heavesim PRIVATE HEAVESIM_VERSION="${PROJECT_VERSION}" HEAVESIM_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
 target_link_libraries(heavesim PRIVATE heavesim_models heavesim_solver Boost::program_options nlohmann_json::nlohmann_json)
 target_link_libraries(heavesim PRIVATE heavesim_seven_body)  # cmd_validate.cpp

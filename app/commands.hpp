@@ -12,5 +12,6 @@ int cmdValidate(int argc, char** argv);
 int cmdCompare(int argc, char** argv);
 int cmdScenario(int argc, char** argv);
 int cmdHydro(int argc, char** argv);
+int cmdPlatform(int argc, char** argv);
 
 }  // namespace heavesim::app

@@ -26,6 +26,7 @@ const Command kCommands[] = {
     {"simulate", heavesim::app::cmdSimulate, "simulate a multibody model file (default: a demo pendulum)"},
     {"scenario", heavesim::app::cmdScenario, "print the default scenario, or check a scenario file without running it"},
     {"compare", heavesim::app::cmdCompare, "integrator comparison: error vs work for every integrator and tolerance"},
+    {"platform", heavesim::app::cmdPlatform, "the floating platform alone: motions, first harmonics, free decay"},
     {"hydro", heavesim::app::cmdHydro, "WAMIT database: radiation state-space fit, frequency-domain RAOs"},
     {"sweep", heavesim::app::cmdSweep, "design study: a grid of scenario values, in parallel, resumable, shardable"},
     {"validate", heavesim::app::cmdValidate, "validation cases against closed forms and the literature"},

@@ -15,6 +15,8 @@ platform:
   linear_damping: [348639.4106, 348640.4891, 1464645.714, 1112094435, 1112048792, 779896890.1]  # 6 (diagonal) or 36, WAMIT order: N s/m, N s, N m s/m, N m s/rad
   quadratic_damping: [0, 0, 0, 0, 0, 0]  # diagonal: N s^2/m^2, N m s^2/rad^2
   stiffness: [91273.58427, 91273.86661, 0, 0, 0, 306264792.6]  # station keeping, 6 or 36: N/m, N/rad, N m/m, N m/rad
+  pretension: 0  # heavesim platform: constant vertical force, N | auto (balances weight and buoyancy)
+  initial_displacement: [0, 0, 0, 0, 0, 0]  # heavesim platform: m, rad
 waves:
   enabled: true             # false: platform at rest (static balance)
   amplitude: 4              # regular wave amplitude, m

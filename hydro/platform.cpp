@@ -39,6 +39,7 @@ void validatePlatformParams(const PlatformParams& p) {
   for (const auto& [name, v] : nonneg)
     if (!(v >= 0.0)) bad(name, "must be >= 0");
   if (!p.K_linear.allFinite()) bad("K_linear", "must be finite");
+  if (!std::isfinite(p.vertical_force)) bad("vertical_force", "must be finite (N)");
 }
 
 Mat6 rigidBodyMassMatrix(const PlatformParams& p) {
@@ -138,6 +139,7 @@ Vec6 PlatformHydrodynamics::wrench(double t, const SE3& X_world_body, const Moti
   F(1) -= p_.k_sway * eta(1) + p_.c_sway * u(1);
   F(5) -= p_.k_yaw * eta(5) + p_.c_yaw * u(5);
   F.noalias() -= p_.K_linear * eta;
+  F(2) += p_.vertical_force;
   return F;
 }
 

@@ -35,6 +35,9 @@ struct PlatformParams {
   /// Additional linear stiffness on the displacement (station keeping, mooring linearisation),
   /// WAMIT order (N/m, N/rad, N m/m, N m/rad); added to the springs above.
   Mat6 K_linear = Mat6::Zero();
+  /// Constant earth-vertical force at the reference point, N (up positive): a pretension that
+  /// balances weight and buoyancy at rest (OpenFAST HydroDyn's AddF0 heave entry).
+  double vertical_force = 0.0;
 };
 
 /// Throws HydroInputError (source "platform", field name) for impossible values: mass <= 0,

@@ -164,7 +164,10 @@ std::string platformBodyYaml(const VesselParams& v) {
        "  inertia: " << list(I, 6) << "  # [Ixx, Iyy, Izz, Ixy, Ixz, Iyz] about the centre of mass, kg m^2\n"
        "  linear_damping: " << matrixYaml(B) << "  # 6 (diagonal) or 36, WAMIT order: N s/m, N s, N m s/m, N m s/rad\n"
        "  quadratic_damping: " << list(p.B_quadratic.data(), 6) << "  # diagonal: N s^2/m^2, N m s^2/rad^2\n"
-       "  stiffness: " << matrixYaml(K) << "  # station keeping, 6 or 36: N/m, N/rad, N m/m, N m/rad\n";
+       "  stiffness: " << matrixYaml(K) << "  # station keeping, 6 or 36: N/m, N/rad, N m/m, N m/rad\n"
+       "  pretension: " << (v.pretension_auto ? std::string("auto") : fmt(v.pretension))
+    << "  # heavesim platform: constant vertical force, N | auto (balances weight and buoyancy)\n"
+       "  initial_displacement: " << list(v.initial_displacement.data(), 6) << "  # heavesim platform: m, rad\n";
   return o.str();
 }
 
@@ -188,7 +191,7 @@ Scenario parseScenario(const InputNode& root, const std::string& base_dir) {
   RigParams& r = s.rig;
   if (auto n = section(root, "platform")) {
     n->checkKeys({"mode", "heave_rao", "phase", "ramp_duration", "crown_height", "radiation", "hydrostatics",
-                  "database", "mesh", "mass", "centre_of_mass", "inertia", "linear_damping", "quadratic_damping", "stiffness"});
+                  "database", "mesh", "mass", "centre_of_mass", "inertia", "linear_damping", "quadratic_damping", "stiffness", "pretension", "initial_displacement"});
     if (auto m = n->optional("mode")) s.platform_mode = m->asChoice({"prescribed", "hydrodynamic"});
     get(*n, "heave_rao", r.platform.heave_rao);
     get(*n, "phase", r.platform.phase);
@@ -208,6 +211,17 @@ Scenario parseScenario(const InputNode& root, const std::string& base_dir) {
     if (auto c = n->optional("inertia")) h.inertia = inertia3(*c);
     if (auto c = n->optional("linear_damping")) h.linear_damping = damping6(*c);
     if (auto c = n->optional("stiffness")) h.stiffness = matrix6(*c);
+    if (auto c = n->optional("pretension")) {
+      if (c->isScalar() && c->asString() == "auto")
+        h.pretension_auto = true;
+      else
+        h.pretension = c->asDouble();
+    }
+    if (auto c = n->optional("initial_displacement")) {
+      if (!c->isSequence() || c->size() != 6) c->fail("a list of 6 numbers [x, y, z (m), roll, pitch, yaw (rad)]");
+      const std::vector<double> v = c->asDoubles();
+      h.initial_displacement = Eigen::Map<const Vec6>(v.data());
+    }
     if (auto c = n->optional("quadratic_damping")) {
       const Mat6 Bq = matrix6(*c);
       if (!(Bq - Mat6(Bq.diagonal().asDiagonal())).isZero(0.0))
@@ -353,6 +367,10 @@ Scenario parseScenario(const InputNode& root, const std::string& base_dir) {
     n->checkKeys({"timeseries"});
     get(*n, "timeseries", s.write_timeseries);
   }
+  if (auto n = root.optional("platform"); n && s.rig.hydrodynamic.enabled && n->has("pretension") &&
+                                          (s.rig.hydrodynamic.pretension_auto || s.rig.hydrodynamic.pretension != 0.0))
+    (*n)["pretension"].failMessage("expected 0 with mode hydrodynamic (the rig balances the hull's mass against "
+                                   "buoyancy itself; pretension is for heavesim platform)");
   if (auto n = root.optional("simulation"); n && s.analysis_start >= s.duration) {
     const InputNode at = n->has("analysis_start") ? (*n)["analysis_start"] : *n;
     at.failMessage("expected analysis_start (" + fmt(s.analysis_start) + " s) before the end of the run (duration " +

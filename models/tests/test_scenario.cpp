@@ -375,3 +375,26 @@ TEST(Scenario, RelativeDatabasePathsAreRelativeToTheScenarioFile) {
   const Scenario s = loadScenarioFile(dir + "/case/s.yaml");
   EXPECT_EQ(s.rig.hydrodynamic.database, dir + "/case/db/IEA-15-240-RWT-UMaineSemi.1");
 }
+
+TEST(Scenario, PretensionAndInitialDisplacement) {
+  const Scenario s = loadScenarioString("platform:\n  pretension: auto\n  initial_displacement: [0, 0, 1, 0, 0.01, 0]\n", "s.yaml");
+  EXPECT_TRUE(s.rig.hydrodynamic.pretension_auto);
+  EXPECT_EQ(s.rig.hydrodynamic.initial_displacement(4), 0.01);
+  EXPECT_EQ(loadScenarioString("platform: {pretension: -3.5e6}\n", "s.yaml").rig.hydrodynamic.pretension, -3.5e6);
+  // auto: the element's vertical force balances weight and buoyancy at rest
+  VesselParams v;
+  v.mass = 2.0e7;
+  v.pretension_auto = true;
+  const Vessel vessel(v);
+  const PlatformParams& p = vessel.elementParams();
+  EXPECT_NEAR(p.vertical_force + vessel.database().rho * vessel.database().g * vessel.displacedVolume(),
+              p.mass * vessel.database().g, 1e-9 * p.mass * vessel.database().g);
+  auto expectError = [](const std::string& yaml, const std::string& part) {
+    const std::string e = errorOf(yaml);
+    EXPECT_NE(e.find(part), std::string::npos) << e;
+  };
+  expectError("platform:\n  pretension: some\n", "s.yaml:2:15: platform.pretension: expected a finite number, got 'some'");
+  expectError("platform:\n  initial_displacement: [0, 1]\n", "platform.initial_displacement: expected a list of 6 numbers");
+  expectError("platform:\n  mode: hydrodynamic\n  pretension: auto\n",
+              "s.yaml:3:15: platform.pretension: expected 0 with mode hydrodynamic");
+}

@@ -59,6 +59,12 @@ struct VesselParams {
   std::optional<Vec6> quadratic_damping;  ///< diagonal, N s^2/m^2, N m s^2/rad^2
   /// Station keeping / mooring linearisation, WAMIT order; replaces the drilling variant's springs.
   std::optional<Mat6> stiffness;
+  /// platform.pretension: a constant vertical force at the reference point, N; pretension_auto:
+  /// the force that balances weight and buoyancy at rest, (m - rho V) g (OpenFAST's AddF0).
+  double pretension = 0.0;
+  bool pretension_auto = false;
+  /// Initial displacement of the reference point [x y z roll pitch yaw], m and rad (platform runs).
+  Vec6 initial_displacement = Vec6::Zero();
   RadiationModel radiation = RadiationModel::StateSpace;
   HydrostaticsModel hydrostatics = HydrostaticsModel::Linear;
   double wave_heading = 0.0;  ///< direction of wave propagation from the x axis, rad

@@ -77,6 +77,8 @@ Vessel::Vessel(const VesselParams& params)
   // the element uses the displaced volume (linear hydrostatics), the damping and the station keeping
   element_params_ = body_;
   element_params_.displaced_volume = displaced_volume_;
+  element_params_.vertical_force =
+      params_.pretension_auto ? (body_.mass - db_.rho * displaced_volume_) * db_.g : params_.pretension;
   hydro_ = std::make_unique<PlatformHydrodynamics>(db_, element_params_, fit_, std::move(o));
   zeros_.assign(hydro_->radiationStates() + 1, 0.0);
   scratch_.assign(hydro_->radiationStates() + 1, 0.0);
