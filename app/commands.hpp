@@ -13,5 +13,6 @@ int cmdCompare(int argc, char** argv);
 int cmdScenario(int argc, char** argv);
 int cmdHydro(int argc, char** argv);
 int hydroHull(int argc, char** argv);  ///< heavesim hydro hull (cmd_hull.cpp)
+int cmdPlatform(int argc, char** argv);
 
 }  // namespace heavesim::app

@@ -32,6 +32,12 @@ struct PlatformParams {
   double k_yaw = 0.0;                      ///< N m/rad
   double c_surge = 0.0, c_sway = 0.0;      ///< station-keeping dampers, N s/m
   double c_yaw = 0.0;                      ///< N m s/rad
+  /// Additional linear stiffness on the displacement (station keeping, mooring linearisation),
+  /// WAMIT order (N/m, N/rad, N m/m, N m/rad); added to the springs above.
+  Mat6 K_linear = Mat6::Zero();
+  /// Constant earth-vertical force at the reference point, N (up positive): a pretension that
+  /// balances weight and buoyancy at rest (OpenFAST HydroDyn's AddF0 heave entry).
+  double vertical_force = 0.0;
 };
 
 /// Throws HydroInputError (source "platform", field name) for impossible values: mass <= 0,
