@@ -1,8 +1,9 @@
 // heavesim rig stiffness [SCENARIO.yaml] [--out FILE]: static analysis of the compensator
 // mechanism along the stroke (effective vertical stiffness including the inclined-cylinder
 // geometry and the rocker arms).
-// heavesim rig calibrate [SCENARIO.yaml]: the piston area and cylinder offset that give the
-// note's efficiency at APV factor 1.0 and a neutral mechanism at factor 1.8.
+// heavesim rig calibrate [SCENARIO.yaml]: the piston area, cylinder offset and rocker pivot height
+// that give the note's efficiency at APV factor 1.0, a neutral mechanism at factor 1.8 and a
+// crown-block amplitude of the note's 8 m case in the nonlinear simulation.
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -89,26 +90,49 @@ int stiffness(int argc, char** argv) {
 int calibrate(int argc, char** argv) {
   po::options_description opts(
       "Usage: heavesim rig calibrate [SCENARIO.yaml] [options]\n"
-      "Solves for dsc.piston_area (m^2) and geometry.cylinder_offset (m), the other values as in the\n"
-      "scenario, such that the linearised passive efficiency at mid-stroke is --efficiency at APV factor\n"
-      "--factor-efficiency and the wave period, and the mid-stroke stiffness vanishes at APV factor\n"
-      "--factor-neutral (the technical note: 96.7 % at 1.0, neutral at 1.8). Prints YAML to paste.\n"
+      "Solves for dsc.piston_area (m^2), geometry.cylinder_offset (m) and geometry.rocker_derrick_pin_z (m),\n"
+      "the other values as in the scenario, such that the linearised passive efficiency at mid-stroke is\n"
+      "--efficiency at APV factor --factor-efficiency and the wave period, the mid-stroke stiffness\n"
+      "vanishes at APV factor --factor-neutral (the technical note: 96.7 % at 1.0, neutral at 1.8), and\n"
+      "the simulated passive efficiency at --wave-amplitude is --amplitude-efficiency (the note's 8 m\n"
+      "case: 1 - 0.0389 / 1.1931); the runs use the scenario's integrator, duration and analysis\n"
+      "window (about 10 runs). Prints YAML to paste.\n"
       "Options");
   opts.add_options()("help,h", "show this help")
       ("efficiency", po::value<double>()->default_value(0.967), "target efficiency, -")
       ("factor-efficiency", po::value<double>()->default_value(1.0), "APV factor of the efficiency target, -")
       ("factor-neutral", po::value<double>()->default_value(1.8), "APV factor where the mechanism is neutral, -")
+      ("wave-amplitude", po::value<double>()->default_value(RigAmplitudeTarget{}.wave_amplitude),
+       "wave amplitude of the third fact, m (0: keep geometry.rocker_derrick_pin_z, fit two facts only)")
+      ("amplitude-efficiency", po::value<double>()->default_value(RigAmplitudeTarget{}.efficiency),
+       "simulated passive efficiency at --wave-amplitude, -")
       ("set", po::value<std::vector<std::string>>()->composing(), "override a scenario key (repeatable)");
   const Parsed p = parse(argc, argv, opts);
   if (p.help) return kOk;
   const double eff = p.vm["efficiency"].as<double>();
   if (!(eff > 0.0 && eff < 1.0)) throw UsageError("--efficiency: expected a value in (0, 1)");
   const Scenario sc = scenarioOf(p.vm);
-  const RigCalibration c = calibrateGeometry(sc.rig, eff, sc.rig.platform.period, p.vm["factor-efficiency"].as<double>(),
-                                             p.vm["factor-neutral"].as<double>());
-  std::cout << std::setprecision(8) << "# calibrated in " << c.iterations << " Newton iterations: efficiency "
-            << c.efficiency << ", stiffness at the neutral factor " << c.stiffness_neutral << " N/m\n"
-            << "dsc:\n  piston_area: " << c.piston_area << "\ngeometry:\n  cylinder_offset: " << c.cylinder_offset << "\n";
+  RigAmplitudeTarget target;
+  target.wave_amplitude = p.vm["wave-amplitude"].as<double>();
+  target.efficiency = p.vm["amplitude-efficiency"].as<double>();
+  if (target.wave_amplitude < 0.0) throw UsageError("--wave-amplitude: expected a value >= 0 m");
+  if (!(target.efficiency > 0.0 && target.efficiency < 1.0)) throw UsageError("--amplitude-efficiency: expected a value in (0, 1)");
+  target.integrator = sc.integrator;
+  target.duration = sc.duration;
+  target.output_step = sc.output_step;
+  target.analysis_start = sc.analysis_start;
+  const RigCalibration c =
+      calibrateGeometry(sc.rig, eff, sc.rig.platform.period, p.vm["factor-efficiency"].as<double>(),
+                        p.vm["factor-neutral"].as<double>(), target.wave_amplitude > 0.0 ? &target : nullptr);
+  std::cout << std::setprecision(8) << "# calibrated in " << c.iterations
+            << (target.wave_amplitude > 0.0 ? " secant steps on the rocker pivot height" : " Newton iterations")
+            << ": linearised efficiency " << c.efficiency << ", stiffness at the neutral factor " << c.stiffness_neutral
+            << " N/m";
+  if (target.wave_amplitude > 0.0)
+    std::cout << ", simulated efficiency at " << target.wave_amplitude << " m waves " << c.amplitude_efficiency;
+  std::cout << "\n"
+            << "dsc:\n  piston_area: " << c.piston_area << "\ngeometry:\n  cylinder_offset: " << c.cylinder_offset
+            << "\n  rocker_derrick_pin_z: " << c.rocker_derrick_pin_z << "\n";
   return kOk;
 }
 

@@ -300,4 +300,11 @@ TEST(Cli, RigStiffnessTable) {
   // the calibrated mechanism at mid-stroke: m (2 pi / T)^2 * 0.033 / 1.033 with m = 188.5 t, T = 10 s
   EXPECT_NEAR(mid_k, 188481.8 * std::pow(2 * M_PI / 10.0, 2) * 0.033 / 1.033, 5.0);
   EXPECT_EQ(run("rig frobnicate").code, 2);
+  // the calibration's third fact: bad amplitude target values are usage errors
+  Result bad = run("rig calibrate --wave-amplitude -1");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.output.find("--wave-amplitude"), std::string::npos) << bad.output;
+  bad = run("rig calibrate --amplitude-efficiency 1.5");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.output.find("--amplitude-efficiency"), std::string::npos) << bad.output;
 }

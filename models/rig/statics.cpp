@@ -8,6 +8,7 @@
 
 #include "models/rig/forces.hpp"
 #include "models/rig/rig.hpp"
+#include "models/rig/run.hpp"
 
 namespace heavesim {
 
@@ -75,8 +76,11 @@ RigLinearResponse linearResponse(const RigParams& p, double wave_period) {
   return r;
 }
 
-RigCalibration calibrateGeometry(const RigParams& base, double efficiency, double wave_period, double factor_efficiency,
-                                 double factor_neutral) {
+namespace {
+
+// The first two facts for a fixed cylinder height: Newton on (piston area, cylinder offset).
+RigCalibration fitTwoFacts(const RigParams& base, double efficiency, double wave_period, double factor_efficiency,
+                           double factor_neutral) {
   // residuals: (efficiency error, neutral stiffness / reference stiffness)
   auto residual = [&](double area, double offset) {
     RigParams p = base;
@@ -109,9 +113,62 @@ RigCalibration calibrateGeometry(const RigParams& base, double efficiency, doubl
   const Eigen::Vector3d r = residual(a, d);
   c.piston_area = a;
   c.cylinder_offset = d;
+  c.rocker_derrick_pin_z = base.geometry.rocker_derrick_pin_z;
   c.efficiency = r[0] + efficiency;
   c.stiffness_neutral = r[2];
   return c;
+}
+
+// The passive efficiency of the nonlinear simulation (no friction, no AHC, rigid string) at the
+// target's wave amplitude for a calibrated set.
+double simulatedEfficiency(const RigParams& base, const RigCalibration& c, const RigAmplitudeTarget& t) {
+  RigParams p = base;
+  p.gas.piston_area = c.piston_area;
+  p.geometry.cylinder_offset = c.cylinder_offset;
+  p.geometry.rocker_derrick_pin_z = c.rocker_derrick_pin_z;
+  p.gas.reference_pressure = 0.0;
+  p.platform.waves = true;
+  p.platform.amplitude = t.wave_amplitude;
+  p.initial_stroke = 0.0;
+  Rig rig(p);
+  const RigRunSummary r = runRig(rig, t.integrator, t.duration, t.output_step, t.analysis_start);
+  if (!r.error.empty()) throw std::runtime_error("rig calibration: the run at " + std::to_string(t.wave_amplitude) +
+                                                 " m waves failed: " + r.error);
+  return r.efficiency;
+}
+
+}  // namespace
+
+RigCalibration calibrateGeometry(const RigParams& base, double efficiency, double wave_period, double factor_efficiency,
+                                 double factor_neutral, const RigAmplitudeTarget* amplitude) {
+  RigParams p = base;
+  p.platform.period = wave_period;
+  if (!amplitude) return fitTwoFacts(p, efficiency, wave_period, factor_efficiency, factor_neutral);
+  // secant on the height of the rocker arms' derrick pivot: for each height the two facts are
+  // fitted, then the simulated efficiency at the target amplitude is compared with the target
+  const auto residual = [&](double z, RigCalibration* out) {
+    p.geometry.rocker_derrick_pin_z = z;
+    RigCalibration c = fitTwoFacts(p, efficiency, wave_period, factor_efficiency, factor_neutral);
+    p.gas.piston_area = c.piston_area;  // warm start of the next height
+    p.geometry.cylinder_offset = c.cylinder_offset;
+    c.amplitude_efficiency = simulatedEfficiency(p, c, *amplitude);
+    *out = c;
+    return c.amplitude_efficiency - amplitude->efficiency;
+  };
+  RigCalibration c0, c1;
+  constexpr double kMaxStep = 0.5;  // m per secant step
+  double z0 = base.geometry.rocker_derrick_pin_z, z1 = z0 - 0.25;
+  double r0 = residual(z0, &c0), r1 = residual(z1, &c1);
+  int outer = 2;
+  while (std::abs(r1) > amplitude->tolerance) {
+    if (++outer > 30 || r1 == r0) throw std::runtime_error("rig calibration (rocker pivot height) did not converge");
+    const double z2 = z1 + std::clamp(-r1 * (z1 - z0) / (r1 - r0), -kMaxStep, kMaxStep);
+    z0 = z1, r0 = r1, c0 = c1;
+    z1 = z2;
+    r1 = residual(z1, &c1);
+  }
+  c1.iterations = outer;
+  return c1;
 }
 
 }  // namespace heavesim

@@ -3,7 +3,10 @@
 // geometry against the technical note.
 #pragma once
 
+#include <cmath>
+
 #include "models/rig/params.hpp"
+#include "solver/integrator.hpp"
 
 namespace heavesim {
 
@@ -18,17 +21,31 @@ struct RigLinearResponse {
 };
 RigLinearResponse linearResponse(const RigParams& p, double wave_period);
 
-/// Calibration of the unknown geometry against the note: finds the piston area and the
-/// cylinder offset (the other parameters as in `base`) such that the linearised efficiency at
-/// APV factor `factor_efficiency` and period `wave_period` is `efficiency`, and the mid-stroke
-/// stiffness vanishes at APV factor `factor_neutral`. Newton iteration on the static analysis of
-/// the mechanism (finite-difference Jacobian). Throws std::runtime_error if it does not converge.
+
+/// Calibration of the unknown geometry against the note: finds the piston area and the cylinder
+/// offset (the other parameters as in `base`) such that the linearised efficiency at APV factor
+/// `factor_efficiency` and period `wave_period` is `efficiency` and the mid-stroke stiffness
+/// vanishes at APV factor `factor_neutral` (Newton iteration on the static analysis of the
+/// mechanism, finite-difference Jacobian). With an amplitude target, also the height a_z of the
+/// rocker arms' derrick pivot (the rocker kinematics set how the response varies with amplitude)
+/// such that the nonlinear simulation's efficiency at the target's wave amplitude is the target's
+/// (the note's 8 m case: crown block 0.0389 m of platform 1.1931 m): a secant iteration on a_z,
+/// the two facts fitted for each. Throws std::runtime_error if it does not converge.
+struct RigAmplitudeTarget {
+  double wave_amplitude = 8.0;                  ///< m
+  double efficiency = 1.0 - 0.0389 / 1.1931;    ///< simulated passive efficiency there, -
+  double tolerance = 2e-6;                      ///< on the efficiency, -
+  IntegratorOptions integrator;                 ///< of the runs (as the default scenario's)
+  double duration = 600.0, output_step = 0.05, analysis_start = 120.0;  ///< s, as the default scenario's
+};
 struct RigCalibration {
-  double piston_area = 0.0, cylinder_offset = 0.0;  ///< m^2, m
-  int iterations = 0;
+  double piston_area = 0.0, cylinder_offset = 0.0, rocker_derrick_pin_z = 0.0;  ///< m^2, m, m
+  int iterations = 0;  ///< Newton iterations (two facts) or secant steps on a_z (with an amplitude target)
   double efficiency = 0.0, stiffness_neutral = 0.0;  ///< achieved (-, N/m)
+  double amplitude_efficiency = NAN;                 ///< simulated at the amplitude target, -
 };
 RigCalibration calibrateGeometry(const RigParams& base, double efficiency = 0.967, double wave_period = 10.0,
-                                 double factor_efficiency = 1.0, double factor_neutral = 1.8);
+                                 double factor_efficiency = 1.0, double factor_neutral = 1.8,
+                                 const RigAmplitudeTarget* amplitude = nullptr);
 
 }  // namespace heavesim
