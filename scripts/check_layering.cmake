@@ -8,12 +8,12 @@
 #     models/vessel/     : solver/, hydro/ (knows nothing of the rig)
 #     models/rig/        : all of the above
 #     models/scenario    : all of the above
-#   app/               : everything
+#   app/               : everything (of validation/, the checks library: validation/checks.hpp)
 set(rules
-  "solver|hydro/|pneumatics/|models/|app/|yaml-cpp|nlohmann|fstream|iostream|cstdio"
-  "hydro|pneumatics/|models/|app/"
-  "pneumatics|hydro/|models/|app/"
-  "models|app/"
+  "solver|hydro/|pneumatics/|models/|app/|validation/|yaml-cpp|nlohmann|fstream|iostream|cstdio"
+  "hydro|pneumatics/|models/|app/|validation/"
+  "pneumatics|hydro/|models/|app/|validation/"
+  "models|app/|validation/"
   "models/input|hydro/|pneumatics/|models/string/|models/seven_body/|models/vessel/|models/rig/|models/scenario"
   "models/string|hydro/|pneumatics/|models/input/|models/seven_body/|models/vessel/|models/rig/|models/scenario"
   "models/seven_body|hydro/|pneumatics/|models/input/|models/string/|models/vessel/|models/rig/|models/scenario"
