@@ -1,7 +1,9 @@
 #include "models/yaml_input.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 namespace heavesim {
@@ -16,6 +18,14 @@ std::string join(std::initializer_list<const char*> items) {
   for (const char* k : items) s += (s.empty() ? "" : ", ") + std::string(k);
   return s;
 }
+}  // namespace
+
+std::string truncateEcho(const std::string& text) {
+  if (text.size() <= kMaxEchoChars) return text;
+  return text.substr(0, kMaxEchoChars) + "... (" + std::to_string(text.size()) + " characters)";
+}
+
+namespace {
 std::string formatNumber(double x) {
   std::ostringstream o;
   o.precision(12);
@@ -36,21 +46,61 @@ InputNode::InputNode(YAML::Node node, std::string path, std::shared_ptr<const st
     : node_(std::move(node)), path_(std::move(path)), file_(std::move(file)) {}
 
 InputNode InputNode::loadFile(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a directory, expected a YAML file");
+  const auto size = std::filesystem::file_size(path, ec);
+  if (!ec && size > kMaxYamlBytes)
+    throw InputError(path + ": " + std::to_string(size) + " bytes, more than the " + std::to_string(kMaxYamlBytes) +
+                     " bytes accepted for a YAML input");
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot open file");
   std::stringstream buf;
   buf << in.rdbuf();
+  if (in.bad()) throw InputError(path + ": read error");
   return loadString(buf.str(), path);
 }
 
+namespace {
+/// Refuses a key given twice in one map, anywhere in the tree (yaml-cpp keeps the first silently).
+void checkDuplicateKeys(const YAML::Node& node, const std::string& file, const std::string& path, int depth) {
+  if (depth > kMaxYamlDepth)
+    throw InputError(prefix(file, node.Mark()) + (path.empty() ? "(top level)" : path) + ": nested more than " +
+                     std::to_string(kMaxYamlDepth) + " levels deep");
+  if (node.IsSequence()) {
+    for (size_t i = 0; i < node.size(); ++i)
+      checkDuplicateKeys(node[i], file, path + "[" + std::to_string(i) + "]", depth + 1);
+  } else if (node.IsMap()) {
+    std::map<std::string, YAML::Mark> seen;
+    for (const auto& kv : node) {
+      const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string();
+      const std::string child = path.empty() ? key : path + "." + key;
+      if (kv.first.IsScalar()) {
+        const auto [it, fresh] = seen.emplace(key, kv.first.Mark());
+        if (!fresh)
+          throw InputError(prefix(file, kv.first.Mark()) + child + ": duplicate key (first given at line " +
+                           std::to_string(it->second.line + 1) + ")");
+      }
+      checkDuplicateKeys(kv.second, file, child, depth + 1);
+    }
+  }
+}
+}  // namespace
+
 InputNode InputNode::loadString(const std::string& text, const std::string& name) {
   auto file = std::make_shared<const std::string>(name);
+  if (text.size() > kMaxYamlBytes)
+    throw InputError(name + ": " + std::to_string(text.size()) + " bytes, more than the " +
+                     std::to_string(kMaxYamlBytes) + " bytes accepted for a YAML input");
   try {
-    YAML::Node root = YAML::Load(text);
+    std::vector<YAML::Node> docs = YAML::LoadAll(text);
+    if (docs.size() > 1)
+      throw InputError(prefix(name, docs[1].Mark()) + "a second YAML document ('---'): one document per file expected");
+    YAML::Node root = docs.empty() ? YAML::Node() : docs[0];
     if (!root.IsDefined() || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+    checkDuplicateKeys(root, name, "", 0);
     return InputNode(root, "", file);
   } catch (const YAML::ParserException& e) {
-    throw InputError(prefix(name, e.mark) + "YAML syntax error: " + e.msg);
+    throw InputError(prefix(name, e.mark) + "YAML syntax error: " + truncateEcho(e.msg));
   }
 }
 
@@ -61,7 +111,7 @@ std::string InputNode::where() const {
 std::string InputNode::describe() const {
   if (!node_.IsDefined()) return "nothing";
   if (node_.IsNull()) return "an empty value";
-  if (node_.IsScalar()) return "'" + node_.Scalar() + "'";
+  if (node_.IsScalar()) return "'" + truncateEcho(node_.Scalar()) + "'";
   if (node_.IsSequence()) return "a list of " + std::to_string(node_.size());
   if (node_.IsMap()) return "a map";
   return "?";

@@ -21,6 +21,17 @@ class InputError : public std::runtime_error {
   explicit InputError(const std::string& what) : std::runtime_error(what) {}
 };
 
+/// Limits of every YAML input read through InputNode (documented in docs/scenario.md): larger
+/// files, deeper nesting are refused with an InputError; echoed values are cut to kMaxEchoChars.
+inline constexpr size_t kMaxYamlBytes = 16u << 20;  // 16 MiB
+inline constexpr int kMaxYamlDepth = 64;
+inline constexpr size_t kMaxEchoChars = 80;
+
+/// `text` cut to kMaxEchoChars characters (with its length) for an error message.
+std::string truncateEcho(const std::string& text);
+
+/// Strict YAML reading: one document per file, no key twice in a map (anywhere), at most
+/// kMaxYamlBytes and kMaxYamlDepth levels; a directory is not a file.
 class InputNode {
  public:
   /// Parses a file (throws InputError naming the file on I/O or syntax errors).

@@ -90,3 +90,38 @@ TEST(ModelFile, ErrorsNameFileLineColumnAndKey) {
 TEST(ModelFile, MissingFileIsAnInputError) {
   EXPECT_THROW(loadModelFile("/nonexistent/model.yaml"), InputError);
 }
+
+// Issue 16: input that yaml-cpp accepts silently is refused by the shared YAML reader
+// (models/yaml_input.hpp), for model files, scenarios and every other YAML input.
+TEST(YamlInput, DuplicateKeysAreRefusedAnywhereInTheTree) {
+  EXPECT_EQ(errorOf("gravity: [0, 0, -9.81]\ngravity: [0, 0, 0]\nbodies: []\n"),
+            "m.yaml:2:1: gravity: duplicate key (first given at line 1)");
+  EXPECT_EQ(errorOf("bodies:\n  - name: a\n    parent: world\n    joint: {type: revolute, axis: [0, 1, 0]}\n"
+                    "    mass: 1.0\n    mass: -5\n"),
+            "m.yaml:6:5: bodies[0].mass: duplicate key (first given at line 5)");
+  EXPECT_EQ(errorOf("waves: {amplitude: 2, amplitude: 8}\n"), "m.yaml:1:23: waves.amplitude: duplicate key (first given at line 1)");
+}
+
+TEST(YamlInput, SecondDocumentDirectoryOversizeAndDeepNestingAreRefused) {
+  EXPECT_EQ(errorOf("bodies: []\n---\nbodies: []\n"),
+            "m.yaml:3:1: a second YAML document ('---'): one document per file expected");
+  try {
+    loadModelFile("/tmp");
+    ADD_FAILURE() << "a directory was read as a model file";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "/tmp: is a directory, expected a YAML file");
+  }
+  const std::string big = "name: '" + std::string(kMaxYamlBytes, 'x') + "'\n";
+  EXPECT_NE(errorOf(big).find("bytes accepted for a YAML input"), std::string::npos) << errorOf(big).substr(0, 200);
+  std::string deep = "bodies: []\nx: ";
+  for (int k = 0; k < kMaxYamlDepth + 5; ++k) deep += "[";
+  for (int k = 0; k < kMaxYamlDepth + 5; ++k) deep += "]";
+  EXPECT_NE(errorOf(deep + "\n").find("levels deep"), std::string::npos) << errorOf(deep + "\n");
+}
+
+TEST(YamlInput, EchoedValuesAreTruncated) {
+  const std::string huge(1 << 20, 'y');
+  const std::string e = errorOf("gravity: " + huge + "\nbodies: []\n");
+  EXPECT_LT(e.size(), 300u) << e.substr(0, 300);
+  EXPECT_NE(e.find("(1048576 characters)"), std::string::npos) << e.substr(0, 300);
+}
