@@ -24,6 +24,6 @@ heavesim_add_tests(vtk_tests SOURCES tests/test_vtk.cpp vtk.cpp common.cpp LIBS 
 target_compile_definitions(vtk_tests PRIVATE HEAVESIM_VERSION="${PROJECT_VERSION}")
 
 heavesim_add_tests(cli_studies_tests SOURCES tests/test_cli_studies.cpp LIBS nlohmann_json::nlohmann_json)
-target_compile_definitions(cli_studies_tests PRIVATE HEAVESIM_EXE="$<TARGET_FILE:heavesim>")
+target_compile_definitions(cli_studies_tests PRIVATE HEAVESIM_EXE="$<TARGET_FILE:heavesim>" HEAVESIM_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
 target_include_directories(cli_studies_tests PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(cli_studies_tests heavesim)

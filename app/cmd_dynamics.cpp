@@ -16,6 +16,8 @@ namespace po = boost::program_options;
 namespace heavesim::app {
 
 namespace {
+/// Above this many velocities the nv x nv mass matrix is printed only with --mass-matrix.
+constexpr int kMassMatrixPrintLimit = 60;
 nlohmann::json toJson(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
 nlohmann::json toJson(const Eigen::MatrixXd& M) {
   nlohmann::json rows = nlohmann::json::array();
@@ -45,7 +47,9 @@ int cmdDynamics(int argc, char** argv) {
       ("v", po::value<std::string>(), "velocities, nv values (default: zero)")
       ("tau", po::value<std::string>(), "applied joint forces, nv values, N m or N (default: zero)")
       ("qdd", po::value<std::string>(), "accelerations for inverse dynamics, nv values (default: the ABA result)")
-      ("passive", "add the model's joint springs and dampers to tau");
+      ("passive", "add the model's joint springs and dampers to tau")
+      ("mass-matrix", ("print the mass matrix also when nv > " + std::to_string(kMassMatrixPrintLimit) +
+                       " (it is printed by default up to that size)").c_str());
   po::variables_map vm;
   if (!parseCommandLine(argc, argv, opts, "model", 1, vm)) return kOk;
   if (!vm.count("model")) throw UsageError("dynamics: missing MODEL.yaml");
@@ -59,7 +63,8 @@ int cmdDynamics(int argc, char** argv) {
   const Eigen::VectorXd qdd = aba(model, data, q, v, tau);
   const Eigen::VectorXd qdd_in = vectorOption(vm, "qdd", qdd, "nv");
   const Eigen::VectorXd tau_id = rnea(model, data, q, v, qdd_in);
-  const Eigen::MatrixXd M = crba(model, data, q);
+  const bool print_matrix = model.nv <= kMassMatrixPrintLimit || vm.count("mass-matrix");
+  const Eigen::MatrixXd M = print_matrix ? crba(model, data, q) : Eigen::MatrixXd();
   const Eigen::VectorXd nle = nonLinearEffects(model, data, q, v);
   nlohmann::json out;
   out["nq"] = model.nq;
@@ -68,7 +73,11 @@ int cmdDynamics(int argc, char** argv) {
   out["v"] = toJson(v);
   out["tau"] = toJson(tau);
   out["qdd"] = toJson(qdd);
-  out["mass_matrix"] = toJson(M);
+  if (print_matrix)
+    out["mass_matrix"] = toJson(M);
+  else
+    out["mass_matrix"] = "omitted: nv = " + std::to_string(model.nv) + " > " + std::to_string(kMassMatrixPrintLimit) +
+                         " (pass --mass-matrix to print it)";
   out["bias_forces"] = toJson(nle);
   out["inverse_dynamics"] = {{"qdd", toJson(qdd_in)}, {"tau", toJson(tau_id)}};
   std::vector<std::string> names;

@@ -74,6 +74,10 @@ void writeCsv(const std::filesystem::path& path, const std::string& text) {
   f.commit();
 }
 
+/// Limits of a fit request: kernel samples per pair (t_max / dt), frequencies of the database.
+constexpr double kMaxKernelSamples = 1e6;
+constexpr int kMinFitFrequencies = 3;
+
 int fit(int argc, char** argv) {
   po::options_description opts(
       "Usage: heavesim hydro fit DATABASE --out DIR [options]\n"
@@ -104,6 +108,13 @@ int fit(int argc, char** argv) {
   if (!(ko.dt > 0.0)) throw UsageError("--kernel-dt: must be positive (s)");
   if (!(ko.t_max > ko.dt)) throw UsageError("--memory: must exceed --kernel-dt (s)");
   if (!(ko.tail_power >= 0.0)) throw UsageError("--tail-power: must be >= 0");
+  if (const double samples = ko.t_max / ko.dt; !(samples <= kMaxKernelSamples))
+    throw UsageError("--memory " + std::to_string(ko.t_max) + " s / --kernel-dt " + std::to_string(ko.dt) + " s gives " +
+                     std::to_string(samples) + " kernel samples (" + std::to_string(samples * 36 * 8 / 1e6) +
+                     " MB), more than " + std::to_string(static_cast<long>(kMaxKernelSamples)));
+  if (db.nfreq() < kMinFitFrequencies)
+    throw UsageError(vm["database"].as<std::string>() + ": " + std::to_string(db.nfreq()) +
+                     " frequencies; a radiation fit needs at least " + std::to_string(kMinFitFrequencies));
   const double d_omega = (db.omega.back() - db.omega.front()) / std::max(1, db.nfreq() - 1);
   if (db.nfreq() > 1 && ko.t_max > std::numbers::pi / d_omega)
     std::cerr << "warning: --memory " << ko.t_max << " s exceeds pi / d_omega = " << std::numbers::pi / d_omega

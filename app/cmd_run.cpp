@@ -49,6 +49,18 @@ void printRigSettings(std::ostream& out, const Scenario& sc, Rig& rig) {
   out << "; " << sc.duration << " s simulated, outputs every " << sc.output_step << " s\n";
 }
 
+/// The outputs of a previous run in `out` go before this run writes (summary.json first): none is
+/// left beside the new summary, and a run that fails leaves no summary claiming success.
+void removeRunOutputs(const fs::path& out) {
+  std::error_code ec;
+  fs::remove(out / "summary.json", ec);
+  if (ec) throw OutputError("cannot remove " + (out / "summary.json").string() + ": " + ec.message());
+  fs::remove(out / "timeseries.csv", ec);
+  for (const char* f : {"heave", "stroke", "gas_pressure", "forces"})
+    for (const char* ext : {".png", ".svg", ".gp"}) fs::remove(out / (std::string(f) + ext), ec);
+  if (fs::is_directory(out / "vtk")) fs::remove_all(out / "vtk", ec);
+}
+
 }  // namespace
 
 int cmdRun(int argc, char** argv) {
@@ -79,6 +91,7 @@ int cmdRun(int argc, char** argv) {
   if (level == Verbosity::Verbose) printRigSettings(std::cerr, sc, rig);
   const std::filesystem::path out = vm["out"].as<std::string>();
   makeOutputDirectory(out);
+  removeRunOutputs(out);
 
   std::unique_ptr<AtomicFile> csv;
   if (sc.write_timeseries) {
@@ -143,11 +156,16 @@ int cmdRun(int argc, char** argv) {
     };
     const char* names[] = {"heave", "stroke", "gas_pressure", "forces"};
     std::string msg;
-    for (int k = 0; k < 4; ++k)
+    const bool gnuplot = gnuplotAvailable();
+    for (int k = 0; k < 4; ++k) {
       if (!renderPlot(ts, plots[k], out / names[k], msg)) {
+        // no gnuplot: a warning; gnuplot there but no plot: an output failure, and no summary.json
+        if (gnuplot) throw OutputError("cannot write " + (out / names[k]).string() + ".png/.svg: " + msg);
         std::cerr << "heavesim run: " << msg << "\n";
         break;
       }
+      for (const char* ext : {".png", ".svg"}) requireNonEmpty(out / (std::string(names[k]) + ext));
+    }
   }
 
   const RigLinearResponse lin = linearResponse(sc.rig, sc.rig.platform.period);

@@ -14,6 +14,7 @@
 #include "app/common.hpp"
 #include "app/plot.hpp"
 #include "app/sweep.hpp"
+#include "models/scenario.hpp"
 
 namespace po = boost::program_options;
 namespace fs = std::filesystem;
@@ -40,14 +41,15 @@ int cmdSweepMerge(int argc, char** argv) {
       "Usage: heavesim sweep merge SHARD_DIR... --out DIR\n"
       "Merges the sweep.csv of the shards of one sweep (heavesim sweep --shard K/N) into DIR/sweep.csv.\n"
       "Options");
-  opts.add_options()("help,h", "show this help")("out,o", po::value<std::string>(), "merged output directory");
+  opts.add_options()("help,h", "show this help")("out,o", po::value<std::string>(), "merged output directory")
+      ("allow-incomplete", "merge even if cases of the grid are missing (unfinished or absent shards)");
   po::variables_map vm;
   if (!parseCommandLine(argc, argv, opts, "dirs", -1, vm)) return kOk;
   if (!vm.count("out")) throw UsageError("sweep merge: --out DIR is required");
   if (!vm.count("dirs")) throw UsageError("sweep merge: no shard directories given");
   std::vector<fs::path> dirs;
   for (const auto& d : vm["dirs"].as<std::vector<std::string>>()) dirs.emplace_back(d);
-  const int rows = mergeSweeps(dirs, vm["out"].as<std::string>());
+  const int rows = mergeSweeps(dirs, vm["out"].as<std::string>(), vm.count("allow-incomplete") > 0);
   std::cout << "heavesim sweep merge: " << rows << " cases from " << dirs.size() << " shards -> "
             << (fs::path(vm["out"].as<std::string>()) / "sweep.csv").string() << "\n";
   return kOk;
@@ -70,7 +72,9 @@ int cmdSweep(int argc, char** argv) {
       ("set", po::value<std::vector<std::string>>(), "fixed override for every case: PATH=VALUE")
       ("out,o", po::value<std::string>(), "sweep directory (created if missing)")
       ("jobs,j", po::value<int>()->default_value(static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))),
-       "cases run in parallel (default: all cores)")
+       ("cases run in parallel (default: all cores; at most " + std::to_string(kMaxJobs) + ")").c_str())
+      ("max-cases", po::value<long>()->default_value(kDefaultMaxCases), "largest grid accepted (cases)")
+      ("case-plots", "render each case's time-series plots (default: none, as with run --no-plots)")
       ("shard", po::value<std::string>(), "run only shard K of N (K/N): cases with index % N == K - 1")
       ("no-plots", "do not render the efficiency plots");
   addVerbosityOptions(opts, "no progress output");
@@ -92,19 +96,30 @@ int cmdSweep(int argc, char** argv) {
   }
   o.out = vm["out"].as<std::string>();
   o.jobs = vm["jobs"].as<int>();
-  if (o.jobs < 1) throw UsageError("--jobs: expected at least 1");
+  o.max_cases = vm["max-cases"].as<long>();
+  if (o.max_cases < 1) throw UsageError("--max-cases: expected at least 1");
+  if (!o.scenario_text.empty()) loadScenarioString(o.scenario_text, o.scenario.string());
+  o.validate_case = [](const std::string& yaml, const std::string& label) {
+    try {
+      loadScenarioString(yaml, label);
+    } catch (const InputError& e) {
+      throw UsageError(std::string("nothing was run or written: ") + e.what());
+    }
+  };
   if (vm.count("shard")) std::tie(o.shard, o.shards) = parseShard(vm["shard"].as<std::string>());
   const Verbosity level = verbosity(vm);
   o.quiet = level == Verbosity::Quiet;
   o.verbose = level == Verbosity::Verbose;
   o.progress_bar = isatty(2) != 0;
   installInterruptHandlers();
-  const SweepOutcome r = runSweep(o, processRunner(selfExecutable(), {}));
+  std::vector<std::string> child_args{"--quiet"};
+  if (!vm.count("case-plots")) child_args.push_back("--no-plots");
+  const SweepOutcome r = runSweep(o, processRunner(selfExecutable(), child_args));
   if (!o.quiet)
     std::cerr << "heavesim sweep: " << r.total << " cases, " << r.skipped << " already done, " << r.ran << " run, "
               << r.failed << " failed" << (r.interrupted ? " (interrupted: rerun the same command to resume)" : "")
               << "\n  " << (o.out / "sweep.csv").string() << "\n";
-  if (r.interrupted) return 130;
+  if (r.interrupted) return kInterrupted;
   if (!vm.count("no-plots") && o.shards == 1) {
     std::string msg;
     for (const auto& p : o.params) {
@@ -116,6 +131,11 @@ int cmdSweep(int argc, char** argv) {
         break;
       }
     }
+  }
+  if (r.table_ok == 0 && r.table_failed > 0) {
+    std::cerr << "heavesim sweep: all " << r.table_failed << " cases failed (see the error column of "
+              << (o.out / "sweep.csv").string() << ")\n";
+    return kAllCasesFailed;
   }
   return kOk;
 }

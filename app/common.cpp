@@ -29,11 +29,22 @@ Eigen::VectorXd parseNumberList(const std::string& text, const std::string& opti
   return Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
 }
 
+namespace {
+/// The reason of a failed stream write: errno when the library kept it, else ENOSPC when the
+/// file system has no room left (streams do not always keep errno), else EIO.
+int streamErrno(const std::filesystem::path& file) {
+  if (errno != 0) return errno;
+  std::error_code ec;
+  const auto space = std::filesystem::space(file.parent_path().empty() ? "." : file.parent_path(), ec);
+  return !ec && space.available < (64u << 10) ? ENOSPC : EIO;
+}
+}  // namespace
+
 AtomicFile::AtomicFile(std::filesystem::path path) : path_(std::move(path)) {
   tmp_ = path_;
   tmp_ += ".tmp";
   out_.open(tmp_, std::ios::out | std::ios::trunc);
-  if (!out_) throw std::runtime_error("cannot write " + tmp_.string() + ": " + std::strerror(errno));
+  if (!out_) throw OutputError("cannot write " + path_.string() + ": " + std::strerror(errno));
   out_.precision(17);
 }
 
@@ -46,18 +57,34 @@ AtomicFile::~AtomicFile() {
 }
 
 void AtomicFile::commit() {
+  errno = 0;
   out_.flush();
-  if (!out_) throw std::runtime_error("write error on " + tmp_.string());
+  const char* inject = std::getenv("HEAVESIM_FAIL_WRITE");
+  if (inject && path_.filename() == inject) {
+    out_.setstate(std::ios::badbit);
+    errno = ENOSPC;
+  }
+  if (!out_) throw OutputError("cannot write " + path_.string() + ": " + std::strerror(streamErrno(tmp_)));
   out_.close();
-  std::filesystem::rename(tmp_, path_);
+  if (!out_) throw OutputError("cannot write " + path_.string() + ": " + std::strerror(streamErrno(tmp_)));
+  std::error_code ec;
+  std::filesystem::rename(tmp_, path_, ec);
+  if (ec) throw OutputError("cannot write " + path_.string() + ": " + ec.message());
   committed_ = true;
+}
+
+void requireNonEmpty(const std::filesystem::path& p) {
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(p, ec);
+  if (ec || size == 0) throw OutputError("cannot write " + p.string() + ": " + (ec ? ec.message() : "empty file"));
 }
 
 void makeOutputDirectory(const std::filesystem::path& dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec || !std::filesystem::is_directory(dir))
-    throw UsageError("--out: cannot create directory '" + dir.string() + "': " + ec.message());
+    throw OutputError("--out: cannot create directory '" + dir.string() + "': " +
+                      (ec ? ec.message() : std::string("a file of that name exists")));
 }
 
 std::string versionString() { return HEAVESIM_VERSION; }

@@ -21,6 +21,16 @@ enum ExitCode : int {
   kBadInput = 2,       ///< bad command line, scenario or data file: nothing was run
   kSolverFailure = 3,  ///< the integrator failed; results up to the failure were written
   kValidationFailed = 4,  ///< `heavesim validate`: a check is outside its tolerance
+  kOutputFailure = 5,  ///< an output file or directory could not be written (full disk, read-only, ...)
+  kAllCasesFailed = 6,  ///< `heavesim sweep`: every case of the sweep failed
+  kInterrupted = 130,  ///< `heavesim sweep` interrupted by SIGINT / SIGTERM (rerun to resume)
+};
+
+/// An output could not be written: the message names the file and the system's reason (exit 5).
+/// Every output of the commands goes through AtomicFile or writeTextAtomic, which throw it.
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 /// Usage error: printed with the command's help hint, exit code 2.
@@ -34,6 +44,8 @@ Eigen::VectorXd parseNumberList(const std::string& text, const std::string& opti
 
 /// A file written to `path.tmp` and renamed onto `path` by commit(): readers never see a
 /// truncated file. Without commit() the temporary is removed.
+/// Failure injection for the I/O tests: with HEAVESIM_FAIL_WRITE=NAME in the environment, every
+/// AtomicFile whose file name (not path) is NAME fails at commit as a full disk would (ENOSPC).
 class AtomicFile {
  public:
   explicit AtomicFile(std::filesystem::path path);
@@ -49,7 +61,10 @@ class AtomicFile {
   bool committed_ = false;
 };
 
-/// Creates the output directory (and parents); UsageError if impossible.
+/// OutputError naming `p` unless it is a non-empty file (an output written by another program).
+void requireNonEmpty(const std::filesystem::path& p);
+
+/// Creates the output directory (and parents); OutputError naming it if impossible.
 void makeOutputDirectory(const std::filesystem::path& dir);
 
 std::string versionString();

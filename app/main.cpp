@@ -1,4 +1,9 @@
 // heavesim: command-line entry point. Dispatches to one function per subcommand.
+#include <sys/prctl.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <iostream>
@@ -39,13 +44,20 @@ void usage(std::ostream& os) {
   for (const Command& c : kCommands) os << "  " << c.name << std::string(12 - std::strlen(c.name), ' ') << c.summary << "\n";
   os << "\nOptions: --help, --version\n"
         "Exit codes: 0 success, 1 internal error, 2 bad input (command line, scenario, data file),\n"
-        "            3 solver failure (results up to the failure are written)\n";
+        "            3 solver failure (results up to the failure are written), 4 validate: a check failed,\n"
+        "            5 output I/O failure (the file is named; no summary.json claims success),\n"
+        "            6 sweep: every case failed, 130 sweep interrupted (rerun to resume)\n";
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace heavesim::app;
+  if (const char* parent = std::getenv("HEAVESIM_SWEEP_PARENT")) {
+    // a sweep's case run: ends when the sweep ends, however it ends (sweep_process.cpp)
+    prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (std::to_string(getppid()) != parent) return kInterrupted;  // the sweep died before prctl
+  }
   if (argc < 2) {
     usage(std::cerr);
     return kBadInput;
@@ -75,6 +87,9 @@ int main(int argc, char** argv) {
     } catch (const heavesim::HydroInputError& e) {
       std::cerr << e.what() << "\n";
       return kBadInput;
+    } catch (const OutputError& e) {
+      std::cerr << "heavesim " << cmd << ": " << e.what() << "\n";
+      return kOutputFailure;
     } catch (const heavesim::IntegrationError& e) {
       std::cerr << "heavesim " << cmd << ": " << e.what() << "\n";
       return kSolverFailure;

@@ -53,8 +53,10 @@ SweepParam parseSweepParam(const std::string& text) {
     if (parts.size() != 3) throw UsageError(opt + ": expected START:STOP:STEP, got '" + rhs + "'");
     const double a = parseNumber(parts[0], opt), b = parseNumber(parts[1], opt), h = parseNumber(parts[2], opt);
     if (!(h > 0.0) || b < a) throw UsageError(opt + ": expected START <= STOP and STEP > 0, got '" + rhs + "'");
-    const long n = std::lround(std::floor((b - a) / h + 1e-9));
-    if (n > 100000) throw UsageError(opt + ": more than 100000 values");
+    const double steps = std::floor((b - a) / h + 1e-9);  // may be huge: compare before converting
+    if (!(steps < 100000.0))
+      throw UsageError(opt + ": '" + rhs + "' gives " + formatValue(steps + 1.0) + " values, more than 100000");
+    const long n = std::lround(steps);
     for (long k = 0; k <= n; ++k) p.values.push_back(formatValue(a + static_cast<double>(k) * h));
   } else {
     std::stringstream ss(rhs);

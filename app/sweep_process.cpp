@@ -31,7 +31,15 @@ CaseRunner processRunner(const fs::path& self, const std::vector<std::string>& e
     posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     posix_spawn_file_actions_adddup2(&fa, 1, 2);
     pid_t pid = 0;
-    const int rc = posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ);
+    // the child dies with the sweep (SIGKILL included): HEAVESIM_SWEEP_PARENT makes it set
+    // PR_SET_PDEATHSIG (main.cpp), so no orphan writes into a case that a resumed sweep reruns
+    std::vector<std::string> env_strings{"HEAVESIM_SWEEP_PARENT=" + std::to_string(getpid())};
+    for (char** e = environ; *e; ++e)
+      if (std::string(*e).rfind("HEAVESIM_SWEEP_PARENT=", 0) != 0) env_strings.emplace_back(*e);
+    std::vector<char*> envp;
+    for (auto& e : env_strings) envp.push_back(e.data());
+    envp.push_back(nullptr);
+    const int rc = posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), envp.data());
     posix_spawn_file_actions_destroy(&fa);
     CaseResult r;
     if (rc != 0) {

@@ -7,6 +7,7 @@
 #include <mutex>
 #include <sstream>
 #include <thread>
+#include <tuple>
 
 #include <yaml-cpp/yaml.h>
 
@@ -43,15 +44,61 @@ void claimSweepDirectory(const SweepOptions& o) {
       throw UsageError("--out: " + o.out.string() +
                        " holds a different sweep (sweep.json differs): choose another directory");
   } else {
-    writeTextAtomic(def_path, nlohmann::json({{"definition", def}}).dump(2) + "\n");
+    writeTextAtomic(def_path,
+                    nlohmann::json({{"definition", def}, {"shard", {o.shard, o.shards}}}).dump(2) + "\n");
+  }
+}
+
+/// The complete scenario of case `c` (YAML, with a comment header naming the case).
+std::string caseScenario(const SweepOptions& o, const YAML::Node& base, const SweepCase& c) {
+  YAML::Node scen = YAML::Clone(base);
+  for (const auto& s : o.sets) applyOverride(scen, s.first, s.second);
+  for (const auto& v : c.values) applyOverride(scen, v.first, v.second);
+  YAML::Emitter em;
+  em << scen;
+  std::string header = "# heavesim sweep case " + std::to_string(c.index) + ":";
+  for (const auto& v : c.values) header += " " + v.first + "=" + v.second;
+  return header + "\n" + em.c_str() + "\n";
+}
+
+std::string caseLabel(const SweepCase& c) {
+  std::string label = caseName(c.index);
+  for (const auto& v : c.values) label += " " + v.first + "=" + v.second;
+  return label;
+}
+
+/// The one validation pass over the whole request, before anything is written: swept paths
+/// unique, the grid within its limit, every case's scenario valid (SweepOptions::validate_case).
+void validateRequest(const SweepOptions& o, const YAML::Node& base) {
+  for (size_t a = 0; a < o.params.size(); ++a) {
+    for (size_t b = 0; b < a; ++b)
+      if (o.params[a].path == o.params[b].path)
+        throw UsageError("--param " + o.params[a].path + ": the same path is swept twice (give all its values in one --param)");
+    for (const auto& s : o.sets)
+      if (s.first == o.params[a].path)
+        throw UsageError("--param " + o.params[a].path + ": also fixed by --set " + s.first + " (choose one)");
+  }
+  double cases = 1.0;
+  for (const auto& p : o.params) cases *= static_cast<double>(p.values.size());
+  if (cases > static_cast<double>(o.max_cases))
+    throw UsageError("sweep: the grid has " + std::to_string(static_cast<long long>(cases)) + " cases, more than the limit of " +
+                     std::to_string(o.max_cases) + " (--max-cases N raises it)");
+  if (o.jobs < 1 || o.jobs > kMaxJobs)
+    throw UsageError("--jobs: expected 1 to " + std::to_string(kMaxJobs) + ", got " + std::to_string(o.jobs));
+  if (!o.validate_case) return;
+  // A shared scenario problem is reported once, not per case: the base with the --set values.
+  for (const SweepCase& c : sweepGrid(o.params)) {
+    if (sweepInterrupted()) return;
+    if (c.index % o.shards != o.shard - 1) continue;
+    o.validate_case(caseScenario(o, base, c), caseLabel(c));
   }
 }
 
 /// The cases of this shard not finished yet, each with its scenario.yaml and case.json written.
-std::vector<SweepCase> prepareCases(const SweepOptions& o, SweepOutcome& outcome) {
-  const YAML::Node base = o.scenario_text.empty() ? YAML::Node(YAML::NodeType::Map) : YAML::Load(o.scenario_text);
+std::vector<SweepCase> prepareCases(const SweepOptions& o, const YAML::Node& base, SweepOutcome& outcome) {
   std::vector<SweepCase> pending;
   for (const SweepCase& c : sweepGrid(o.params)) {
+    if (sweepInterrupted()) break;  // SIGINT / SIGTERM while preparing: stop here
     if (c.index % o.shards != o.shard - 1) continue;
     ++outcome.total;
     const fs::path dir = caseDirectory(o.out, c.index);
@@ -59,20 +106,14 @@ std::vector<SweepCase> prepareCases(const SweepOptions& o, SweepOutcome& outcome
       ++outcome.skipped;
       continue;
     }
-    fs::create_directories(dir);
-    fs::remove(dir / "error.txt");
-    YAML::Node scen = YAML::Clone(base);
-    for (const auto& s : o.sets) applyOverride(scen, s.first, s.second);
-    for (const auto& v : c.values) applyOverride(scen, v.first, v.second);
-    YAML::Emitter em;
-    em << scen;
-    std::string header = "# heavesim sweep case " + std::to_string(c.index) + ":";
+    // the case directory is the sweep's: whatever an interrupted or earlier run left there goes
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+    fs::create_directories(dir, ec);
+    if (ec) throw OutputError("cannot create " + dir.string() + ": " + ec.message());
     nlohmann::json values = nlohmann::json::object();
-    for (const auto& v : c.values) {
-      header += " " + v.first + "=" + v.second;
-      values[v.first] = v.second;
-    }
-    writeTextAtomic(dir / "scenario.yaml", header + "\n" + em.c_str() + "\n");
+    for (const auto& v : c.values) values[v.first] = v.second;
+    writeTextAtomic(dir / "scenario.yaml", caseScenario(o, base, c));
     writeTextAtomic(dir / "case.json", nlohmann::json({{"index", c.index}, {"values", values}}).dump(2) + "\n");
     pending.push_back(c);
   }
@@ -82,9 +123,22 @@ std::vector<SweepCase> prepareCases(const SweepOptions& o, SweepOutcome& outcome
 }  // namespace
 
 SweepOutcome runSweep(const SweepOptions& o, const CaseRunner& runner) {
-  claimSweepDirectory(o);
+  YAML::Node base(YAML::NodeType::Map);
+  if (!o.scenario_text.empty()) {
+    try {
+      base = YAML::Load(o.scenario_text);
+    } catch (const YAML::Exception& e) {
+      throw UsageError(o.scenario.string() + ": YAML syntax error: " + e.msg);
+    }
+  }
+  validateRequest(o, base);
   SweepOutcome outcome;
-  const std::vector<SweepCase> pending = prepareCases(o, outcome);
+  if (sweepInterrupted()) {
+    outcome.interrupted = true;
+    return outcome;
+  }
+  claimSweepDirectory(o);
+  const std::vector<SweepCase> pending = prepareCases(o, base, outcome);
   writeSweepCsv(o.out, o.params);
 
   std::mutex mutex;
@@ -111,9 +165,11 @@ SweepOutcome runSweep(const SweepOptions& o, const CaseRunner& runner) {
   };
   std::atomic<bool> bad_input{false};
   std::string bad_input_message;
-  auto worker = [&]() {
+  std::exception_ptr worker_error;  // the first exception of a worker, rethrown after the join
+  std::atomic<bool> worker_failed{false};
+  auto work = [&]() {
     for (;;) {
-      if (sweepInterrupted() || bad_input) return;
+      if (sweepInterrupted() || bad_input || worker_failed) return;
       const size_t k = next++;
       if (k >= pending.size()) return;
       const SweepCase& c = pending[k];
@@ -132,8 +188,7 @@ SweepOutcome runSweep(const SweepOptions& o, const CaseRunner& runner) {
       }
       ++done_now;
       ++outcome.ran;
-      std::string label = caseName(c.index);
-      for (const auto& v : c.values) label += " " + v.first + "=" + v.second;
+      const std::string label = caseLabel(c);
       if (r.status == CaseResult::Status::BadInput) {
         bad_input = true;
         bad_input_message = r.error;
@@ -145,6 +200,15 @@ SweepOutcome runSweep(const SweepOptions& o, const CaseRunner& runner) {
         report(label + " ok");
       }
       writeSweepCsv(o.out, o.params);
+    }
+  };
+  auto worker = [&]() {  // no exception escapes a worker thread (it would abort the process)
+    try {
+      work();
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (!worker_error) worker_error = std::current_exception();
+      worker_failed = true;
     }
   };
   std::atomic<bool> all_done{false};
@@ -164,7 +228,8 @@ SweepOutcome runSweep(const SweepOptions& o, const CaseRunner& runner) {
   all_done = true;
   watcher.join();
   if (o.progress_bar && !o.quiet) std::cerr << "\n";
-  writeSweepCsv(o.out, o.params);
+  if (worker_error) std::rethrow_exception(worker_error);
+  std::tie(outcome.table_ok, outcome.table_failed) = writeSweepCsv(o.out, o.params);
   outcome.interrupted = sweepInterrupted();
   if (bad_input) throw UsageError("a sweep case has bad input: " + bad_input_message);
   return outcome;

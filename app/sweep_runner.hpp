@@ -26,6 +26,10 @@ struct CaseResult {
 /// Runs one case: writes its outputs into `case_dir` (scenario.yaml already there).
 using CaseRunner = std::function<CaseResult(const std::filesystem::path& case_dir)>;
 
+/// Limits of a sweep request (README): larger grids and more jobs are refused with exit 2.
+inline constexpr long kDefaultMaxCases = 10000;  ///< raised with --max-cases
+inline constexpr int kMaxJobs = 256;
+
 struct SweepOptions {
   std::filesystem::path scenario;  ///< base scenario file ("" = the built-in default)
   std::string scenario_text;       ///< its contents
@@ -34,13 +38,19 @@ struct SweepOptions {
   std::filesystem::path out;
   int jobs = 1;
   int shard = 1, shards = 1;
+  long max_cases = kDefaultMaxCases;         ///< grid size limit (kDefaultMaxCases; --max-cases)
   bool progress_bar = false;       ///< terminal progress bar; plain lines otherwise
   bool quiet = false;
   bool verbose = false;            ///< also a line per case started and finished, above the progress bar
+  /// Checks one case's complete scenario (YAML text; `label` names the case): throws the input
+  /// error. Called for every case of the shard before anything is written (null: no check).
+  std::function<void(const std::string& yaml, const std::string& label)> validate_case;
 };
+
 
 struct SweepOutcome {
   int total = 0, skipped = 0, ran = 0, failed = 0;
+  int table_ok = 0, table_failed = 0;  ///< rows of the final sweep.csv by status
   bool interrupted = false;
 };
 

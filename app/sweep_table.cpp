@@ -57,7 +57,7 @@ const char* kPreferred[] = {"efficiency", "platform_heave_amplitude_m", "crown_b
 
 }  // namespace
 
-void writeSweepCsv(const fs::path& dir, const std::vector<SweepParam>& params) {
+std::pair<int, int> writeSweepCsv(const fs::path& dir, const std::vector<SweepParam>& params) {
   struct Row {
     int index;
     std::string status;
@@ -112,10 +112,22 @@ void writeSweepCsv(const fs::path& dir, const std::vector<SweepParam>& params) {
     out << "\n";
   }
   writeTextAtomic(dir / "sweep.csv", out.str());
+  int ok = 0;
+  for (const Row& r : rows) ok += r.status == "ok";
+  return {ok, static_cast<int>(rows.size()) - ok};
 }
 
-int mergeSweeps(const std::vector<fs::path>& dirs, const fs::path& out) {
+int mergeSweeps(const std::vector<fs::path>& dirs, const fs::path& out, bool allow_incomplete) {
   if (dirs.empty()) throw UsageError("sweep merge: no shard directories given");
+  std::map<int, fs::path> shard_of;  // shard K -> its directory
+  for (size_t a = 0; a < dirs.size(); ++a) {
+    std::error_code ec;
+    if (fs::exists(out) && fs::equivalent(out, dirs[a], ec))
+      throw UsageError("sweep merge: --out " + out.string() + " is one of the shards: choose another directory");
+    for (size_t b = 0; b < a; ++b)
+      if (fs::equivalent(dirs[a], dirs[b], ec))
+        throw UsageError("sweep merge: " + dirs[a].string() + " is given twice");
+  }
   nlohmann::json def;
   std::vector<std::string> header;
   std::map<int, std::map<std::string, std::string>> rows;
@@ -127,6 +139,13 @@ int mergeSweeps(const std::vector<fs::path>& dirs, const fs::path& out) {
     if (def.is_null()) def = j["definition"];
     else if (def != j["definition"])
       throw UsageError("sweep merge: " + d.string() + " comes from a different sweep than " + dirs[0].string());
+    if (j.contains("shard") && j["shard"].is_array() && j["shard"].size() == 2) {
+      const int k = j["shard"][0].get<int>();
+      if (shard_of.count(k) && !allow_incomplete)
+        throw UsageError("sweep merge: " + d.string() + " and " + shard_of[k].string() + " are both shard " +
+                         std::to_string(k) + "/" + std::to_string(j["shard"][1].get<int>()));
+      shard_of[k] = d;
+    }
     std::ifstream in(d / "sweep.csv");
     if (!in) throw UsageError("sweep merge: cannot read " + (d / "sweep.csv").string());
     std::string line;
@@ -139,10 +158,31 @@ int mergeSweeps(const std::vector<fs::path>& dirs, const fs::path& out) {
       const auto f = csvSplit(line);
       std::map<std::string, std::string> r;
       for (size_t k = 0; k < cols.size() && k < f.size(); ++k) r[cols[k]] = f[k];
-      const int idx = std::stoi(f[0]);
+      int idx = -1;
+      try {
+        idx = std::stoi(f[0]);
+      } catch (const std::exception&) {
+        throw UsageError("sweep merge: " + (d / "sweep.csv").string() + ": a row without a case index: '" +
+                         line.substr(0, 80) + "'");
+      }
       if (rows.count(idx) && rows[idx] != r)
         throw UsageError("sweep merge: case " + std::to_string(idx) + " differs between shards");
       rows[idx] = r;
+    }
+  }
+  long grid = 1;
+  for (const auto& p : def.value("params", nlohmann::json::array())) grid *= static_cast<long>(p["values"].size());
+  if (!allow_incomplete) {
+    std::vector<long> missing;
+    for (long c = 0; c < grid; ++c)
+      if (!rows.count(static_cast<int>(c))) missing.push_back(c);
+    if (!missing.empty()) {
+      std::string list;
+      for (size_t k = 0; k < missing.size() && k < 10; ++k) list += (k ? ", " : "") + std::to_string(missing[k]);
+      if (missing.size() > 10) list += ", ...";
+      throw UsageError("sweep merge: " + std::to_string(missing.size()) + " of the " + std::to_string(grid) +
+                       " cases are in no shard's sweep.csv (cases " + list +
+                       "): run the missing shards or resume them, or pass --allow-incomplete");
     }
   }
   makeOutputDirectory(out);

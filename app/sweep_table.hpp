@@ -4,6 +4,7 @@
 #pragma once
 
 #include <filesystem>
+#include <utility>
 #include <vector>
 
 #include "app/sweep_grid.hpp"
@@ -12,11 +13,14 @@ namespace heavesim::app {
 
 /// Rewrites DIR/sweep.csv from the finished cases under DIR/cases (atomically): columns case,
 /// status, the swept parameters, the preferred summary figures, the other scalar summary keys
-/// (sorted), error.
-void writeSweepCsv(const std::filesystem::path& dir, const std::vector<SweepParam>& params);
+/// (sorted), error. Returns the number of rows (ok, failed).
+std::pair<int, int> writeSweepCsv(const std::filesystem::path& dir, const std::vector<SweepParam>& params);
 
 /// Merges the sweep.csv files of shard directories into out/sweep.csv (rows by case index);
-/// the shards must come from the same sweep definition. Returns the number of rows.
-int mergeSweeps(const std::vector<std::filesystem::path>& shard_dirs, const std::filesystem::path& out);
+/// the shards must come from the same sweep definition, each shard once, `out` none of them. Unless
+/// `allow_incomplete`, every case of the grid must be in exactly one shard's table (UsageError
+/// listing the missing cases otherwise). Returns the number of rows.
+int mergeSweeps(const std::vector<std::filesystem::path>& shard_dirs, const std::filesystem::path& out,
+                bool allow_incomplete = false);
 
 }  // namespace heavesim::app

@@ -4,7 +4,8 @@
 set -euo pipefail
 PKGS=(g++ cmake make libsundials-dev libeigen3-dev libsuitesparse-dev
       libboost-program-options-dev libgtest-dev libgmock-dev libbenchmark-dev libyaml-cpp-dev
-      nlohmann-json3-dev gnuplot-nox)
+      nlohmann-json3-dev gnuplot-nox
+      parallel)  # GNU parallel: the sweep-shard test (app/tests, CliSweep.ShardsThroughGnuParallel)
 missing=()
 for p in "${PKGS[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -16,8 +16,9 @@ struct Result {
   std::string output;  // stdout and stderr
 };
 
-inline Result run(const std::string& args) {
-  const std::string cmd = std::string(HEAVESIM_EXE) + " " + args + " 2>&1";
+/// Runs a shell command line (stderr joined to stdout).
+inline Result runShell(const std::string& command) {
+  const std::string cmd = command + " 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
   std::string out;
   std::array<char, 4096> buf{};
@@ -25,6 +26,9 @@ inline Result run(const std::string& args) {
   const int status = p ? pclose(p) : -1;
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
 }
+
+/// Runs `heavesim ARGS`.
+inline Result run(const std::string& args) { return runShell(std::string(HEAVESIM_EXE) + " " + args); }
 
 inline std::filesystem::path tempDir(const std::string& name) {
   auto d = std::filesystem::temp_directory_path() / ("heavesim_cli_" + name + "_" + std::to_string(::getpid()));

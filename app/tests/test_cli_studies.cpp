@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <csignal>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <thread>
 
@@ -13,6 +15,7 @@
 #include "app/tests/cli_harness.hpp"
 
 using heavesim::testcli::run;
+using heavesim::testcli::runShell;
 using heavesim::testcli::tempDir;
 namespace fs = std::filesystem;
 
@@ -198,4 +201,201 @@ TEST(CliRun, PlotsAndVtkAnimation) {
   EXPECT_EQ(run(std::string("run ") + kShort + " --vtk --vtk-step 0 --out " + d2.string()).code, 2);
   fs::remove_all(dir);
   fs::remove_all(d2);
+}
+
+// Issue 16: bad --param values are refused before anything is written, with exit 2.
+TEST(CliSweep, ABadCaseValueLeavesNothingBehind) {
+  const auto dir = tempDir("badvalue");
+  const auto r = run(std::string("sweep ") + kShort + " --param waves.amplitude=2,-1 --out " + dir.string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("waves.amplitude"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir)) << "cases/, sweep.csv, sweep.json left behind";
+  const auto twice = run("sweep --param dsc.apv_factor=1,1.2 --param dsc.apv_factor=1.4 --out " + dir.string());
+  EXPECT_EQ(twice.code, 2) << twice.output;
+  EXPECT_NE(twice.output.find("swept twice"), std::string::npos) << twice.output;
+  const auto jobs = run("sweep --param dsc.apv_factor=1,1.2 --jobs 1000 --out " + dir.string());
+  EXPECT_EQ(jobs.code, 2) << jobs.output;
+  const auto grid = run("sweep --param waves.amplitude=1:1000:0.01 --param dsc.apv_factor=1:2:0.1 --out " + dir.string());
+  EXPECT_EQ(grid.code, 2) << grid.output;
+  EXPECT_NE(grid.output.find("more than the limit of 10000 (--max-cases N raises it)"), std::string::npos) << grid.output;
+  EXPECT_FALSE(fs::exists(dir));
+}
+
+TEST(CliSweep, ASweepWhoseCasesAllFailedExitsSix) {
+  const auto dir = tempDir("allfailed");
+  // a step limit far too small for 40 s: every case fails in the solver
+  const auto r = run(std::string("sweep ") + kShort + " --set integrator.max_steps=10 --param dsc.apv_factor=1,1.2 --jobs 2 --out " +
+                     dir.string());
+  EXPECT_EQ(r.code, 6) << r.output;
+  EXPECT_NE(r.output.find("all 2 cases failed"), std::string::npos) << r.output;
+  // and the cases rendered no plots (child runs get --no-plots unless --case-plots)
+  EXPECT_FALSE(fs::exists(dir / "cases" / "case_00000" / "heave.png"));
+  fs::remove_all(dir);
+}
+
+// Output I/O failures: exit 5 naming the file, no summary.json claiming success (HEAVESIM_FAIL_WRITE
+// makes the named file's write fail as on a full disk; a tmpfs of 200 kB is a real full disk).
+TEST(CliIo, WriteFailuresExitFiveNamingTheFile) {
+  const auto dir = tempDir("iofail");
+  auto r = runShell(std::string("env HEAVESIM_FAIL_WRITE=timeseries.csv ") + HEAVESIM_EXE + " run " + kShort +
+               " --no-plots --out " + dir.string());
+  EXPECT_EQ(r.code, 5) << r.output;
+  EXPECT_NE(r.output.find("cannot write " + (dir / "timeseries.csv").string() + ": No space left on device"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(dir / "summary.json"));
+  // a previous run's summary does not survive a failed rerun
+  ASSERT_EQ(run(std::string("run ") + kShort + " --no-plots --out " + dir.string()).code, 0);
+  ASSERT_TRUE(fs::exists(dir / "summary.json"));
+  r = runShell(std::string("env HEAVESIM_FAIL_WRITE=summary.json ") + HEAVESIM_EXE + " run " + kShort +
+          " --no-plots --out " + dir.string());
+  EXPECT_EQ(r.code, 5) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "summary.json"));
+  // a rerun with the time series off leaves no stale timeseries.csv
+  ASSERT_EQ(run(std::string("run ") + kShort + " --no-plots --out " + dir.string()).code, 0);
+  ASSERT_EQ(run(std::string("run ") + kShort + " --set outputs.timeseries=false --no-plots --out " + dir.string()).code, 0);
+  EXPECT_FALSE(fs::exists(dir / "timeseries.csv"));
+  // sweep: a failing sweep.csv write ends in exit 5, not SIGABRT, and leaves no .tmp
+  const auto sw = tempDir("iofail_sweep");
+  r = runShell(std::string("env HEAVESIM_FAIL_WRITE=sweep.csv ") + HEAVESIM_EXE + " sweep " + kShort +
+          " --param dsc.apv_factor=1,1.2 --jobs 2 --no-plots --out " + sw.string());
+  EXPECT_EQ(r.code, 5) << r.output;
+  EXPECT_NE(r.output.find("cannot write " + (sw / "sweep.csv").string()), std::string::npos) << r.output;
+  for (const auto& e : fs::recursive_directory_iterator(sw)) EXPECT_NE(e.path().extension(), ".tmp") << e.path();
+  // hydro fit: fit.json not written
+  const auto hy = tempDir("iofail_hydro");
+  r = runShell(std::string("env HEAVESIM_FAIL_WRITE=fit.json ") + HEAVESIM_EXE + " hydro fit " + HEAVESIM_SOURCE_ROOT +
+          "/hydro/data/volturnus_s/IEA-15-240-RWT-UMaineSemi.1 --out " + hy.string());
+  EXPECT_EQ(r.code, 5) << r.output;
+  EXPECT_NE(r.output.find("cannot write " + (hy / "fit.json").string()), std::string::npos) << r.output;
+  for (const auto& d : {dir, sw, hy}) fs::remove_all(d);
+}
+
+TEST(CliIo, AFullFilesystemIsReportedForRunSweepAndHydro) {
+  const auto mnt = tempDir("tmpfs");
+  fs::create_directories(mnt);
+  if (std::system(("mount -t tmpfs -o size=200k heavesim_full " + mnt.string() + " 2>/dev/null").c_str()) != 0) {
+    fs::remove_all(mnt);
+    GTEST_SKIP() << "cannot mount a tmpfs here (not root?)";
+  }
+  auto r = run(std::string("run ") + kShort + " --set simulation.output_step=0.01 --no-plots --out " + (mnt / "run").string());
+  EXPECT_EQ(r.code, 5) << r.output;
+  EXPECT_NE(r.output.find("cannot write " + (mnt / "run" / "timeseries.csv").string() + ": No space left on device"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(mnt / "run" / "summary.json"));
+  r = run(std::string("sweep ") + kShort + " --set simulation.output_step=0.01 --param dsc.apv_factor=1,1.2 --jobs 2 --out " +
+          (mnt / "sweep").string());
+  EXPECT_NE(r.code, 134) << r.output;  // SIGABRT before
+  EXPECT_TRUE(r.code == 5 || r.code == 6) << r.code << r.output;
+  std::system(("dd if=/dev/zero of=" + (mnt / "fill").string() + " bs=4k 2>/dev/null").c_str());  // no room left
+  r = run(std::string("hydro fit ") + HEAVESIM_SOURCE_ROOT + "/hydro/data/volturnus_s/IEA-15-240-RWT-UMaineSemi.1 --out " +
+          (mnt / "hydro").string());
+  EXPECT_EQ(r.code, 5) << r.output;
+  EXPECT_FALSE(fs::exists(mnt / "hydro" / "fit.json"));
+  EXPECT_EQ(std::system(("umount " + mnt.string()).c_str()), 0);
+  fs::remove_all(mnt);
+}
+
+namespace {
+/// sweep.csv rows without the run-specific columns (wall time, the case's scenario path), keyed by case.
+std::map<std::string, std::vector<std::string>> comparableRows(const fs::path& csv) {
+  const auto rows = readCsv(csv);
+  std::map<std::string, std::vector<std::string>> out;
+  if (rows.empty()) return out;
+  const int wall = column(rows[0], "wall_time_s"), scen = column(rows[0], "scenario");
+  for (size_t k = 1; k < rows.size(); ++k) {
+    std::vector<std::string> r;
+    for (size_t c = 0; c < rows[k].size(); ++c)
+      if (static_cast<int>(c) != wall && static_cast<int>(c) != scen) r.push_back(rows[k][c]);
+    EXPECT_FALSE(out.count(rows[k][0])) << "case " << rows[k][0] << " twice in " << csv;
+    out[rows[k][0]] = r;
+  }
+  return out;
+}
+const char* kTiny = "--set simulation.duration=20 --set simulation.analysis_start=10 --set platform.ramp_duration=5";
+}  // namespace
+
+// Kill soak: SIGKILL at random moments 20 times, resume each time; the final table has each case
+// once, every row equal to a clean run's.
+TEST(CliSweep, KillSoakResumesToTheCleanTable) {
+  const auto clean = tempDir("soak_clean"), dir = tempDir("soak");
+  const std::string args = std::string("sweep ") + kTiny + " --param dsc.apv_factor=1.0,1.2,1.4 --param waves.amplitude=1,2 " +
+                           "--jobs 2 --no-plots --quiet --out ";
+  ASSERT_EQ(run(args + clean.string()).code, 0);
+  const auto expected = comparableRows(clean / "sweep.csv");
+  ASSERT_EQ(expected.size(), 6u);
+  std::srand(16);
+  for (int kill_no = 0; kill_no < 20; ++kill_no) {
+    const std::string cmd = std::string(HEAVESIM_EXE) + " " + args + dir.string() + " > /dev/null 2>&1 & echo $!";
+    FILE* p = popen(cmd.c_str(), "r");
+    ASSERT_NE(p, nullptr);
+    int pid = 0;
+    ASSERT_EQ(fscanf(p, "%d", &pid), 1);
+    pclose(p);
+    std::this_thread::sleep_for(std::chrono::milliseconds(std::rand() % 400));
+    kill(pid, SIGKILL);
+    for (int k = 0; k < 100 && kill(pid, 0) == 0; ++k) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    // whatever the moment, sweep.csv (if any) parses and every row is a clean run's row
+    if (fs::exists(dir / "sweep.csv"))
+      for (const auto& [c, row] : comparableRows(dir / "sweep.csv")) EXPECT_EQ(row, expected.at(c)) << "kill " << kill_no;
+  }
+  ASSERT_EQ(run(args + dir.string()).code, 0);
+  EXPECT_EQ(comparableRows(dir / "sweep.csv"), expected);
+  for (const auto& e : fs::recursive_directory_iterator(dir)) EXPECT_NE(e.path().extension(), ".tmp") << e.path();
+  fs::remove_all(clean);
+  fs::remove_all(dir);
+}
+
+// Shards through an existing engine: GNU parallel runs the two shards, merge joins them.
+TEST(CliSweep, ShardsThroughGnuParallelMergeToTheSingleMachineTable) {
+  if (std::system("command -v parallel > /dev/null 2>&1") != 0) GTEST_SKIP() << "GNU parallel not installed (scripts/install-deps.sh)";
+  const auto single = tempDir("par_single"), shards = tempDir("par_shards"), merged = tempDir("par_merged");
+  const std::string sweep = std::string("sweep ") + kTiny + " --param dsc.apv_factor=1.0,1.2,1.4 --param waves.amplitude=1,2 " +
+                            "--jobs 1 --no-plots --quiet";
+  ASSERT_EQ(run(sweep + " --out " + single.string()).code, 0);
+  fs::create_directories(shards);
+  const auto r = runShell("parallel --will-cite --halt now,fail=1 -j 2 '" + std::string(HEAVESIM_EXE) + " " + sweep + " --out " +
+                          shards.string() + "/shard_{} --shard {}/2' ::: 1 2");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto m = run("sweep merge " + (shards / "shard_1").string() + " " + (shards / "shard_2").string() + " --out " +
+                     merged.string());
+  ASSERT_EQ(m.code, 0) << m.output;
+  EXPECT_EQ(comparableRows(merged / "sweep.csv"), comparableRows(single / "sweep.csv"));
+  EXPECT_EQ(comparableRows(merged / "sweep.csv").size(), 6u);
+  // one shard alone is incomplete: refused unless --allow-incomplete
+  const auto one = run("sweep merge " + (shards / "shard_1").string() + " --out " + (merged / "one").string());
+  EXPECT_EQ(one.code, 2) << one.output;
+  EXPECT_NE(one.output.find("3 of the 6 cases are in no shard's sweep.csv"), std::string::npos) << one.output;
+  EXPECT_EQ(run("sweep merge " + (shards / "shard_1").string() + " --allow-incomplete --out " + (merged / "one").string()).code, 0);
+  for (const auto& d : {single, shards, merged}) fs::remove_all(d);
+}
+
+namespace {
+/// A chain of `n` revolute pendulum links, as a model file.
+std::string chainModel(int n) {
+  std::string m = "gravity: [0, 0, -9.81]\nbodies:\n";
+  for (int k = 0; k < n; ++k)
+    m += "  - {name: b" + std::to_string(k) + ", parent: " + (k ? "b" + std::to_string(k - 1) : std::string("world")) +
+         ", joint: {type: revolute, axis: [0, 1, 0], position: [0, 0, -1]}, mass: 1, com: [0, 0, -0.5], "
+         "inertia: [0.1, 0.1, 0.01, 0, 0, 0]}\n";
+  return m;
+}
+}  // namespace
+
+TEST(CliDynamics, LargeMassMatricesArePrintedOnlyOnRequest) {
+  const auto dir = tempDir("dyn");
+  fs::create_directories(dir);
+  std::ofstream(dir / "chain.yaml") << chainModel(100);
+  auto r = runShell(std::string(HEAVESIM_EXE) + " dynamics " + (dir / "chain.yaml").string() + " 2>/dev/null");
+  ASSERT_EQ(r.code, 0) << r.output.substr(0, 500);
+  auto j = nlohmann::json::parse(r.output);
+  EXPECT_TRUE(j["mass_matrix"].is_string()) << j["mass_matrix"].dump().substr(0, 200);
+  EXPECT_EQ(j["qdd"].size(), 100u);
+  r = runShell(std::string(HEAVESIM_EXE) + " dynamics " + (dir / "chain.yaml").string() + " --mass-matrix 2>/dev/null");
+  ASSERT_EQ(r.code, 0);
+  j = nlohmann::json::parse(r.output);
+  ASSERT_TRUE(j["mass_matrix"].is_array());
+  EXPECT_EQ(j["mass_matrix"].size(), 100u);
+  fs::remove_all(dir);
 }

@@ -167,10 +167,126 @@ TEST(Sweep, ShardsMergeIntoTheFullTable) {
           });
           mergeSweeps({s1, s3}, merged);
         } catch (const UsageError& e) {
-          EXPECT_NE(std::string(e.what()).find("different sweep"), std::string::npos);
+          EXPECT_NE(std::string(e.what()).find("different sweep"), std::string::npos) << e.what();
           throw;
         }
       },
       UsageError);
   for (const auto& d : {full, s1, s2, s3, merged}) fs::remove_all(d);
+}
+
+// Issue 16: one validation pass over the whole request before anything is written.
+TEST(Sweep, BadRequestsAreRefusedBeforeAnythingIsWritten) {
+  const fs::path dir = freshDir("refused");
+  FakeRunner fake;
+  auto runner = [&](const fs::path& d) { return fake(d); };
+  auto refused = [&](const SweepOptions& o, const std::string& expected) {
+    try {
+      runSweep(o, runner);
+      ADD_FAILURE() << "accepted; expected: " << expected;
+    } catch (const UsageError& e) {
+      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+    }
+    EXPECT_FALSE(fs::exists(dir)) << expected;
+    EXPECT_EQ(fake.calls, 0) << expected;
+  };
+  SweepOptions o = options(dir);
+  o.params.push_back(parseSweepParam("waves.amplitude=4"));
+  refused(o, "--param waves.amplitude: the same path is swept twice");
+  o = options(dir);
+  o.sets.push_back({"waves.amplitude", "3"});
+  refused(o, "--param waves.amplitude: also fixed by --set waves.amplitude");
+  o = options(dir);
+  o.max_cases = 8;
+  refused(o, "the grid has 9 cases, more than the limit of 8 (--max-cases N raises it)");
+  o = options(dir);
+  o.jobs = 1000;
+  refused(o, "--jobs: expected 1 to 256, got 1000");
+  // a case whose scenario is invalid: the whole sweep is refused, no case ran, nothing written
+  o = options(dir);
+  int checked = 0;
+  o.validate_case = [&](const std::string& yaml, const std::string& label) {
+    ++checked;
+    if (YAML::Load(yaml)["waves"]["amplitude"].as<double>() == 8.0) throw UsageError(label + ": bad amplitude");
+  };
+  refused(o, "case_00002 dsc.apv_volume_factor=1 waves.amplitude=8: bad amplitude");
+  EXPECT_EQ(checked, 3);
+}
+
+TEST(Sweep, AnExceptionInAWorkerIsReportedNotAnAbort) {
+  const fs::path dir = freshDir("throwing");
+  std::atomic<int> calls{0};
+  auto runner = [&](const fs::path& d) -> CaseResult {
+    if (++calls == 2) throw OutputError("cannot write " + (d / "summary.json").string() + ": No space left on device");
+    std::ofstream(d / "summary.json") << R"({"efficiency": 0.5})";
+    return CaseResult{};
+  };
+  EXPECT_THROW(runSweep(options(dir), runner), OutputError);  // std::terminate (SIGABRT) before
+  // sweep.csv is the last good table: every row a finished case
+  const auto rows = lines(dir / "sweep.csv");
+  ASSERT_GE(rows.size(), 2u);
+  for (size_t k = 1; k < rows.size(); ++k) EXPECT_NE(rows[k].find(",ok,"), std::string::npos) << rows[k];
+  for (const auto& e : fs::recursive_directory_iterator(dir)) EXPECT_NE(e.path().extension(), ".tmp") << e.path();
+  fs::remove_all(dir);
+}
+
+TEST(Sweep, ARerunCaseStartsFromAnEmptyDirectoryAndTheTableCountsFailures) {
+  const fs::path dir = freshDir("stale");
+  auto failing = [](const fs::path& d) {
+    std::ofstream(d / "timeseries.csv") << "stale\n";
+    return CaseResult{CaseResult::Status::Failed, {}, "diverged"};
+  };
+  SweepOptions o = options(dir);
+  const SweepOutcome r = runSweep(o, [&](const fs::path& d) {
+    const CaseResult c = failing(d);
+    std::ofstream(d / "error.txt") << c.error;
+    return c;
+  });
+  EXPECT_EQ(r.table_ok, 0);
+  EXPECT_EQ(r.table_failed, 9);  // cmd_sweep exits kAllCasesFailed on this
+  // the failed cases are rerun: their directories hold nothing of the previous attempt
+  runSweep(o, [&](const fs::path& d) {
+    EXPECT_FALSE(fs::exists(d / "timeseries.csv")) << d;
+    EXPECT_FALSE(fs::exists(d / "error.txt")) << d;
+    std::ofstream(d / "summary.json") << R"({"efficiency": 0.5})";
+    return CaseResult{};
+  });
+  fs::remove_all(dir);
+}
+
+TEST(Sweep, MergeRefusesIncompleteOrDuplicatedShardsAndAShardAsOutput) {
+  const fs::path s1 = freshDir("m1"), s2 = freshDir("m2"), merged = freshDir("mout");
+  auto ok = [](const fs::path& d) {
+    std::ofstream(d / "summary.json") << R"({"efficiency": 0.5})";
+    return CaseResult{};
+  };
+  SweepOptions o1 = options(s1), o2 = options(s2);
+  o1.shard = 1, o1.shards = 2;
+  o2.shard = 2, o2.shards = 2;
+  runSweep(o1, ok);
+  runSweep(o2, ok);
+  auto refused = [&](const std::vector<fs::path>& dirs, const fs::path& out, const std::string& expected) {
+    try {
+      mergeSweeps(dirs, out);
+      ADD_FAILURE() << "accepted; expected: " << expected;
+    } catch (const UsageError& e) {
+      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+    }
+  };
+  refused({s1}, merged, "4 of the 9 cases are in no shard's sweep.csv (cases 1, 3, 5, 7)");
+  refused({s1, s1}, merged, "is given twice");
+  refused({s1, s2}, s2, "is one of the shards");
+  EXPECT_FALSE(fs::exists(merged));
+  EXPECT_EQ(mergeSweeps({s1}, merged, /*allow_incomplete=*/true), 5);
+  EXPECT_EQ(mergeSweeps({s1, s2}, merged), 9);
+  for (const auto& d : {s1, s2, merged}) fs::remove_all(d);
+}
+
+TEST(Sweep, AHugeRangeIsReportedWithItsSizeNotAsNoValues) {
+  try {
+    parseSweepParam("waves.amplitude=0:1e300:1");
+    ADD_FAILURE() << "accepted";
+  } catch (const UsageError& e) {
+    EXPECT_EQ(std::string(e.what()), "--param waves.amplitude: '0:1e300:1' gives 1e+300 values, more than 100000");
+  }
 }
