@@ -91,6 +91,7 @@ simulation:
   duration: 600              # s
   output_step: 0.05           # s
   analysis_start: 120        # steady-state window for the amplitudes starts here, s
+  max_output_rows: 5000000   # refuse runs with more output rows (duration / output_step)
 integrator:
   method: cvode-bdf          # rk4 | cvode-adams | cvode-bdf | ida
   rtol: 1e-08                # CVODE / IDA relative tolerance

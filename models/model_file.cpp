@@ -1,5 +1,7 @@
 #include "models/model_file.hpp"
 
+#include <cmath>
+
 #include <Eigen/Eigenvalues>
 
 namespace heavesim {
@@ -22,6 +24,7 @@ Joint parseJoint(const InputNode& n) {
   if (type == "revolute" || type == "prismatic") {
     const InputNode axis_node = n["axis"];
     const Vec3 axis = axis_node.asVec3();
+    if (!std::isfinite(axis.norm())) axis_node.fail("an axis vector of finite length (its norm overflows)");
     if (!(axis.norm() > 1e-12)) axis_node.fail("a non-zero axis vector");
     j = type == "revolute" ? Joint::revolute(axis, placement) : Joint::prismatic(axis, placement);
   } else {
@@ -75,12 +78,24 @@ Model parseModel(const InputNode& root) {
       mass_node.fail(joint.type == JointType::Fixed ? "a mass >= 0 kg" : "a mass > 0 kg");
     const Vec3 com = b.optional("com") ? b["com"].asVec3() : Vec3::Zero();
     const Mat3 Ic = b.optional("inertia") ? parseInertia(b["inertia"]) : Mat3::Zero();
+    if (joint.type == JointType::Free || joint.type == JointType::Spherical) {
+      // a rotating joint needs rotational inertia about its origin (else the mass matrix is singular)
+      const Mat3 I_joint = Ic + mass * (com.squaredNorm() * Mat3::Identity() - com * com.transpose());
+      const double min_moment = Eigen::SelfAdjointEigenSolver<Mat3>(I_joint).eigenvalues().minCoeff();
+      if (!(min_moment > 1e-12 * (1.0 + I_joint.norm())))
+        (b.has("inertia") ? b["inertia"] : b["joint"])
+            .failMessage("a " + std::string(joint.type == JointType::Free ? "free" : "spherical") +
+                         " joint's body needs a positive definite rotational inertia about the joint (kg m^2)");
+    }
     const int i = model.addBody(parent, joint, rigidInertia(mass, com, Ic), name);
     if (auto a = b.optional("added_inertia")) {
       const std::vector<double> v = a->asDoubles();
       if (v.size() != 36) a->fail("36 numbers (a 6x6 matrix, row-major, angular first)");
       const Mat6 A = Eigen::Map<const Eigen::Matrix<double, 6, 6, Eigen::RowMajor>>(v.data());
       if (!A.isApprox(A.transpose(), 1e-12 * (1.0 + A.norm()))) a->fail("a symmetric 6x6 matrix");
+      if (!A.allFinite()) a->fail("36 finite numbers");
+      const double min_ev = Eigen::SelfAdjointEigenSolver<Mat6>(0.5 * (A + A.transpose())).eigenvalues().minCoeff();
+      if (min_ev < -1e-12 * (1.0 + A.norm())) a->fail("a positive semi-definite 6x6 matrix (added inertia adds kinetic energy)");
       model.addAddedInertia(i, A);
     }
   }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "hydro/io/wamit.hpp"
@@ -21,7 +22,9 @@ std::string num(double v) {
 }
 
 void requirePositive(const std::string& field, double v, const char* what) {
-  if (!(v > 0.0) || !std::isfinite(v)) throw RigParameterError(field, std::string("expected ") + what + ", got " + num(v));
+  // subnormal values (4.9e-324) count as zero: their reciprocals overflow
+  if (!(v >= std::numeric_limits<double>::min()) || !std::isfinite(v))
+    throw RigParameterError(field, std::string("expected ") + what + ", got " + num(v));
 }
 void requireNonNegative(const std::string& field, double v, const char* what) {
   if (!(v >= 0.0) || !std::isfinite(v)) throw RigParameterError(field, std::string("expected ") + what + ", got " + num(v));
@@ -240,8 +243,11 @@ void validate(const RigParams& p) {
   double vg0 = gas.cylinder_gas_volume * 2.0;
   for (double v : gas.vessel_volumes) vg0 += gas.apv_factor * v;
   if (!(vg0 + 2.0 * gas.piston_area * (lmin - lref) > 0.0))
-    throw RigParameterError("dsc.piston_area", "expected a gas volume that stays > 0 m^3 down to the lower end stop, got " +
-                                                   num(vg0 + 2.0 * gas.piston_area * (lmin - lref)) + " m^3");
+    throw RigParameterError("dsc", "expected a gas volume that stays > 0 m^3 down to the lower end stop: apv_factor " +
+                                       num(gas.apv_factor) + " x vessels + cylinder gas = " + num(vg0) +
+                                       " m^3 at mid-stroke, 2 x piston_area x stroke = " +
+                                       num(2.0 * gas.piston_area * (lref - lmin)) + " m^3 swept, got " +
+                                       num(vg0 + 2.0 * gas.piston_area * (lmin - lref)) + " m^3");
 }
 
 /// The rig's force element; the AHC force and switches are set by the owner before each use.

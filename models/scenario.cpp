@@ -1,5 +1,6 @@
 #include "models/scenario.hpp"
 
+#include <cmath>
 #include <sstream>
 
 namespace heavesim {
@@ -8,6 +9,10 @@ namespace {
 
 void get(const InputNode& n, const char* key, double& v) {
   if (auto c = n.optional(key)) v = c->asDouble();
+}
+/// A number in [lo, hi]: bounds that keep derived quantities (the gains from a bandwidth) finite.
+void get(const InputNode& n, const char* key, double& v, double lo, double hi) {
+  if (auto c = n.optional(key)) v = c->asDouble(lo, hi);
 }
 void get(const InputNode& n, const char* key, bool& v) {
   if (auto c = n.optional(key)) v = c->asBool();
@@ -162,7 +167,7 @@ Scenario parseScenario(const InputNode& root) {
     get(*n, "enabled", a.enabled);
     get(*n, "force_limit", a.force_limit);
     get(*n, "actuator_time_constant", a.actuator_time_constant);
-    get(*n, "bandwidth", r.ahc.bandwidth_hz);
+    get(*n, "bandwidth", r.ahc.bandwidth_hz, 0.0, 1e3);
     get(*n, "damping_ratio", r.ahc.damping_ratio);
     get(*n, "proportional_gain", a.proportional_gain);
     get(*n, "integral_gain", a.integral_gain);
@@ -198,10 +203,11 @@ Scenario parseScenario(const InputNode& root) {
   }
   get(root, "gravity", r.drill_string.gravity);
   if (auto n = section(root, "simulation")) {
-    n->checkKeys({"duration", "output_step", "analysis_start"});
+    n->checkKeys({"duration", "output_step", "analysis_start", "max_output_rows"});
     if (auto c = n->optional("duration")) s.duration = c->asPositive();
     if (auto c = n->optional("output_step")) s.output_step = c->asPositive();
     if (auto c = n->optional("analysis_start")) s.analysis_start = c->asDouble(0.0, 1e300);
+    if (auto c = n->optional("max_output_rows")) s.max_output_rows = c->asInt(1, 1000000000);
   }
   if (auto n = section(root, "integrator")) {
     n->checkKeys({"method", "rtol", "atol", "rk4_step", "max_step", "max_steps", "linear_solver",
@@ -224,7 +230,11 @@ Scenario parseScenario(const InputNode& root) {
     }
     if (auto c = n->optional("multiplier_atol")) s.integrator.multiplier_atol = c->asPositive();
     if (auto c = n->optional("nonlinear_convergence")) s.integrator.ida_nonlinear_convergence = c->asDouble(1e-6, 1.0);
-    if (auto c = n->optional("max_order")) s.integrator.max_order = static_cast<int>(c->asInt(0, 12));
+    if (auto c = n->optional("max_order")) {
+      // CVODE's BDF and IDA stop at order 5, Adams at 12 (CV_ILL_INPUT past that)
+      const bool adams = s.integrator.method == Method::CvodeAdams || s.integrator.method == Method::RK4;
+      s.integrator.max_order = static_cast<int>(c->asInt(0, adams ? 12 : 5));
+    }
     get(*n, "stability_limit_detection", s.integrator.stability_limit_detection);
     if (s.integrator.stability_limit_detection && s.integrator.method != Method::CvodeBdf)
       (*n)["stability_limit_detection"].failMessage(std::string("expected false with integrator.method ") +
@@ -236,6 +246,17 @@ Scenario parseScenario(const InputNode& root) {
   if (auto n = section(root, "outputs")) {
     n->checkKeys({"timeseries"});
     get(*n, "timeseries", s.write_timeseries);
+  }
+  if (const double rows = std::floor(s.duration / s.output_step) + 1.0; !(rows <= static_cast<double>(s.max_output_rows))) {
+    // the request's size before anything runs: rows, the analysis' memory, timeseries.csv on disk
+    const auto n = root.optional("simulation");
+    const InputNode at = !n ? root : n->has("output_step") ? (*n)["output_step"] : n->has("duration") ? (*n)["duration"] : *n;
+    at.failMessage("duration " + fmt(s.duration) + " s / output_step " + fmt(s.output_step) + " s gives " + fmt(rows) +
+                   " output rows (" + fmt(rows * kAnalysisBytesPerRow / 1e6) + " MB of memory" +
+                   (s.write_timeseries ? ", " + fmt(rows * kTimeseriesBytesPerRow / 1e6) + " MB of timeseries.csv"
+                                       : std::string()) +
+                   "), more than simulation.max_output_rows = " + std::to_string(s.max_output_rows) +
+                   " (raise it, or choose a larger output_step)");
   }
   if (auto n = root.optional("simulation"); n && s.analysis_start >= s.duration) {
     const InputNode at = n->has("analysis_start") ? (*n)["analysis_start"] : *n;
@@ -422,6 +443,7 @@ std::string scenarioYaml(const Scenario& s) {
        "  duration: " << fmt(s.duration) << "              # s\n"
        "  output_step: " << fmt(s.output_step) << "           # s\n"
        "  analysis_start: " << fmt(s.analysis_start) << "        # steady-state window for the amplitudes starts here, s\n"
+       "  max_output_rows: " << s.max_output_rows << "   # refuse runs with more output rows (duration / output_step)\n"
        "integrator:\n"
        "  method: " << methodName(s.integrator.method) << "          # rk4 | cvode-adams | cvode-bdf | ida\n"
        "  rtol: " << fmt(s.integrator.rtol) << "                # CVODE / IDA relative tolerance\n"

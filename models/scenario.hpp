@@ -18,6 +18,11 @@
 
 namespace heavesim {
 
+/// Estimated cost of one output row, for the size check of a request (scenario.cpp): the samples
+/// the analysis keeps (time, platform and crown heave, stroke) and a timeseries.csv line.
+inline constexpr double kAnalysisBytesPerRow = 32.0;
+inline constexpr double kTimeseriesBytesPerRow = 250.0;
+
 struct Scenario {
   std::string name = "<built-in default>";  ///< file the scenario came from
   RigParams rig;
@@ -25,6 +30,7 @@ struct Scenario {
   double duration = 600.0;       ///< simulated time, s
   double output_step = 0.05;     ///< output interval, s
   double analysis_start = 120.0; ///< start of the steady-state window for the first-harmonic amplitudes, s
+  long max_output_rows = 5000000; ///< larger requests (duration / output_step + 1) are refused before running
   IntegratorOptions integrator;  ///< method, rtol, atol, dt (RK4 step), max_step
   bool write_timeseries = true;
   Scenario();

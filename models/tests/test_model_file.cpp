@@ -125,3 +125,22 @@ TEST(YamlInput, EchoedValuesAreTruncated) {
   EXPECT_LT(e.size(), 300u) << e.substr(0, 300);
   EXPECT_NE(e.find("(1048576 characters)"), std::string::npos) << e.substr(0, 300);
 }
+
+TEST(ModelFile, ImpossibleJointsAndInertiasAreRefused) {
+  const std::string head = "bodies:\n  - name: a\n    parent: world\n";
+  EXPECT_NE(errorOf(head + "    joint: {type: revolute, axis: [1e308, 1e308, 0]}\n    mass: 1\n")
+                .find("bodies[0].joint.axis: expected an axis vector of finite length (its norm overflows)"),
+            std::string::npos);
+  EXPECT_NE(errorOf(head + "    joint: {type: free}\n    mass: 1\n")
+                .find("bodies[0].joint: a free joint's body needs a positive definite rotational inertia"),
+            std::string::npos);
+  EXPECT_NE(errorOf(head + "    joint: {type: free}\n    mass: 1\n    inertia: [0, 0, 0, 0, 0, 0]\n")
+                .find("bodies[0].inertia: a free joint's body needs"),
+            std::string::npos);
+  std::string neg = "    added_inertia: [";
+  for (int k = 0; k < 36; ++k) neg += std::string(k ? ", " : "") + (k % 7 == 0 ? "-1" : "0");
+  EXPECT_NE(errorOf(head + "    joint: {type: free}\n    mass: 1\n    inertia: [1, 1, 1, 0, 0, 0]\n" + neg + "]\n")
+                .find("bodies[0].added_inertia: expected a positive semi-definite 6x6 matrix"),
+            std::string::npos)
+      << errorOf(head + "    joint: {type: free}\n    mass: 1\n    inertia: [1, 1, 1, 0, 0, 0]\n" + neg + "]\n");
+}

@@ -266,3 +266,30 @@ TEST(Scenario, ElasticDrillStringKeysAreReadAndCheckedAtTheKey) {
   const std::string e8 = errorOf("integrator: {linear_solver: lapack}\n");
   EXPECT_NE(e8.find("integrator.linear_solver: expected one of"), std::string::npos) << e8;
 }
+
+// Issue 16: extreme values refused at their key before anything runs (exit 2), not as a solver
+// failure, bad_alloc or a message about another key.
+TEST(Scenario, ExtremeValuesAreRefusedAtTheirKey) {
+  auto has = [](const std::string& yaml, const std::string& expected) {
+    const std::string e = errorOf(yaml);
+    EXPECT_NE(e.find(expected), std::string::npos) << yaml << " -> " << e;
+  };
+  has("integrator: {method: cvode-bdf, max_order: 12}\n",
+      "s.yaml:1:44: integrator.max_order: expected an integer in [0, 5]");
+  EXPECT_EQ(errorOf("integrator: {method: cvode-adams, max_order: 12}\n"), "(no error)");
+  has("ahc: {bandwidth: 1e300}\n", "ahc.bandwidth: expected a number in [0, 1000]");
+  has("dsc: {piston_area: 4.9e-324}\n", "dsc.piston_area: expected an area > 0 m^2");
+  has("waves: {period: 4.9e-324}\n", "waves.period: expected a period > 0 s");
+  // the size of the request: rows, memory and disk against simulation.max_output_rows
+  has("simulation: {output_step: 1e-9}\n",
+      "s.yaml:1:27: simulation.output_step: duration 600 s / output_step 1e-09 s gives 6e+11 output rows (19200000 MB "
+      "of memory, 150000000 MB of timeseries.csv), more than simulation.max_output_rows = 5000000");
+  has("simulation: {duration: 1e300, output_step: 1}\n", "more than simulation.max_output_rows = 5000000");
+  has("simulation: {output_step: 1e-300}\n", "more than simulation.max_output_rows");
+  has("simulation: {duration: 600, output_step: 1e-5}\noutputs: {timeseries: false}\n",
+      "gives 60000000 output rows (1920 MB of memory), more than");
+  EXPECT_EQ(errorOf("simulation: {duration: 600, output_step: 1e-4, max_output_rows: 7000000}\n"), "(no error)");
+  // a tiny APV factor is reported at dsc with both volumes, not blamed on the piston area
+  has("dsc: {apv_factor: 1e-12}\n", "s.yaml:1:6: dsc: expected a gas volume that stays > 0 m^3 down to the lower end "
+                                    "stop: apv_factor 1e-12 x vessels");
+}
