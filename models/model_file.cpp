@@ -81,7 +81,8 @@ Model parseModel(const InputNode& root) {
     if (joint.type == JointType::Free || joint.type == JointType::Spherical) {
       // a rotating joint needs rotational inertia about its origin (else the mass matrix is singular)
       const Mat3 I_joint = Ic + mass * (com.squaredNorm() * Mat3::Identity() - com * com.transpose());
-      const double min_moment = Eigen::SelfAdjointEigenSolver<Mat3>(I_joint).eigenvalues().minCoeff();
+      const double min_moment =
+          I_joint.allFinite() ? Eigen::SelfAdjointEigenSolver<Mat3>(I_joint).eigenvalues().minCoeff() : 0.0;
       if (!(min_moment > 1e-12 * (1.0 + I_joint.norm())))
         (b.has("inertia") ? b["inertia"] : b["joint"])
             .failMessage("a " + std::string(joint.type == JointType::Free ? "free" : "spherical") +

@@ -92,10 +92,20 @@ InputNode InputNode::loadString(const std::string& text, const std::string& name
     throw InputError(name + ": " + std::to_string(text.size()) + " bytes, more than the " +
                      std::to_string(kMaxYamlBytes) + " bytes accepted for a YAML input");
   try {
-    std::vector<YAML::Node> docs = YAML::LoadAll(text);
-    if (docs.size() > 1)
-      throw InputError(prefix(name, docs[1].Mark()) + "a second YAML document ('---'): one document per file expected");
-    YAML::Node root = docs.empty() ? YAML::Node() : docs[0];
+    // a second document: a '---' line after content (YAML::LoadAll loops forever on some
+    // malformed inputs, found by validation/fuzz_inputs_test.cpp, so the text is scanned)
+    bool content = false;
+    std::istringstream lines(text);
+    int line_no = 0;
+    for (std::string line; std::getline(lines, line);) {
+      ++line_no;
+      const bool marker = line.rfind("---", 0) == 0 && (line.size() == 3 || line[3] == ' ' || line[3] == '\r');
+      if (marker && content)
+        throw InputError(name + ":" + std::to_string(line_no) + ":1: a second YAML document ('---'): one document per file expected");
+      const auto b = line.find_first_not_of(" \t\r");
+      if (!marker && b != std::string::npos && line[b] != '#') content = true;
+    }
+    YAML::Node root = YAML::Load(text);
     if (!root.IsDefined() || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
     checkDuplicateKeys(root, name, "", 0);
     return InputNode(root, "", file);

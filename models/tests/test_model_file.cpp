@@ -104,7 +104,7 @@ TEST(YamlInput, DuplicateKeysAreRefusedAnywhereInTheTree) {
 
 TEST(YamlInput, SecondDocumentDirectoryOversizeAndDeepNestingAreRefused) {
   EXPECT_EQ(errorOf("bodies: []\n---\nbodies: []\n"),
-            "m.yaml:3:1: a second YAML document ('---'): one document per file expected");
+            "m.yaml:2:1: a second YAML document ('---'): one document per file expected");
   try {
     loadModelFile("/tmp");
     ADD_FAILURE() << "a directory was read as a model file";
