@@ -10,11 +10,13 @@
 #include <boost/program_options.hpp>
 #include <nlohmann/json.hpp>
 
+#include "app/commands.hpp"
 #include "app/common.hpp"
 #include "hydro/errors.hpp"
 #include "hydro/io/rao_table.hpp"
 #include "hydro/io/wamit.hpp"
 #include "hydro/platform.hpp"
+#include "models/vessel/volturnus.hpp"
 #include "hydro/retardation.hpp"
 
 namespace po = boost::program_options;
@@ -22,6 +24,7 @@ namespace po = boost::program_options;
 namespace heavesim::app {
 
 int cmdHydro(int argc, char** argv);
+int hydroBem(int argc, char** argv);  // cmd_hydro_bem.cpp
 
 namespace {
 
@@ -293,8 +296,10 @@ int cmdHydro(int argc, char** argv) {
   const std::string usage =
       "Usage: heavesim hydro fit DATABASE --out DIR   (state-space fit of the radiation kernels)\n"
       "       heavesim hydro rao DATABASE --out DIR   (frequency-domain RAOs)\n"
+      "       heavesim hydro bem MESH.gdf --out DIR   (database from a mesh: the panel solver)\n"
+      "       heavesim hydro hull HULL.yaml --out HULL.gdf   (parametric semi-submersible panel mesh)\n"
       "DATABASE: path of a WAMIT .1 file; .3 and .hst are read from beside it. --help after the verb for options.\n";
-  if (argc < 2) throw UsageError("missing verb 'fit' or 'rao'\n" + usage);
+  if (argc < 2) throw UsageError("missing verb 'fit', 'rao', 'bem' or 'hull'\n" + usage);
   const std::string verb = argv[1];
   if (verb == "--help" || verb == "-h") {
     std::cout << usage;
@@ -303,11 +308,14 @@ int cmdHydro(int argc, char** argv) {
   try {
     if (verb == "fit") return fit(argc - 1, argv + 1);
     if (verb == "rao") return rao(argc - 1, argv + 1);
+    if (verb == "bem") return hydroBem(argc - 1, argv + 1);
+    if (verb == "hull") return hydroHull(argc - 1, argv + 1);
   } catch (const HydroInputError& e) {
     std::cerr << e.what() << "\n";
     return kBadInput;
   }
-  throw UsageError("unknown verb '" + verb + "' (expected 'fit' or 'rao')\n" + usage);
+  throw UsageError("unknown verb '" + verb + "' (expected 'fit', 'rao', 'bem' or 'hull')
+" + usage);
 }
 
 }  // namespace heavesim::app

@@ -7,6 +7,8 @@
 #include <vector>
 
 #include "hydro/io/wamit.hpp"
+#include "models/vessel/vessel_ode.hpp"
+#include "models/vessel/volturnus.hpp"
 
 namespace heavesim::validation {
 

@@ -6,7 +6,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "models/rig_platform.hpp"
+#include "models/rig/attached_rao.hpp"
+#include "models/rig/statics.hpp"
 #include "models/scenario.hpp"
 
 namespace heavesim::validation {
