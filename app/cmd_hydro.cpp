@@ -314,8 +314,7 @@ int cmdHydro(int argc, char** argv) {
     std::cerr << e.what() << "\n";
     return kBadInput;
   }
-  throw UsageError("unknown verb '" + verb + "' (expected 'fit', 'rao', 'bem' or 'hull')
-" + usage);
+  throw UsageError("unknown verb '" + verb + "' (expected 'fit', 'rao', 'bem' or 'hull')\n" + usage);
 }
 
 }  // namespace heavesim::app
