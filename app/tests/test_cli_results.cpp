@@ -66,7 +66,7 @@ TEST(CliResults, FailedCompensatorIsFlaggedAndStrictExitsFive) {
   EXPECT_NE(yaml.find("rao_period: 10"), std::string::npos);
   EXPECT_EQ(run("scenario --check " + (d / "scenario.yaml").string()).code, 0);
   const Result strict = run("run " + sets + " --strict -q --out " + (d / "strict").string());
-  EXPECT_EQ(strict.code, 5) << strict.output;
+  EXPECT_EQ(strict.code, 7) << strict.output;
   fs::remove_all(d);
 }
 
@@ -96,7 +96,7 @@ TEST(CliResults, SetWithASpaceIsRefusedWithKeyEqualsValue) {
 TEST(CliResults, HelpListsEveryExitCodeAndDefaultsAsWritten) {
   const Result h = run("--help");
   for (const char* code : {"0 success", "1 internal error", "2 bad input", "3 solver failure", "4 validate",
-                           "5 run --strict", "130 sweep interrupted"})
+                           "5 output I/O failure", "6 sweep: every case failed", "7 run --strict", "130 sweep interrupted"})
     EXPECT_NE(h.output.find(code), std::string::npos) << code;
   // no floating-point noise like 0.96699999999999997 in any help text
   const std::regex noise("[0-9]\\.[0-9]*(0000000|9999999)[0-9]");
