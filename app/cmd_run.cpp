@@ -137,7 +137,7 @@ int cmdRun(int argc, char** argv) {
       ("out,o", po::value<std::string>(), "output directory (created if missing)")
       ("set", po::value<std::vector<std::string>>()->composing(),
        "override a scenario key, e.g. --set waves.amplitude=8 (m) --set dsc.apv_factor=1.4 (repeatable)")
-      ("strict", "exit 5 when the run's status is not ok (any warning or failed check, summary.json warnings)")
+      ("strict", "exit 7 when the run's status is not ok (any warning or failed check, summary.json warnings)")
       ("no-plots", "do not render the PNG/SVG plots (gnuplot) of the time series")
       ("vtk", "write a VTK time series of the mechanism (DIR/vtk/animation.pvd + .vtp frames, earth frame) for ParaView")
       ("vtk-step", po::value<double>()->default_value(0.25, "0.25"), "interval of the VTK frames, s");
