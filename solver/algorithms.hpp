@@ -35,8 +35,7 @@ const Eigen::VectorXd& rnea(const Model& model, Data& data, const ConstVecRef& q
 const Eigen::VectorXd& aba(const Model& model, Data& data, const ConstVecRef& q, const ConstVecRef& v,
                            const ConstVecRef& tau, const Force* f_ext = nullptr);
 
-/// Joint-space mass matrix (composite-rigid-body algorithm, in world coordinates), both triangles:
-/// data.M. Also leaves the body poses in data.X_world_body.
+/// Joint-space mass matrix (composite-rigid-body algorithm), both triangles: data.M.
 const Eigen::MatrixXd& crba(const Model& model, Data& data, const ConstVecRef& q);
 
 /// Bias forces C(q, v) q-dot + g(q) - J^T f_ext (= rnea with qdd = 0): data.nle.

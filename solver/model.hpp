@@ -100,10 +100,10 @@ struct Data {
   std::vector<Motion> c;           ///< velocity-product acceleration v x (S qd), body frame
   // world-frame quantities of the articulated-body algorithm (about the world origin)
   std::vector<Motion> ov, oa, oc;  ///< velocity, acceleration (with the -g root trick), bias
-  std::vector<Motion> oS;          ///< 1-DOF joint axis in world coordinates (ABA, CRBA)
+  std::vector<Motion> oS;          ///< 1-DOF joint axis in world coordinates
   std::vector<Mat6> oSm;           ///< multi-DOF motion subspace in world coordinates (first nv columns)
   std::vector<Force> f;            ///< RNEA body forces / ABA bias forces
-  std::vector<Mat6> IA;            ///< articulated (ABA) / composite (CRBA) inertias, world coordinates
+  std::vector<Mat6> IA;            ///< articulated (ABA) / composite (CRBA) inertias
   std::vector<Force> pA;           ///< articulated bias forces
   std::vector<Vec6> U;             ///< ABA: IA S for 1-DOF joints
   std::vector<double> Dinv;        ///< ABA: 1 / (S^T IA S) for 1-DOF joints
