@@ -238,8 +238,8 @@ int cmdCompare(int argc, char** argv) {
       csv << m.name << "," << (rk4 ? "" : v) << "," << (rk4 ? v : "") << "," << shortest(ec) << ","
           << shortest(ec / crown_scale) << "," << shortest(eh) << "," << shortest(eh / hook_scale) << ","
           << shortest(tr.summary.efficiency) << "," << st.steps << "," << st.rhs_evaluations << ","
-          << st.jacobian_evaluations << "," << shortest(tr.summary.wall_time) << "," << st.jacobian_rhs_evaluations
-          << "," << st.linear_solver_setups << "," << st.linear_solves << "," << shortest(cpu) << "," << states << ",\""
+          << st.jacobian_evaluations << "," << shortest(std::round(tr.summary.wall_time * 1e9) / 1e9) << "," << st.jacobian_rhs_evaluations
+          << "," << st.linear_solver_setups << "," << st.linear_solves << "," << shortest(std::round(cpu * 1e9) / 1e9) << "," << states << ",\""
           << tr.summary.error << "\"\n";
       if (!quiet) {
         char tag[32];

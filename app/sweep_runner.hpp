@@ -50,7 +50,7 @@ struct SweepOptions {
 
 struct SweepOutcome {
   int total = 0, skipped = 0, ran = 0, failed = 0;
-  int table_ok = 0, table_failed = 0;  ///< rows of the final sweep.csv by status
+  int table_ok = 0, table_failed = 0;  ///< rows of the final sweep.csv: runs completed, runs that ended in an error
   bool interrupted = false;
 };
 

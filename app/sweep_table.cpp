@@ -120,9 +120,11 @@ std::pair<int, int> writeSweepCsv(const fs::path& dir, const std::vector<SweepPa
     out << "\n";
   }
   writeTextAtomic(dir / "sweep.csv", out.str());
-  int ok = 0;
-  for (const Row& r : rows) ok += r.status == "ok";
-  return {ok, static_cast<int>(rows.size()) - ok};
+  // cases whose run completed (status ok, warning, or a design check failed) against runs that
+  // ended in an error (solver failure, bad case): the sweep's exit code counts the latter
+  int completed = 0;
+  for (const Row& r : rows) completed += !(r.summary.is_object() && r.summary.contains("error"));
+  return {completed, static_cast<int>(rows.size()) - completed};
 }
 
 int mergeSweeps(const std::vector<fs::path>& dirs, const fs::path& out, bool allow_incomplete) {

@@ -13,7 +13,7 @@ namespace heavesim::app {
 
 /// Rewrites DIR/sweep.csv from the finished cases under DIR/cases (atomically): columns case,
 /// status, the swept parameters, the preferred summary figures, the other scalar summary keys
-/// (sorted), error. Returns the number of rows (ok, failed).
+/// (sorted), error. Returns the number of rows (run completed, run ended in an error).
 std::pair<int, int> writeSweepCsv(const std::filesystem::path& dir, const std::vector<SweepParam>& params);
 
 /// Merges the sweep.csv files of shard directories into out/sweep.csv (rows by case index);

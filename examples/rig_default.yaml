@@ -11,11 +11,11 @@ platform:
   database: bundled        # hydrodynamic: WAMIT .1 (.3, .hst beside it) | bundled (VolturnUS-S)
   mesh: bundled            # hydrodynamic, nonlinear hydrostatics: hull .gdf | bundled
   mass: 20635300        # hydrodynamic: total mass carried by the hull, kg
-  centre_of_mass: [0, 0, -9.058976608]  # body frame (origin: WAMIT reference point), m
-  inertia: [1.626076311e+10, 1.626076311e+10, 2.3667e+10, 0, 0, 0]  # [Ixx, Iyy, Izz, Ixy, Ixz, Iyz] about the centre of mass, kg m^2
-  linear_damping: [348639.4106, 348640.4891, 1464645.714, 1112094435, 1112048792, 779896890.1]  # 6 (diagonal) or 36, WAMIT order: N s/m, N s, N m s/m, N m s/rad
+  centre_of_mass: [0, 0, -9.058976608045437]  # body frame (origin: WAMIT reference point), m
+  inertia: [16260763105.46801, 16260763105.46801, 23667000000, 0, 0, 0]  # [Ixx, Iyy, Izz, Ixy, Ixz, Iyz] about the centre of mass, kg m^2
+  linear_damping: [348639.4106461947, 348640.48908975965, 1464645.714417691, 1112094434.5017147, 1112048792.0654933, 779896890.0741853]  # 6 (diagonal) or 36, WAMIT order: N s/m, N s, N m s/m, N m s/rad
   quadratic_damping: [0, 0, 0, 0, 0, 0]  # diagonal: N s^2/m^2, N m s^2/rad^2
-  stiffness: [91273.58427, 91273.86661, 0, 0, 0, 306264792.6]  # station keeping, 6 or 36: N/m, N/rad, N m/m, N m/rad
+  stiffness: [91273.58426983003, 91273.86660569512, 0, 0, 0, 306264792.5518234]  # station keeping, 6 or 36: N/m, N/rad, N m/m, N m/rad
   pretension: 0  # heavesim platform: constant vertical force, N | auto (balances weight and buoyancy)
   initial_displacement: [0, 0, 0, 0, 0, 0]  # heavesim platform: m, rad
 waves:

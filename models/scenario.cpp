@@ -414,9 +414,15 @@ Scenario parseScenario(const InputNode& root, const std::string& base_dir) {
     // the request's size before anything runs: rows, the analysis' memory, timeseries.csv on disk
     const auto n = root.optional("simulation");
     const InputNode at = !n ? root : n->has("output_step") ? (*n)["output_step"] : n->has("duration") ? (*n)["duration"] : *n;
-    at.failMessage("duration " + fmt(s.duration) + " s / output_step " + fmt(s.output_step) + " s gives " + fmt(rows) +
-                   " output rows (" + fmt(rows * kAnalysisBytesPerRow / 1e6) + " MB of memory" +
-                   (s.write_timeseries ? ", " + fmt(rows * kTimeseriesBytesPerRow / 1e6) + " MB of timeseries.csv"
+    auto approx = [](double v) {  // estimates: three significant digits
+      std::ostringstream o;
+      o.precision(3);
+      o << v;
+      return fmt(std::stod(o.str()));
+    };
+    at.failMessage("duration " + fmt(s.duration) + " s / output_step " + fmt(s.output_step) + " s gives " + approx(rows) +
+                   " output rows (" + approx(rows * kAnalysisBytesPerRow / 1e6) + " MB of memory" +
+                   (s.write_timeseries ? ", " + approx(rows * kTimeseriesBytesPerRow / 1e6) + " MB of timeseries.csv"
                                        : std::string()) +
                    "), more than simulation.max_output_rows = " + std::to_string(s.max_output_rows) +
                    " (raise it, or choose a larger output_step)");

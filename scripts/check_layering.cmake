@@ -2,7 +2,7 @@
 #   solver/            : Eigen and SUNDIALS only, no file I/O
 #   hydro/, pneumatics/: solver/ (hydro/io and pneumatics/io may read files)
 #   models/            : solver/, hydro/, pneumatics/; its rooms, lowest first:
-#     models/input/      : solver/ (readers only)
+#     models/input/      : solver/, hydro/ (readers only: model files, the hull description)
 #     models/string/     : solver/
 #     models/seven_body/ : solver/
 #     models/vessel/     : solver/, hydro/ (knows nothing of the rig)
@@ -14,7 +14,7 @@ set(rules
   "hydro|pneumatics/|models/|app/|validation/"
   "pneumatics|hydro/|models/|app/|validation/"
   "models|app/|validation/"
-  "models/input|hydro/|pneumatics/|models/string/|models/seven_body/|models/vessel/|models/rig/|models/scenario"
+  "models/input|pneumatics/|models/string/|models/seven_body/|models/vessel/|models/rig/|models/scenario"
   "models/string|hydro/|pneumatics/|models/input/|models/seven_body/|models/vessel/|models/rig/|models/scenario"
   "models/seven_body|hydro/|pneumatics/|models/input/|models/string/|models/vessel/|models/rig/|models/scenario"
   "models/vessel|pneumatics/|models/input/|models/string/|models/seven_body/|models/rig/|models/scenario"

@@ -30,7 +30,7 @@ heavesim_add_tests(validation_hydro
 # `heavesim hydro fit|rao|hull` (app/cmd_hydro.cpp, app/cmd_hull.cpp) called in-process
 heavesim_add_tests(validation_hydro_cli
   SOURCES hydro_cli_test.cpp ${PROJECT_SOURCE_DIR}/app/cmd_hydro.cpp ${PROJECT_SOURCE_DIR}/app/cmd_hydro_bem.cpp ${PROJECT_SOURCE_DIR}/app/cmd_hull.cpp ${PROJECT_SOURCE_DIR}/app/common.cpp
-  LIBS heavesim_hydro heavesim_vessel heavesim_hull_file Boost::program_options nlohmann_json::nlohmann_json)
+  LIBS heavesim_hydro heavesim_vessel heavesim_hull_file heavesim_rig Boost::program_options nlohmann_json::nlohmann_json)
 target_compile_definitions(validation_hydro_cli PRIVATE HEAVESIM_VERSION="${PROJECT_VERSION}")
 # work-precision table of validation/README.md (a program, not a test)
 add_executable(seven_body_work_precision seven_body_work_precision.cpp)

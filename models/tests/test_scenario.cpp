@@ -397,6 +397,7 @@ TEST(Scenario, PretensionAndInitialDisplacement) {
   expectError("platform:\n  initial_displacement: [0, 1]\n", "platform.initial_displacement: expected a list of 6 numbers");
   expectError("platform:\n  mode: hydrodynamic\n  pretension: auto\n",
               "s.yaml:3:15: platform.pretension: expected 0 with mode hydrodynamic");
+}
 
 // Issue 16: extreme values refused at their key before anything runs (exit 2), not as a solver
 // failure, bad_alloc or a message about another key.
@@ -413,7 +414,7 @@ TEST(Scenario, ExtremeValuesAreRefusedAtTheirKey) {
   has("waves: {period: 4.9e-324}\n", "waves.period: expected a period > 0 s");
   // the size of the request: rows, memory and disk against simulation.max_output_rows
   has("simulation: {output_step: 1e-9}\n",
-      "s.yaml:1:27: simulation.output_step: duration 600 s / output_step 1e-09 s gives 6e+11 output rows (19200000 MB "
+      "s.yaml:1:27: simulation.output_step: duration 600 s / output_step 1e-09 s gives 600000000000 output rows (19200000 MB "
       "of memory, 150000000 MB of timeseries.csv), more than simulation.max_output_rows = 5000000");
   has("simulation: {duration: 1e300, output_step: 1}\n", "more than simulation.max_output_rows = 5000000");
   has("simulation: {output_step: 1e-300}\n", "more than simulation.max_output_rows");

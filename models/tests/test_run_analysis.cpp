@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "models/rig/run.hpp"
+#include "models/rig/statics.hpp"
 #include "models/scenario.hpp"
 
 using namespace heavesim;
