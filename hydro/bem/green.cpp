@@ -229,7 +229,9 @@ template <class F>
 double pvAtOne(const F& f, double Y) {  // PV int_0^inf f(t)/(t-1) dt, f decaying like e^{tY}
   const double f1 = f(1.0);
   auto g = [&](double t) -> V2 { return {(f(t) - f1) / (t - 1.0), 0.0}; };
-  double s = adaptive(g, 0.0, 1.0, 1e-13)[0] + adaptive(g, 1.0, 2.0, 1e-13)[0];  // PV int_0^2 1/(t-1) = 0
+  // PV int_0^2 1/(t-1) = 0; g's rounding noise (eps f(1) / |t - 1|, from the subtraction) is not seen by
+  // the quadrature's rounding floor, and deeper bisection adds noise (green_finite.cpp): limited to 2^-20
+  double s = adaptive(g, 0.0, 1.0, 1e-13, 20)[0] + adaptive(g, 1.0, 2.0, 1e-13, 20)[0];
   const double tmax = 2.0 + 45.0 / -Y;
   auto h = [&](double t) -> V2 { return {f(t) / (t - 1.0), 0.0}; };
   for (double a = 2.0; a < tmax; a += 0.5) s += adaptive(h, a, a + 0.5, 1e-14)[0];

@@ -303,7 +303,11 @@ double finiteDepthGreenByQuadrature(double nu, double h, double R, double z, dou
   const double res = num(k0) / dden;
   auto f = [&](double k) -> V2 { return {num(k) / den(k), 0.0}; };
   auto g = [&](double k) -> V2 { return {num(k) / den(k) - res / (k - k0), 0.0}; };
-  double s = adaptive(g, 0.0, k0, 1e-13)[0] + adaptive(g, k0, 2.0 * k0, 1e-13)[0];  // PV int_0^{2k0} 1/(k-k0) = 0
+  // PV int_0^{2k0} 1/(k-k0) = 0. g's rounding noise (eps res / |k - k0|, from the subtraction) lies above
+  // the 1e-13 tolerance's share near k0, and each further bisection there adds noise instead of accuracy
+  // (worst test difference 1.46e-8 with 18-21 levels in the Release and the sanitizer builds; 24 levels:
+  // 5.2e-8 at -O1, 30 levels: 2.4e-6 and 40 s): bisection near k0 stops at 2^-20 of k0
+  double s = adaptive(g, 0.0, k0, 1e-13, 20)[0] + adaptive(g, k0, 2.0 * k0, 1e-13, 20)[0];
   const double kmax = std::min(2.0 * k0 + 40.0 / -(z + zeta), 340.0 / h);
   const double dk = 0.5 / std::max(h, R);
   for (double a = 2.0 * k0; a < kmax; a += dk) s += adaptive(f, a, std::min(a + dk, kmax), 1e-14)[0];

@@ -2,6 +2,7 @@
 // Gauss-Kronrod (7/15) for a 2-component integrand, and Gauss-Legendre nodes. Internal header.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <vector>
@@ -22,34 +23,45 @@ constexpr std::array<double, 4> kWg = {0.129484966168869693270611432679082, 0.27
 using V2 = std::array<double, 2>;
 
 template <class F>
-void gk15(const F& f, double a, double b, V2& kronrod, V2& err) {
+void gk15(const F& f, double a, double b, V2& kronrod, V2& err, V2& absolute) {
   const double c = 0.5 * (a + b), h = 0.5 * (b - a);
-  V2 k{0, 0}, g{0, 0};
+  V2 k{0, 0}, g{0, 0}, ka{0, 0};
   const V2 fc = f(c);
   for (int d = 0; d < 2; ++d) {
     k[d] = kWgk[7] * fc[d];
     g[d] = kWg[3] * fc[d];
+    ka[d] = kWgk[7] * std::abs(fc[d]);
   }
   for (int j = 0; j < 7; ++j) {
     const V2 f1 = f(c - h * kXgk[j]), f2 = f(c + h * kXgk[j]);
     for (int d = 0; d < 2; ++d) {
       k[d] += kWgk[j] * (f1[d] + f2[d]);
+      ka[d] += kWgk[j] * (std::abs(f1[d]) + std::abs(f2[d]));
       if (j % 2 == 1) g[d] += kWg[j / 2] * (f1[d] + f2[d]);
     }
   }
   for (int d = 0; d < 2; ++d) {
     kronrod[d] = k[d] * h;
     err[d] = std::abs((k[d] - g[d]) * h);
+    absolute[d] = ka[d] * std::abs(h);
   }
 }
 
+/// Recursive bisection until the Kronrod-Gauss difference of each half is within its share of the
+/// absolute tolerance `tol`, or within the rounding floor 50 eps int |f| of that half (as QUADPACK's
+/// roundoff test): below the floor the difference is rounding noise, and halving the tolerance per level
+/// against it would split every interval down to the depth limit. The floor does not see noise that
+/// comes from cancellation inside f (a subtracted pole: terms far larger than f): such callers pass a
+/// smaller `max_depth`, since past it every interval near the pole would split (2^max_depth evaluations).
 template <class F>
-V2 adaptive(const F& f, double a, double b, double tol, int depth = 0) {
-  V2 k, e;
-  gk15(f, a, b, k, e);
-  if ((e[0] <= tol && e[1] <= tol) || depth > 40) return k;
+V2 adaptive(const F& f, double a, double b, double tol, int max_depth = 40, int depth = 0) {
+  V2 k, e, m;
+  gk15(f, a, b, k, e, m);
+  constexpr double kFloor = 50.0 * 2.220446049250313e-16;
+  const bool done = e[0] <= std::max(tol, kFloor * m[0]) && e[1] <= std::max(tol, kFloor * m[1]);
+  if (done || depth >= max_depth) return k;
   const double c = 0.5 * (a + b);
-  const V2 l = adaptive(f, a, c, 0.5 * tol, depth + 1), r = adaptive(f, c, b, 0.5 * tol, depth + 1);
+  const V2 l = adaptive(f, a, c, 0.5 * tol, max_depth, depth + 1), r = adaptive(f, c, b, 0.5 * tol, max_depth, depth + 1);
   return {l[0] + r[0], l[1] + r[1]};
 }
 
