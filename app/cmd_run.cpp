@@ -323,7 +323,8 @@ int cmdRun(int argc, char** argv) {
   s["max_constraint_residual"] = r.max_constraint_residual;
   s["end_stop_hits"] = r.end_stop_hits.size();
   nlohmann::json hits = nlohmann::json::array();
-  for (const EndStopHit& h : r.end_stop_hits) hits.push_back({{"t_s", h.time}, {"stop", h.upper ? "upper" : "lower"}});
+  for (const EndStopHit& h : r.end_stop_hits)
+    hits.push_back({{"t_s", h.time}, {"stop", h.upper ? "upper" : "lower"}, {"between_samples", h.between_samples}});
   s["end_stop_hit_list"] = hits;
   nlohmann::json warnings = nlohmann::json::array();
   std::string codes;
