@@ -13,6 +13,7 @@
 // three meshes. Table in hydro/bem/README.md.
 //   bem_hemisphere --convergence KA N1 N2 N3 [--jobs J]
 // the same at one K a of Hulme's tables (K a < 2.5, no lid): heave and surge A and B.
+// Any mode: --formulation source|potential (BemOptions::formulation; potential: no lid).
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -31,8 +32,11 @@ using namespace heavesim::validation;
 
 namespace {
 
+BemOptions::Formulation gFormulation = BemOptions::Formulation::Source;
+
 int limits(const std::vector<int>& ns, double depth, int base) {
   BemOptions o;
+  o.formulation = gFormulation;
   o.rho = 1000.0;
   o.g = 9.81;
   o.depth = depth;
@@ -72,6 +76,7 @@ int limits(const std::vector<int>& ns, double depth, int base) {
 /// extrapolation of the finest three against Hulme.
 int convergence(double ka, const std::vector<int>& ns, int jobs) {
   BemOptions o;
+  o.formulation = gFormulation;
   o.rho = 1000.0;
   o.g = 9.81;
   o.jobs = jobs;
@@ -113,6 +118,18 @@ int convergence(double ka, const std::vector<int>& ns, int jobs) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  for (int i = 1; i + 1 < argc; ++i)  // --formulation F anywhere: taken out of argv
+    if (std::string(argv[i]) == "--formulation") {
+      const std::string f = argv[i + 1];
+      if (f != "source" && f != "potential") {
+        std::fprintf(stderr, "--formulation: expected source or potential, got '%s'\n", f.c_str());
+        return 2;
+      }
+      gFormulation = f == "potential" ? BemOptions::Formulation::Potential : BemOptions::Formulation::Source;
+      for (int k = i; k + 2 < argc + 1; ++k) argv[k] = argv[k + 2];
+      argc -= 2;
+      break;
+    }
   if (argc > 2 && std::string(argv[1]) == "--convergence") {
     std::vector<int> ns;
     int jobs = 1;
@@ -142,8 +159,10 @@ int main(int argc, char** argv) {
     else if (a == "--jobs" && i + 1 < argc) jobs = std::atoi(argv[++i]);
     else (pos++ == 0 ? nt : nphi) = std::atoi(argv[i]);
   }
+  if (gFormulation == BemOptions::Formulation::Potential) lid = false;
   const PanelMesh m = hemisphereMesh(1.0, nt, nphi, true, lid);
   BemOptions o;
+  o.formulation = gFormulation;
   o.rho = 1000.0;
   o.g = 9.81;
   o.jobs = jobs;

@@ -9,6 +9,8 @@
 // panel size: mesh-convergence study, hydro/bem/README.md); --limits solves only the zero- and
 // infinite-frequency added mass and compares them with WAMIT's PER = -1 and 0 rows; --mesh PATH solves
 // another .gdf instead (e.g. a `heavesim hydro hull` family at several panel sizes; with --limits only).
+// --formulation source|potential: the solver's formulation (BemOptions::formulation; potential: no lid,
+// as --no-lid).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -34,6 +36,7 @@ int main(int argc, char** argv) {
   std::string from;
   int refine = 1;
   bool only_limits = false;
+  BemOptions::Formulation formulation = BemOptions::Formulation::Source;
   std::string mesh_path = dir + "IEA-15-240-RWT.gdf";
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -41,6 +44,16 @@ int main(int argc, char** argv) {
     if (a == "--limits") { only_limits = true; continue; }
     if (a == "--mesh" && i + 1 < argc) {
       mesh_path = argv[++i];
+      continue;
+    }
+    if (a == "--formulation" && i + 1 < argc) {
+      const std::string f = argv[++i];
+      if (f != "source" && f != "potential") {
+        std::fprintf(stderr, "--formulation: expected source or potential, got '%s'\n", f.c_str());
+        return 2;
+      }
+      formulation = f == "potential" ? BemOptions::Formulation::Potential : BemOptions::Formulation::Source;
+      if (f == "potential") lid = false;
       continue;
     }
     if (a == "--refine" && i + 1 < argc) {
@@ -67,9 +80,11 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (refine > 1) mesh = refinedMesh(mesh, refine);
-  std::printf("mesh: %d panels (%d body, %d lid), ISX %d ISY %d, water depth %g m\n", mesh.size(), mesh.bodyCount(),
-              mesh.size() - mesh.bodyCount(), mesh.isx, mesh.isy, depth);
+  std::printf("mesh: %d panels (%d body, %d lid), ISX %d ISY %d, water depth %g m, %s formulation%s\n", mesh.size(),
+              mesh.bodyCount(), mesh.size() - mesh.bodyCount(), mesh.isx, mesh.isy, depth,
+              formulation == BemOptions::Formulation::Potential ? "potential" : "source", lid ? "" : ", no lid");
   BemOptions o;
+  o.formulation = formulation;
   o.use_lid = lid;
   o.depth = depth;
   o.jobs = jobs;

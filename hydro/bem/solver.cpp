@@ -113,10 +113,14 @@ int quadPoints(const Panel& p, Vec3* x, double* w) {
 
 enum class Kind { Wave, Zero, Infinite };
 
-/// int_P G(x, xi) dS and its gradient in x.
+/// int_P G(x, xi) dS, its gradient in x and (if asked for) int_P grad_xi G dS, the gradient in the
+/// source point (the potential formulation's dipoles: D = n_P . gxi). Every Rankine-type term is a
+/// function of (evaluation point - xi), so its gxi is minus the gradient at the evaluation point;
+/// terms in z + zeta (the images in z = 0, the wave part) keep their z-derivative.
 struct Influence {
   cdouble s;
   Eigen::Matrix<cdouble, 3, 1> grad;
+  Eigen::Matrix<cdouble, 3, 1> gxi = Eigen::Matrix<cdouble, 3, 1>::Zero();
 };
 
 /// The sea bed in the limits (finite depth h): the images m != 0 of the layer -h < z < 0, added to out.
@@ -130,7 +134,7 @@ struct Influence {
 /// centroid in closed form: Euler-Maclaurin (zero frequency: the integral of the tail, + g/2 - g'/12)
 /// and Boole (infinite: (-1)^M (g/2 - g'/4)) summation, g(t) = 1/sqrt(R^2 + (2ht -+ d)^2).
 constexpr int kBedImages = 8;
-void addBedImages(const Panel& p, const Vec3& x, bool infinite, double h, Influence& out) {
+void addBedImages(const Panel& p, const Vec3& x, bool infinite, double h, Influence& out, bool xi) {
   for (int m = -kBedImages; m <= kBedImages; ++m) {
     if (m == 0) continue;
     const double sa = infinite ? (m % 2 == 0 ? 1.0 : -1.0) : 1.0, sb = infinite ? -sa : 1.0;
@@ -138,12 +142,14 @@ void addBedImages(const Panel& p, const Vec3& x, bool infinite, double h, Influe
     const RankineIntegral b = rankine(p, Vec3(x.x(), x.y(), 2.0 * m * h - x.z()));
     out.s += sa * a.phi + sb * b.phi - (infinite ? 0.0 : p.area / (h * std::abs(m)));
     out.grad += (sa * a.grad + sb * Vec3(b.grad.x(), b.grad.y(), -b.grad.z())).cast<cdouble>();
+    if (xi) out.gxi -= (sa * a.grad + sb * b.grad).cast<cdouble>();
   }
   // tails |m| >= M from the centroid: the vertical offsets d = z - zeta (images of xi) and z + zeta
   // (of xi'), the images at 2mh - d for m >= M and at -(2mh + d) for m <= -M
   const int M = kBedImages + 1;
   const double dx = x.x() - p.centroid.x(), dy = x.y() - p.centroid.y(), R = std::hypot(dx, dy);
   double s = 0.0, sR = 0.0, sz = 0.0;  // the tail and its derivatives in R and z (per unit area)
+  double szeta = 0.0;                   // and in zeta: family 0 (z - zeta) -d/dz, family 1 (z + zeta) +d/dz
   for (int fam = 0; fam < 2; ++fam) {
     const double d = fam == 0 ? x.z() - p.centroid.z() : x.z() + p.centroid.z();
     const double sgn = infinite ? (fam == 0 ? 1.0 : -1.0) * (M % 2 == 0 ? 1.0 : -1.0) : 1.0;
@@ -151,10 +157,12 @@ void addBedImages(const Panel& p, const Vec3& x, bool infinite, double h, Influe
       const double du = side == 0 ? -1.0 : 1.0, u = 2.0 * M * h + du * d;
       const double q = std::sqrt(u * u + R * R), g = 1.0 / q, gp = -2.0 * h * u / (q * q * q);  // g, dg/dt at t = M
       const double g_u = -u / (q * q * q), g_R = -R / (q * q * q);
+      const double fz = fam == 0 ? -1.0 : 1.0;
       if (infinite) {
         s += sgn * (0.5 * g - 0.25 * gp);
         sR += sgn * 0.5 * g_R;
         sz += sgn * 0.5 * g_u * du;
+        szeta += fz * sgn * 0.5 * g_u * du;
       } else {
         // int_M^inf [g(t) - 1/(2ht)] dt = (ln(4hM) - ln(u + q)) / (2h), then + g_M/2 - g'_M/12 of the
         // summand g(t) - 1/(2ht) (its 1/(2ht) part: 1/(4hM) and +1/(24 h M^2))
@@ -163,6 +171,7 @@ void addBedImages(const Panel& p, const Vec3& x, bool infinite, double h, Influe
         const double l_u = -1.0 / (2.0 * h * q), l_R = -R / (2.0 * h * q * (u + q));  // d/du, d/dR of the log term
         sR += l_R + 0.5 * g_R;
         sz += (l_u + 0.5 * g_u) * du;
+        szeta += fz * (l_u + 0.5 * g_u) * du;
       }
     }
   }
@@ -170,12 +179,17 @@ void addBedImages(const Panel& p, const Vec3& x, bool infinite, double h, Influe
   if (R > 0.0) {
     out.grad.x() += p.area * sR * dx / R;
     out.grad.y() += p.area * sR * dy / R;
+    if (xi) {
+      out.gxi.x() -= p.area * sR * dx / R;
+      out.gxi.y() -= p.area * sR * dy / R;
+    }
   }
   out.grad.z() += p.area * sz;
+  if (xi) out.gxi.z() += p.area * szeta;
 }
 
 Influence influence(const Panel& p, const Vec3& x, Kind kind, double K, const FiniteDepthGreen* fd,
-                    double depth = std::numeric_limits<double>::infinity()) {
+                    double depth = std::numeric_limits<double>::infinity(), bool xi = false) {
   Influence out;
   const RankineIntegral r1 = rankine(p, x);
   const Vec3 xr(x.x(), x.y(), -x.z());
@@ -184,8 +198,9 @@ Influence influence(const Panel& p, const Vec3& x, Kind kind, double K, const Fi
   const Vec3 g2(r2.grad.x(), r2.grad.y(), -r2.grad.z());
   out.s = r1.phi + si * r2.phi;
   out.grad = (r1.grad + si * g2).cast<cdouble>();
+  if (xi) out.gxi = -(r1.grad + si * r2.grad).cast<cdouble>();
   if (kind != Kind::Wave) {
-    if (std::isfinite(depth)) addBedImages(p, x, kind == Kind::Infinite, depth, out);
+    if (std::isfinite(depth)) addBedImages(p, x, kind == Kind::Infinite, depth, out, xi);
     return out;
   }
   Vec3 qx[4];
@@ -209,8 +224,13 @@ Influence influence(const Panel& p, const Vec3& x, Kind kind, double K, const Fi
       const cdouble gr = K2 * qw[q] * w.g_x / R;
       out.grad.x() += gr * dx;
       out.grad.y() += gr * dy;
+      if (xi) {
+        out.gxi.x() -= gr * dx;
+        out.gxi.y() -= gr * dy;
+      }
     }
     out.grad.z() += K2 * qw[q] * w.g;  // dGw/dY = Gw + 2/rho: the 2/rho part below, exactly
+    if (xi) out.gxi.z() += K2 * qw[q] * w.g;  // a function of z + zeta
     if (fd) {  // finite depth: G = G_inf + C, C regular
       const FiniteDepthCorrection c = fd->eval(R, x.z(), qx[q].z());
       out.s += qw[q] * c.c;
@@ -220,9 +240,18 @@ Influence influence(const Panel& p, const Vec3& x, Kind kind, double K, const Fi
         out.grad.y() += gr * dy;
       }
       out.grad.z() += qw[q] * c.c_z;
+      if (xi) {  // C is symmetric in (z, zeta): dC/dzeta (R, z, zeta) = dC/dz (R, zeta, z)
+        if (R > 0.0) {
+          const cdouble gr = qw[q] * c.c_R / R;
+          out.gxi.x() -= gr * dx;
+          out.gxi.y() -= gr * dy;
+        }
+        out.gxi.z() += qw[q] * fd->eval(R, qx[q].z(), x.z()).c_z;
+      }
     }
   }
   out.grad.z() += 2.0 * K * r2.phi;  // K^2 (2 / (K r')) integrated exactly
+  if (xi) out.gxi.z() += 2.0 * K * r2.phi;
   return out;
 }
 
@@ -238,6 +267,7 @@ struct System {
   std::vector<bool> factored;
   int rhs_per_class = 6;  // right-hand sides expected per class: LU pays off beyond ~n / 120
   BemOptions::LinearSolver linear_solver = BemOptions::LinearSolver::Auto;
+  bool potential = false;  // Green's theorem (M = 2 pi I - D, unknown phi) instead of sources
   double depth = std::numeric_limits<double>::infinity();  // the limits' sea bed (the wave kind: in fd)
   double t_assembly = 0.0, t_solve = 0.0, c_assembly = 0.0, c_solve = 0.0;  // wall, thread CPU
 
@@ -265,9 +295,11 @@ struct System {
         const Panel& pi = img[0][i];
         cdouble s[4], d[4];
         for (int m = 0; m < sym.n(); ++m) {
-          const Influence f = influence(img[m][j], pi.centroid, kind, K, fd, depth);
+          const Panel& pj = img[m][j];
+          const Influence f = influence(pj, pi.centroid, kind, K, fd, depth, potential);
           s[m] = f.s;
-          d[m] = f.grad.x() * pi.normal.x() + f.grad.y() * pi.normal.y() + f.grad.z() * pi.normal.z();
+          d[m] = potential ? f.gxi.x() * pj.normal.x() + f.gxi.y() * pj.normal.y() + f.gxi.z() * pj.normal.z()
+                           : f.grad.x() * pi.normal.x() + f.grad.y() * pi.normal.y() + f.grad.z() * pi.normal.z();
         }
         for (int c = 0; c < nc; ++c) {
           cdouble sc = 0.0, dc = 0.0;
@@ -276,6 +308,10 @@ struct System {
             dc += sym.eps[c][m] * d[m];
           }
           S[c](i, j) = sc;
+          if (potential) {  // 2 pi phi_i - sum_j D_ij phi_j (D_ii: the flat panel's own solid angle is 0)
+            M[c](i, j) = (i == j ? 2.0 * kPi : 0.0) - dc;
+            continue;
+          }
           // body rows: the fluid-side limit (-2 pi sigma); lid rows: dphi/dz = 0 approached from
           // inside the body, where the source sheet and its image on z = 0 give +4 pi sigma
           M[c](i, j) = dc + (i == j ? (i < nb ? -2.0 * kPi : 4.0 * kPi) : 0.0);
@@ -285,7 +321,8 @@ struct System {
     c_assembly += cpuNow() - c0;
   }
 
-  /// Solves for every right-hand side of class c (columns of rhs); returns phi on the body rows.
+  /// Solves for every right-hand side of class c (columns of rhs); returns phi on the body rows
+  /// (potential formulation: the solution itself; sources: S sigma).
   /// Restarted GMRES on the dense matrix (second-kind equations: a few tens of iterations) when
   /// the right-hand sides are few, as radiation plus a few headings; dense LU (factorised once)
   /// when many, or when GMRES does not converge.
@@ -305,7 +342,7 @@ struct System {
         sigma.col(q) = lu[c].solve(rhs.col(q));
       }
     }
-    CMat phi = S[c].topRows(nb) * sigma;
+    CMat phi = potential ? CMat(sigma.topRows(nb)) : CMat(S[c].topRows(nb) * sigma);
     t_solve += now() - t0;
     c_solve += cpuNow() - c0;
     return phi;
@@ -387,6 +424,7 @@ std::vector<std::array<CVec, 6>> radiation(System& sys, const Vec3& ref) {
       const Vec6 nn = modeNormal(sys.img[0][i], ref);
       for (size_t q = 0; q < modes.size(); ++q) rhs(i, q) = nn(modes[q]);
     }
+    if (sys.potential) rhs = -(sys.S[c] * rhs).eval();  // -sum_j S_ij (dphi/dn)_j
     const CMat p = sys.solve(c, rhs);
     for (int m = 0; m < sys.sym.n(); ++m)
       for (size_t q = 0; q < modes.size(); ++q) phi[m][modes[q]] = sys.sym.eps[c][m] * p.col(q);
@@ -415,8 +453,11 @@ BemFrequencyResult solveFrequency(const PanelMesh& mesh, double omega, const std
                                   const BemOptions& opts) {
   checkRef(mesh, opts);
   if (!(omega > 0.0)) throw std::invalid_argument("bem: omega must be > 0");
+  if (opts.formulation == BemOptions::Formulation::Potential && opts.use_lid && mesh.bodyCount() < mesh.size())
+    throw std::invalid_argument("bem: the potential formulation has no irregular-frequency lid (use_lid = false)");
   const double K = omega * omega / opts.g;
   System sys(mesh, opts.use_lid);
+  sys.potential = opts.formulation == BemOptions::Formulation::Potential;
   sys.rhs_per_class = 3 + static_cast<int>(headings.size());
   sys.linear_solver = opts.linear_solver;
   const bool finite = std::isfinite(opts.depth);
@@ -467,17 +508,19 @@ BemFrequencyResult solveFrequency(const PanelMesh& mesh, double omega, const std
         dI[m](i) = ph * (I * k * cb * p.normal.x() + I * k * sb * p.normal.y()) +
                    (-I * opts.g / omega * sh * std::exp(I * k * (x.x() * cb + x.y() * sb))) * k * p.normal.z();
       }
-    std::vector<CVec> phiD(ni, CVec::Zero(sys.nb));
+    std::vector<CVec> phiD(ni, CVec::Zero(sys.nb));  // the diffraction potential (potential formulation: total, below)
     for (int c = 0; c < nc; ++c) {
       CMat rhs = CMat::Zero(n, 1);
       for (int i = 0; i < sys.nb; ++i) {
-        cdouble v = 0.0;
-        for (int m = 0; m < ni; ++m) v += sys.sym.eps[c][m] * -dI[m](i);
+        cdouble v = 0.0;  // sources: the normal velocity -dphi_I/dn; potential: 4 pi phi_I (total potential)
+        for (int m = 0; m < ni; ++m) v += sys.sym.eps[c][m] * (sys.potential ? 4.0 * kPi * pI[m](i) : -dI[m](i));
         rhs(i, 0) = v / static_cast<double>(ni);
       }
       const CMat p = sys.solve(c, rhs);
       for (int m = 0; m < ni; ++m) phiD[m] += sys.sym.eps[c][m] * p.col(0);
     }
+    if (sys.potential)
+      for (int m = 0; m < ni; ++m) phiD[m] -= pI[m];
     CVec6 X = CVec6::Zero(), XH = CVec6::Zero();
     for (int m = 0; m < ni; ++m)
       for (int i = 0; i < sys.nb; ++i) {
@@ -502,6 +545,7 @@ BemFrequencyResult solveFrequency(const PanelMesh& mesh, double omega, const std
 Mat6 limitAddedMass(const PanelMesh& mesh, bool infinite, const BemOptions& opts) {
   checkRef(mesh, opts);
   System sys(mesh, false);
+  sys.potential = opts.formulation == BemOptions::Formulation::Potential;
   sys.depth = opts.depth;
   sys.assemble(infinite ? Kind::Infinite : Kind::Zero, 0.0);
   const auto phi = radiation(sys, opts.ref);

@@ -1,6 +1,8 @@
 // Linear potential flow in the frequency domain by constant-strength flat panels (hydro/bem).
 //
-// Formulation: SOURCE distribution (indirect method). phi(x) = int_S sigma G dS with the
+// Formulation (BemOptions::formulation): SOURCE distribution (indirect method, the default) or
+// POTENTIAL (Green's theorem, direct method, as WAMIT's low-order ILOWHI = 0), below.
+// Source: phi(x) = int_S sigma G dS with the
 // free-surface Green function G (green.hpp); the body condition at each panel centroid x_i,
 //   -2 pi sigma_i + sum_j sigma_j int_{S_j} dG(x_i, xi)/dn_x dS = V_n,i,
 // n out of the body into the fluid. Chosen because the same source distribution, extended over an
@@ -8,6 +10,10 @@
 // the interior Dirichlet problem has no eigenvalues, so the irregular frequencies disappear), is a
 // plain square system; and because it yields velocities directly. The potential on the body,
 // phi_i = sum_j S_ij sigma_j, then gives the forces.
+// Potential: Green's theorem in the fluid, at each centroid x_i,
+//   2 pi phi_i - sum_j phi_j int_{S_j} dG(x_i, xi)/dn_xi dS = -sum_j (dphi/dn)_j int_{S_j} G dS,
+// n out of the body; the diffraction problem for the total potential (WAMIT's ISCATT = 0),
+// 2 pi phi_T,i - sum_j phi_T,j D_ij = 4 pi phi_I,i. No lid (mesh lid panels are refused).
 //
 // Time dependence exp(-i w t) inside; results are returned in WAMIT's convention (exp(+i w t),
 // i.e. excitation = conj of ours): for the wave eta(0, 0, t) = a cos(w t), F(t) = Re(a X e^{i w t}).
@@ -39,6 +45,9 @@ struct BemOptions {
   /// Linear solver per symmetry class: Auto = GMRES when the right-hand sides are few (6 modes and
   /// fewer than ~n/120 - 3 headings, n the system size), dense LU otherwise; or forced.
   enum class LinearSolver { Auto, LU, GMRES } linear_solver = LinearSolver::Auto;
+  /// Source distribution (indirect) or Green's theorem for the potential (direct; no lid: use_lid
+  /// must be false or the mesh without lid panels, else std::invalid_argument).
+  enum class Formulation { Source, Potential } formulation = Formulation::Source;
 };
 
 /// Results at one frequency, dimensional (SI), WAMIT-ordered [x y z roll pitch yaw] about opts.ref.
