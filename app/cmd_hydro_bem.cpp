@@ -76,7 +76,10 @@ int hydroBem(int argc, char** argv) {
   opts.add_options()("omega", po::value<std::string>()->default_value("0.1:2.0:0.1"), "frequencies, rad/s: LIST or START:STOP:STEP")
       ("headings", po::value<std::string>()->default_value("0"), "wave headings (propagation direction), deg: LIST or START:STOP:STEP")
       ("depth", po::value<std::string>()->default_value("inf"), "water depth, m, or inf (deep water)")
-      ("lid", po::value<std::string>()->default_value("auto"), "irregular-frequency lid: auto (the mesh's, else built) or none")
+      ("lid", po::value<std::string>()->default_value("auto"),
+       "irregular-frequency lid: auto (the mesh's, else built) or none (the default with --formulation potential)")
+      ("formulation", po::value<std::string>()->default_value("source"),
+       "source (source distribution) or potential (Green's theorem for the potential, as WAMIT's low-order method; no lid)")
       ("jobs", po::value<int>()->default_value(1), "frequencies solved at once (threads)");
   po::variables_map vm;
   if (!parseCommandLine(argc, argv, opts, "mesh", 1, vm)) return kOk;
@@ -86,7 +89,8 @@ int hydroBem(int argc, char** argv) {
   for (double w : omegas)
     if (!(w > 0.0)) throw UsageError("--omega: frequencies must be > 0 rad/s");
   const std::vector<double> headings_deg = parseGrid(vm["headings"].as<std::string>(), "--headings");
-  const std::string depth = vm["depth"].as<std::string>(), lid = vm["lid"].as<std::string>();
+  const std::string depth = vm["depth"].as<std::string>(), formulation = vm["formulation"].as<std::string>();
+  std::string lid = vm["lid"].as<std::string>();
   double depth_m = std::numeric_limits<double>::infinity();
   if (depth != "inf") {
     double h = 0.0;
@@ -101,6 +105,13 @@ int hydroBem(int argc, char** argv) {
     depth_m = h;
   }
   if (lid != "auto" && lid != "none") throw UsageError("--lid: expected auto or none, got '" + lid + "'");
+  if (formulation != "source" && formulation != "potential")
+    throw UsageError("--formulation: expected source or potential, got '" + formulation + "'");
+  if (formulation == "potential") {
+    if (!vm["lid"].defaulted() && lid == "auto")
+      throw UsageError("--formulation potential: no irregular-frequency lid in the potential formulation (use --lid none)");
+    lid = "none";
+  }
   const int jobs = vm["jobs"].as<int>();
   if (jobs < 1) throw UsageError("--jobs: must be >= 1");
   const HydroConstants c = hydroConstants(vm);
@@ -109,6 +120,7 @@ int hydroBem(int argc, char** argv) {
   o.g = c.g;
   o.jobs = jobs;
   o.depth = depth_m;
+  o.formulation = formulation == "potential" ? bem::BemOptions::Formulation::Potential : bem::BemOptions::Formulation::Source;
 
   const std::string mesh_path = vm["mesh"].as<std::string>();
   GdfMesh gdf = readGdfPanels(mesh_path);
@@ -147,6 +159,9 @@ int hydroBem(int argc, char** argv) {
                 mesh_path.c_str(), mesh.bodyCount(), nlid, lid == "none" ? " (lid off)" : "", mesh.isx, mesh.isy,
                 (mesh.isx ? 2 : 1) * (mesh.isy ? 2 : 1), mesh.bodyCount() + nlid);
   log << buf;
+  log << "formulation: " << formulation
+      << (formulation == "potential" ? " (Green's theorem for the potential on the panels, total diffraction potential)\n"
+                                     : " (source distribution)\n");
   if (std::isfinite(o.depth))
     std::snprintf(buf, sizeof buf,
                   "water depth: %.6g m (finite-depth Green function; wavenumber from k tanh kh = w^2/g; the limits with the "

@@ -318,3 +318,95 @@ TEST(BemFiniteDepth, EnergyHaskindReciprocityInShallowWater) {
   EXPECT_LT(prev[0], 0.03);
   EXPECT_LT(prev[1], 0.03);
 }
+
+// The potential formulation (BemOptions::Formulation::Potential: Green's theorem for phi on the
+// same panels and Green function evaluations): an independent discretisation of the same problems.
+
+TEST(BemPotential, HemisphereLimitsConvergeAtSecondOrder) {
+  // the closed forms of the limits (whole sphere translating, 0.5 in units of rho 2/3 pi a^3); measured
+  // errors 4 x 4 / 8 x 8 / 16 x 16 per quarter: A33(inf) -4.10 / -0.96 / -0.18 %, A11(0) -2.00 / -0.40 /
+  // -0.026 % (order 2.1-2.6; the source formulation: +3.4 / +3.4 / +2.1 % and +7.2 / +4.9 / +2.7 %)
+  BemOptions o = hemiOptions();
+  o.formulation = BemOptions::Formulation::Potential;
+  double prev[2] = {1, 1};
+  for (int n : {4, 8, 16}) {
+    const PanelMesh m = hemisphereMesh(1.0, n, n, true, false);
+    const double e[2] = {std::abs(limitAddedMass(m, true, o)(2, 2) / massUnit(o) - 0.5),
+                         std::abs(limitAddedMass(m, false, o)(0, 0) / massUnit(o) - 0.5)};
+    for (int d = 0; d < 2; ++d) {
+      if (n > 4) EXPECT_LT(e[d], 0.3 * prev[d]) << n << " " << d;  // second order: 0.25
+      prev[d] = e[d];
+    }
+  }
+  EXPECT_LT(prev[0], 0.5 * 0.003);
+  EXPECT_LT(prev[1], 0.5 * 0.001);
+}
+
+TEST(BemPotential, HemisphereInWavesAgainstHulmeAndConsistency) {
+  // K a = 1 against Hulme (1982): measured 8 x 8 / 16 x 16 per quarter A33 -0.54 / -0.07 %, B33 +0.35 /
+  // +0.12 %, A11 -0.44 / -0.06 %, B11 -1.88 / -0.36 %; quarter (ISX = ISY = 1) equal to the whole mesh,
+  // reciprocity, Haskind against the total-potential diffraction
+  BemOptions o = hemiOptions();
+  o.formulation = BemOptions::Formulation::Potential;
+  const double w = std::sqrt(1.0 * o.g), hulme[4] = {0.4284, 0.2484, 0.5740, 0.3535};
+  double prev[4] = {1, 1, 1, 1};
+  for (int n : {8, 16}) {
+    const BemFrequencyResult r = solveFrequency(hemisphereMesh(1.0, n, n, true, false), w, {0.0}, o);
+    const double v[4] = {r.A(2, 2) / massUnit(o), r.B(2, 2) / massUnit(o) / w, r.A(0, 0) / massUnit(o),
+                         r.B(0, 0) / massUnit(o) / w};
+    for (int d = 0; d < 4; ++d) {
+      const double e = std::abs(v[d] / hulme[d] - 1.0);
+      EXPECT_LT(e, n == 8 ? 0.02 : 0.005) << n << " " << d;
+      if (n == 16) EXPECT_LT(e, 0.4 * prev[d]) << d;
+      prev[d] = e;
+    }
+  }
+  const BemFrequencyResult q = solveFrequency(hemisphereMesh(1.0, 8, 8, true, false), w, {0.0, 0.7}, o);
+  const BemFrequencyResult f = solveFrequency(hemisphereMesh(1.0, 8, 32, false, false), w, {0.0, 0.7}, o);
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) {
+      EXPECT_NEAR(q.A(i, j), f.A(i, j), 1e-8 * f.A(0, 0));
+      EXPECT_NEAR(q.B(i, j), f.B(i, j), 1e-8 * f.B(0, 0));
+    }
+  for (int h = 0; h < 2; ++h) EXPECT_NEAR(std::abs(q.X[h](2) - f.X[h](2)), 0.0, 1e-8 * std::abs(f.X[h](2)));
+  EXPECT_NEAR(f.A(0, 4), f.A(4, 0), 2e-3 * f.A(0, 0));
+  EXPECT_NEAR(f.B(0, 4), f.B(4, 0), 2e-3 * f.B(0, 0));
+  for (int h = 0; h < 2; ++h)
+    for (int m : {0, 2}) EXPECT_NEAR(std::abs(f.X[h](m) - f.X_haskind[h](m)), 0.0, 1e-2 * std::abs(f.X[h](m))) << h << " " << m;
+  // the potential formulation has no lid: a mesh with lid panels and use_lid is refused
+  EXPECT_THROW(solveFrequency(hemisphereMesh(1.0, 4, 4, true, true), w, {}, o), std::invalid_argument);
+}
+
+TEST(BemPotential, FiniteDepthBedImagesAndCorrection) {
+  // the sea bed's terms of the dipoles (the images at 2mh in the limits, the finite-depth correction C
+  // by reciprocity at finite frequency): the limits' ratio to deep water against the sphere between
+  // walls (as BemFiniteDepth.LimitsAgainstSphereBetweenWalls, 5 % of the bed's effect), and the
+  // finite-depth solution in h = 8 a within 1e-3 of the infinite-depth one at K a = 1 (the bed's
+  // (a/h)^3), Haskind within 1 % in h = 2 a at k a = 1
+  const double z3 = 1.2020569031595943, h = 4.0;
+  const PanelMesh m = hemisphereMesh(1.0, 6, 6, true, false);
+  BemOptions o = hemiOptions();
+  o.formulation = BemOptions::Formulation::Potential;
+  const double deep3 = limitAddedMass(m, true, o)(2, 2), deep1 = limitAddedMass(m, false, o)(0, 0);
+  const double w = std::sqrt(1.0 * o.g);
+  const BemFrequencyResult inf = solveFrequency(m, w, {0.0}, o);
+  o.depth = h;
+  const double r3 = limitAddedMass(m, true, o)(2, 2) / deep3 - 1.0, r1 = limitAddedMass(m, false, o)(0, 0) / deep1 - 1.0;
+  const double c3 = 9.0 / 16.0 * z3 / (h * h * h), c1 = 3.0 / 8.0 * z3 / (h * h * h);
+  std::printf("potential, h = 4 a: A33(inf) / deep - 1 = %.6f (closed form %.6f), A11(0) / deep - 1 = %.6f (%.6f)\n", r3,
+              c3, r1, c1);
+  EXPECT_NEAR(r3, c3, 0.05 * c3);
+  EXPECT_NEAR(r1, c1, 0.05 * c1);
+  o.depth = 8.0;
+  const BemFrequencyResult r = solveFrequency(m, w, {0.0}, o);
+  const double e = std::max({std::abs(r.A(2, 2) / inf.A(2, 2) - 1), std::abs(r.B(2, 2) / inf.B(2, 2) - 1),
+                             std::abs(r.A(0, 0) / inf.A(0, 0) - 1), std::abs(r.B(0, 0) / inf.B(0, 0) - 1),
+                             std::abs(r.X[0](2) / inf.X[0](2) - 1.0), std::abs(r.X[0](0) / inf.X[0](0) - 1.0)});
+  std::printf("potential, h = 8 a: largest relative difference from infinite depth %.2e\n", e);
+  EXPECT_LT(e, 1e-3);
+  o.depth = 2.0;
+  const double k = 1.0, ws = std::sqrt(o.g * k * std::tanh(k * o.depth));
+  const BemFrequencyResult s = solveFrequency(m, ws, {0.0}, o);
+  for (int d : {0, 2}) EXPECT_NEAR(std::abs(s.X[0](d) - s.X_haskind[0](d)), 0.0, 1e-2 * std::abs(s.X[0](d))) << d;
+  EXPECT_NEAR(s.A(0, 4), s.A(4, 0), 3e-3 * s.A(0, 0));
+}
