@@ -67,3 +67,30 @@ TEST(BemFiniteDepth, SteppedCylinderHeaveAgainstEigenfunctionExpansion) {
     EXPECT_NEAR(extrapolated, ref[q], 0.01 * ref[q]) << q;
   }
 }
+
+TEST(BemFiniteDepth, SteppedCylinderPotentialFormulation) {
+  // The same stepped cylinder and MEEM reference as above, by the potential formulation (Green's
+  // theorem, no lid: m0 h = 1 lies far below the first irregular frequency). Sharp edges in finite
+  // depth: the error must fall with the panel size and stay within 1.5 % on the 0.05 m panels.
+  BemOptions o;
+  o.rho = 1023.0;
+  o.g = 9.81;
+  o.depth = 1.001;
+  o.jobs = 2;
+  o.formulation = BemOptions::Formulation::Potential;
+  const double w = std::sqrt(o.g * 1.0 * std::tanh(1.0 * o.depth));
+  const double ref[2] = {1600.79, 3222.35};
+  double e[2][2];
+  for (int m = 0; m < 2; ++m) {
+    const PanelMesh mesh = steppedCylinderMesh(0.5, 0.5, 1.0, 0.25, m == 0 ? 8 : 16, m == 0 ? 0.1 : 0.05, false);
+    const BemFrequencyResult r = solveFrequency(mesh, w, {0.0}, o);
+    e[m][0] = r.A(2, 2) / ref[0] - 1.0;
+    e[m][1] = r.B(2, 2) / ref[1] - 1.0;
+    std::printf("potential, stepped cylinder, %d body panels per quarter: A33 %.2f kg (%+.2f %%), B33 %.2f N s/m (%+.2f %%)\n",
+                mesh.bodyCount(), r.A(2, 2), 100 * e[m][0], r.B(2, 2), 100 * e[m][1]);
+  }
+  for (int q = 0; q < 2; ++q) {
+    EXPECT_LT(std::abs(e[1][q]), std::abs(e[0][q])) << q;
+    EXPECT_LT(std::abs(e[1][q]), 0.015) << q;
+  }
+}
