@@ -77,9 +77,9 @@ int hydroBem(int argc, char** argv) {
       ("headings", po::value<std::string>()->default_value("0"), "wave headings (propagation direction), deg: LIST or START:STOP:STEP")
       ("depth", po::value<std::string>()->default_value("inf"), "water depth, m, or inf (deep water)")
       ("lid", po::value<std::string>()->default_value("auto"),
-       "irregular-frequency lid: auto (the mesh's, else built) or none (the default with --formulation potential)")
+       "irregular-frequency lid: auto (the mesh's, else built) or none")
       ("formulation", po::value<std::string>()->default_value("source"),
-       "source (source distribution) or potential (Green's theorem for the potential, as WAMIT's low-order method; no lid)")
+       "source (source distribution) or potential (Green's theorem for the potential, as WAMIT's low-order method; the lid by the extended equation, as its IRR = 1)")
       ("jobs", po::value<int>()->default_value(1), "frequencies solved at once (threads)");
   po::variables_map vm;
   if (!parseCommandLine(argc, argv, opts, "mesh", 1, vm)) return kOk;
@@ -107,11 +107,6 @@ int hydroBem(int argc, char** argv) {
   if (lid != "auto" && lid != "none") throw UsageError("--lid: expected auto or none, got '" + lid + "'");
   if (formulation != "source" && formulation != "potential")
     throw UsageError("--formulation: expected source or potential, got '" + formulation + "'");
-  if (formulation == "potential") {
-    if (!vm["lid"].defaulted() && lid == "auto")
-      throw UsageError("--formulation potential: no irregular-frequency lid in the potential formulation (use --lid none)");
-    lid = "none";
-  }
   const int jobs = vm["jobs"].as<int>();
   if (jobs < 1) throw UsageError("--jobs: must be >= 1");
   const HydroConstants c = hydroConstants(vm);

@@ -1,7 +1,7 @@
 # validation/: see README.md
 
 # The named validation checks (checks.hpp): `heavesim validate` prints them, the tests below assert them.
-add_library(heavesim_checks STATIC check_row.cpp checks.cpp seven_body_checks.cpp platform_checks.cpp rig_checks.cpp rao_file_checks.cpp)
+add_library(heavesim_checks STATIC check_row.cpp checks.cpp seven_body_checks.cpp platform_checks.cpp rig_checks.cpp rao_file_checks.cpp bem_checks.cpp)
 target_include_directories(heavesim_checks PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(heavesim_checks PUBLIC heavesim_seven_body heavesim_seven_body_oracle heavesim_hydro heavesim_rig)
 target_compile_definitions(heavesim_checks PRIVATE HEAVESIM_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
@@ -55,6 +55,15 @@ add_executable(bem_volturnus bem_volturnus.cpp)
 target_link_libraries(bem_volturnus PRIVATE heavesim_hydro)
 target_compile_definitions(bem_volturnus PRIVATE HEAVESIM_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
 # Floating hemisphere against Hulme (1982): a 2 % test at two frequencies, and the table program.
-heavesim_add_tests(validation_bem SOURCES bem_hemisphere_test.cpp LIBS heavesim_hydro)
+# BemChecks.VolturnusLimitsRows (the validate rows of the shipped 2538-panel mesh's limits, several CPU
+# seconds) carries the label slow: discovered twice as validation_rig_hydro.
+add_executable(validation_bem bem_hemisphere_test.cpp)
+target_link_libraries(validation_bem PRIVATE heavesim_checks GTest::gtest GTest::gtest_main)
+gtest_discover_tests(validation_bem DISCOVERY_MODE PRE_TEST WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                     TEST_FILTER "-BemChecks.VolturnusLimitsRows"
+                     PROPERTIES ENVIRONMENT "HEAVESIM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(validation_bem DISCOVERY_MODE PRE_TEST WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                     TEST_FILTER "BemChecks.VolturnusLimitsRows"
+                     PROPERTIES ENVIRONMENT "HEAVESIM_SOURCE_DIR=${PROJECT_SOURCE_DIR}" LABELS slow)
 add_executable(bem_hemisphere bem_hemisphere.cpp)
 target_link_libraries(bem_hemisphere PRIVATE heavesim_hydro)

@@ -13,7 +13,7 @@
 // three meshes. Table in hydro/bem/README.md.
 //   bem_hemisphere --convergence KA N1 N2 N3 [--jobs J]
 // the same at one K a of Hulme's tables (K a < 2.5, no lid): heave and surge A and B.
-// Any mode: --formulation source|potential (BemOptions::formulation; potential: no lid).
+// Any mode: --formulation source|potential (BemOptions::formulation; both with the lid unless --no-lid).
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -159,7 +159,6 @@ int main(int argc, char** argv) {
     else if (a == "--jobs" && i + 1 < argc) jobs = std::atoi(argv[++i]);
     else (pos++ == 0 ? nt : nphi) = std::atoi(argv[i]);
   }
-  if (gFormulation == BemOptions::Formulation::Potential) lid = false;
   const PanelMesh m = hemisphereMesh(1.0, nt, nphi, true, lid);
   BemOptions o;
   o.formulation = gFormulation;
@@ -186,15 +185,15 @@ int main(int argc, char** argv) {
     const HulmeRow* s = nullptr;
     for (const HulmeRow& q : kHulmeSurge)
       if (std::abs(q.Ka - h.Ka) < 1e-9) s = &q;
-    std::printf("| %.2f | %.4f | %.4f | %+.1f %% | %.4f | %.4f | %+.1f %% |", h.Ka, a33, h.A, 100 * (a33 / h.A - 1), b33,
+    std::printf("| %.2f | %.4f | %.4f | %+.2f %% | %.4f | %.4f | %+.2f %% |", h.Ka, a33, h.A, 100 * (a33 / h.A - 1), b33,
                 h.B, 100 * (b33 / h.B - 1));
     worst[0] = std::max(worst[0], std::abs(a33 / h.A - 1));
     worst[1] = std::max(worst[1], std::abs(b33 / h.B - 1));
     if (s) {
-      std::printf(" %.4f | %.4f | %+.1f %% |", a11, s->A, 100 * (a11 / s->A - 1));
+      std::printf(" %.4f | %.4f | %+.2f %% |", a11, s->A, 100 * (a11 / s->A - 1));
       worst[2] = std::max(worst[2], std::abs(a11 / s->A - 1));
       if (s->B > 0) {
-        std::printf(" %.4f | %.4f | %+.1f %% |\n", b11, s->B, 100 * (b11 / s->B - 1));
+        std::printf(" %.4f | %.4f | %+.2f %% |\n", b11, s->B, 100 * (b11 / s->B - 1));
         if (h.Ka >= 0.3) worst[3] = std::max(worst[3], std::abs(b11 / s->B - 1));
       } else {
         std::printf(" %.4f | - | - |\n", b11);

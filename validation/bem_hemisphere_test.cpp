@@ -9,6 +9,8 @@
 
 #include "hydro/bem/shapes.hpp"
 #include "hydro/bem/solver.hpp"
+#include "validation/bem_checks.hpp"
+#include "validation/check_assertions.hpp"
 #include "validation/hulme1982.hpp"
 
 using namespace heavesim;
@@ -94,3 +96,10 @@ TEST(BemFiniteDepth, SteppedCylinderPotentialFormulation) {
     EXPECT_LT(std::abs(e[1][q]), 0.015) << q;
   }
 }
+
+// The `heavesim validate` rows of case "bem" (validation/bem_checks.hpp): the potential formulation with
+// its lid on 16 x 16 per quarter, K a = 0.5 and 1.
+TEST(BemChecks, HemisphereHulmeRows) { expectAllPass(bemHemisphereHulme()); }
+
+// The VolturnUS-S limits' rows (label slow: the shipped mesh, 2538 panels, two limit problems).
+TEST(BemChecks, VolturnusLimitsRows) { expectAllPass(bemVolturnusLimits()); }

@@ -9,8 +9,8 @@
 // panel size: mesh-convergence study, hydro/bem/README.md); --limits solves only the zero- and
 // infinite-frequency added mass and compares them with WAMIT's PER = -1 and 0 rows; --mesh PATH solves
 // another .gdf instead (e.g. a `heavesim hydro hull` family at several panel sizes; with --limits only).
-// --formulation source|potential: the solver's formulation (BemOptions::formulation; potential: no lid,
-// as --no-lid).
+// --formulation source|potential: the solver's formulation (BemOptions::formulation; both with the lid
+// unless --no-lid).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -53,7 +53,6 @@ int main(int argc, char** argv) {
         return 2;
       }
       formulation = f == "potential" ? BemOptions::Formulation::Potential : BemOptions::Formulation::Source;
-      if (f == "potential") lid = false;
       continue;
     }
     if (a == "--refine" && i + 1 < argc) {

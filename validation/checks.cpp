@@ -1,5 +1,6 @@
 #include "validation/checks.hpp"
 
+#include "validation/bem_checks.hpp"
 #include "validation/platform_checks.hpp"
 #include "validation/rao_file_checks.hpp"
 #include "validation/rig_checks.hpp"
@@ -18,6 +19,7 @@ const std::vector<ValidationCase>& validationCases() {
       {"rig-hydro", {+[] { return rigHydroCalmWater(); }, +[] { return rigHydroCoupledHeave(); }}},
       {"rig-semi", {+[] { return rigSemiNoteStudy(); }}},
       {"rao-file", {+[] { return rigRaoFileHeaveOnly(); }, +[] { return raoFileVsHydrodynamicPlatform(); }}},
+      {"bem", {bemHemisphereHulme, bemVolturnusLimits}},
   };
   return cases;
 }

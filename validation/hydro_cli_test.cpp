@@ -240,7 +240,6 @@ TEST(HydroCli, BemBadInput) {
   usage({gdf, "--out", o, "--depth", "deep"}, "--depth: expected a depth in m or inf");
   usage({gdf, "--out", o, "--lid", "maybe"}, "--lid: expected auto or none");
   usage({gdf, "--out", o, "--formulation", "direct"}, "--formulation: expected source or potential");
-  usage({gdf, "--out", o, "--formulation", "potential", "--lid", "auto"}, "no irregular-frequency lid in the potential formulation");
   usage({gdf, "--out", o, "--omega", "2:1:0.1"}, "--omega: expected START:STOP:STEP");
   usage({gdf, "--out", o, "--omega", "0,1"}, "--omega: frequencies must be > 0");
   usage({gdf, "--out", o, "--jobs", "0"}, "--jobs: must be >= 1");

@@ -308,8 +308,10 @@ struct System {
             dc += sym.eps[c][m] * d[m];
           }
           S[c](i, j) = sc;
-          if (potential) {  // 2 pi phi_i - sum_j D_ij phi_j (D_ii: the flat panel's own solid angle is 0)
-            M[c](i, j) = (i == j ? 2.0 * kPi : 0.0) - dc;
+          if (potential) {  // body rows: 2 pi phi_i - sum_j D_ij phi_j (D_ii: the flat panel's own solid
+            // angle is 0); lid rows (extended equation, Lee, Newman & Zhu 1996): -4 pi phi'_i - sum_j D_ij phi_j,
+            // phi' the dipole density on the lid (normal +z), whose D_ij = K S_ij (G_zeta = K G on zeta = 0)
+            M[c](i, j) = (i == j ? (i < nb ? 2.0 * kPi : -4.0 * kPi) : 0.0) - dc;
             continue;
           }
           // body rows: the fluid-side limit (-2 pi sigma); lid rows: dphi/dz = 0 approached from
@@ -453,8 +455,6 @@ BemFrequencyResult solveFrequency(const PanelMesh& mesh, double omega, const std
                                   const BemOptions& opts) {
   checkRef(mesh, opts);
   if (!(omega > 0.0)) throw std::invalid_argument("bem: omega must be > 0");
-  if (opts.formulation == BemOptions::Formulation::Potential && opts.use_lid && mesh.bodyCount() < mesh.size())
-    throw std::invalid_argument("bem: the potential formulation has no irregular-frequency lid (use_lid = false)");
   const double K = omega * omega / opts.g;
   System sys(mesh, opts.use_lid);
   sys.potential = opts.formulation == BemOptions::Formulation::Potential;
@@ -508,6 +508,14 @@ BemFrequencyResult solveFrequency(const PanelMesh& mesh, double omega, const std
         dI[m](i) = ph * (I * k * cb * p.normal.x() + I * k * sb * p.normal.y()) +
                    (-I * opts.g / omega * sh * std::exp(I * k * (x.x() * cb + x.y() * sb))) * k * p.normal.z();
       }
+    // potential formulation with lid: the incident potential at the lid centroids too (z = 0: no depth factor)
+    std::vector<CVec> pL(ni, CVec(n - sys.nb));
+    if (sys.potential)
+      for (int m = 0; m < ni; ++m)
+        for (int i = sys.nb; i < n; ++i) {
+          const Vec3& x = sys.img[m][i].centroid;
+          pL[m](i - sys.nb) = -I * opts.g / omega * std::exp(I * k * (x.x() * cb + x.y() * sb));
+        }
     std::vector<CVec> phiD(ni, CVec::Zero(sys.nb));  // the diffraction potential (potential formulation: total, below)
     for (int c = 0; c < nc; ++c) {
       CMat rhs = CMat::Zero(n, 1);
@@ -516,6 +524,12 @@ BemFrequencyResult solveFrequency(const PanelMesh& mesh, double omega, const std
         for (int m = 0; m < ni; ++m) v += sys.sym.eps[c][m] * (sys.potential ? 4.0 * kPi * pI[m](i) : -dI[m](i));
         rhs(i, 0) = v / static_cast<double>(ni);
       }
+      if (sys.potential)  // lid rows: the interior representation -4 pi phi_I, negated as the rows (assemble)
+        for (int i = sys.nb; i < n; ++i) {
+          cdouble v = 0.0;
+          for (int m = 0; m < ni; ++m) v += sys.sym.eps[c][m] * 4.0 * kPi * pL[m](i - sys.nb);
+          rhs(i, 0) = v / static_cast<double>(ni);
+        }
       const CMat p = sys.solve(c, rhs);
       for (int m = 0; m < ni; ++m) phiD[m] += sys.sym.eps[c][m] * p.col(0);
     }

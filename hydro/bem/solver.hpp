@@ -13,7 +13,13 @@
 // Potential: Green's theorem in the fluid, at each centroid x_i,
 //   2 pi phi_i - sum_j phi_j int_{S_j} dG(x_i, xi)/dn_xi dS = -sum_j (dphi/dn)_j int_{S_j} G dS,
 // n out of the body; the diffraction problem for the total potential (WAMIT's ISCATT = 0),
-// 2 pi phi_T,i - sum_j phi_T,j D_ij = 4 pi phi_I,i. No lid (mesh lid panels are refused).
+// 2 pi phi_T,i - sum_j phi_T,j D_ij = 4 pi phi_I,i. Irregular frequencies (Lee, Newman & Zhu 1996, as
+// WAMIT's IRR = 1): a dipole density phi' on the lid panels L (z = 0, normal +z; there dG/dn = K G) in
+// the representation, and at each lid centroid the extended equation
+//   -4 pi phi'_i - sum_{j in S+L} D_ij phi_j = -sum_j S_ij (dphi/dn)_j   (total potential: = 4 pi phi_I,i),
+// i.e. the interior representation Q plus 4 pi phi' vanishes on L; since dQ/dz = K (Q + 4 pi phi') on L
+// from below, the interior problem gets dQ/dz = 0 on L (Neumann, no eigenvalues) and Q = 0 on the body:
+// Q = 0 inside, phi' = 0 for the exact solution, and phi' -> 0 with K (the lid decouples as K -> 0).
 //
 // Time dependence exp(-i w t) inside; results are returned in WAMIT's convention (exp(+i w t),
 // i.e. excitation = conj of ours): for the wave eta(0, 0, t) = a cos(w t), F(t) = Re(a X e^{i w t}).
@@ -45,8 +51,8 @@ struct BemOptions {
   /// Linear solver per symmetry class: Auto = GMRES when the right-hand sides are few (6 modes and
   /// fewer than ~n/120 - 3 headings, n the system size), dense LU otherwise; or forced.
   enum class LinearSolver { Auto, LU, GMRES } linear_solver = LinearSolver::Auto;
-  /// Source distribution (indirect) or Green's theorem for the potential (direct; no lid: use_lid
-  /// must be false or the mesh without lid panels, else std::invalid_argument).
+  /// Source distribution (indirect) or Green's theorem for the potential (direct); both use the mesh's
+  /// lid panels (if use_lid) for the irregular frequencies, each by its own extended equation.
   enum class Formulation { Source, Potential } formulation = Formulation::Source;
 };
 

@@ -373,8 +373,34 @@ TEST(BemPotential, HemisphereInWavesAgainstHulmeAndConsistency) {
   EXPECT_NEAR(f.B(0, 4), f.B(4, 0), 2e-3 * f.B(0, 0));
   for (int h = 0; h < 2; ++h)
     for (int m : {0, 2}) EXPECT_NEAR(std::abs(f.X[h](m) - f.X_haskind[h](m)), 0.0, 1e-2 * std::abs(f.X[h](m))) << h << " " << m;
-  // the potential formulation has no lid: a mesh with lid panels and use_lid is refused
-  EXPECT_THROW(solveFrequency(hemisphereMesh(1.0, 4, 4, true, true), w, {}, o), std::invalid_argument);
+}
+
+TEST(BemPotential, LidRemovesIrregularFrequencyWithoutLowFrequencyBias) {
+  // The extended equation on the lid (-4 pi phi' - sum D phi = the interior representation; Lee, Newman &
+  // Zhu 1996, WAMIT IRR = 1): at the hemisphere's first heave irregular frequency (K a = 2.5, near
+  // j_0,1 = 2.405) 8 x 8 per quarter, A33 against Hulme: measured -5.29 % without lid, -1.03 % with;
+  // at K a = 0.5 the lid changes A33, B33, A11, B11 by 0.03, 0.02, 0.04, 0.13 % (the mesh's own error in
+  // B11 there: 2.2 %); the heave Haskind relation against the total-potential diffraction (the lid rows'
+  // right-hand side)
+  BemOptions o = hemiOptions();
+  o.formulation = BemOptions::Formulation::Potential;
+  const PanelMesh lid = hemisphereMesh(1.0, 8, 8, true, true), bare = hemisphereMesh(1.0, 8, 8, true, false);
+  const double w25 = std::sqrt(2.5 * o.g), hulme25 = 0.3988;
+  const BemFrequencyResult a = solveFrequency(lid, w25, {0.0}, o), bx = solveFrequency(bare, w25, {0.0}, o);
+  const double ea = std::abs(a.A(2, 2) / massUnit(o) / hulme25 - 1.0), eb = std::abs(bx.A(2, 2) / massUnit(o) / hulme25 - 1.0);
+  std::printf("K a = 2.5, A33 against Hulme: lid %.4f, no lid %.4f\n", ea, eb);
+  EXPECT_LT(ea, 0.02);
+  EXPECT_GT(eb, 0.03);  // the pollution the lid removes is there
+  // heave Haskind against diffraction: measured 1.4 % with the lid, 21 % without (surge, not polluted here:
+  // 3.4 % with, 2.2 % without on 8 x 8; 1.2 % / 0.6 % on 16 x 16, the lid's discretisation error at K a = 2.5)
+  EXPECT_NEAR(std::abs(a.X[0](2) - a.X_haskind[0](2)), 0.0, 2e-2 * std::abs(a.X[0](2)));
+  EXPECT_GT(std::abs(bx.X[0](2) - bx.X_haskind[0](2)), 0.1 * std::abs(bx.X[0](2)));
+  const double w05 = std::sqrt(0.5 * o.g);
+  const BemFrequencyResult c = solveFrequency(lid, w05, {}, o), d = solveFrequency(bare, w05, {}, o);
+  for (auto [i, j] : {std::pair{2, 2}, std::pair{0, 0}}) {
+    EXPECT_NEAR(c.A(i, j), d.A(i, j), 2e-3 * d.A(i, j)) << i;
+    EXPECT_NEAR(c.B(i, j), d.B(i, j), 2e-3 * d.B(i, j)) << i;
+  }
 }
 
 TEST(BemPotential, FiniteDepthBedImagesAndCorrection) {
