@@ -78,7 +78,7 @@ int hydroBem(int argc, char** argv) {
       ("depth", po::value<std::string>()->default_value("inf"), "water depth, m, or inf (deep water)")
       ("lid", po::value<std::string>()->default_value("auto"),
        "irregular-frequency lid: auto (the mesh's, else built) or none")
-      ("formulation", po::value<std::string>()->default_value("source"),
+      ("formulation", po::value<std::string>()->default_value("potential"),
        "source (source distribution) or potential (Green's theorem for the potential, as WAMIT's low-order method; the lid by the extended equation, as its IRR = 1)")
       ("jobs", po::value<int>()->default_value(1), "frequencies solved at once (threads)");
   po::variables_map vm;

@@ -31,6 +31,7 @@ struct Timing {
 double g_depth = INFINITY;
 Timing run(const PanelMesh& m, double w, BemOptions::LinearSolver s) {
   BemOptions o;
+  o.formulation = BemOptions::Formulation::Source;  // the timings of bench/README.md
   o.linear_solver = s;
   o.depth = g_depth;
   const std::clock_t c0 = std::clock();
@@ -85,6 +86,7 @@ int main(int argc, char** argv) {
         g_depth = h;
         const Timing lu = run(m, w, BemOptions::LinearSolver::LU), it = run(m, w, BemOptions::LinearSolver::GMRES);
         BemOptions o;
+        o.formulation = BemOptions::Formulation::Source;
         o.depth = h;
         const std::clock_t c0 = std::clock();
         (void)limitAddedMass(m, false, o);

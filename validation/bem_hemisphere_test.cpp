@@ -20,6 +20,7 @@ using namespace heavesim::validation;
 TEST(BemHulme, HemisphereHeaveAndSurgeWithin2Percent) {
   const PanelMesh m = hemisphereMesh(1.0, 32, 32, true, false);
   BemOptions o;
+  o.formulation = BemOptions::Formulation::Source;
   o.rho = 1000.0;
   o.g = 9.81;
   o.jobs = 2;
@@ -47,6 +48,7 @@ TEST(BemFiniteDepth, SteppedCylinderHeaveAgainstEigenfunctionExpansion) {
   // first-order (Richardson) extrapolation 2 f(0.05) - f(0.1) lie within 1 % of MEEM (the two
   // independent methods of the source agree to ~1 %). Lid on (irregular-frequency removal).
   BemOptions o;
+  o.formulation = BemOptions::Formulation::Source;
   o.rho = 1023.0;
   o.g = 9.81;
   o.depth = 1.001;

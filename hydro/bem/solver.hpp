@@ -1,7 +1,7 @@
 // Linear potential flow in the frequency domain by constant-strength flat panels (hydro/bem).
 //
-// Formulation (BemOptions::formulation): SOURCE distribution (indirect method, the default) or
-// POTENTIAL (Green's theorem, direct method, as WAMIT's low-order ILOWHI = 0), below.
+// Formulation (BemOptions::formulation): SOURCE distribution (indirect method) or POTENTIAL (Green's
+// theorem, direct method, as WAMIT's low-order ILOWHI = 0; the default), below.
 // Source: phi(x) = int_S sigma G dS with the
 // free-surface Green function G (green.hpp); the body condition at each panel centroid x_i,
 //   -2 pi sigma_i + sum_j sigma_j int_{S_j} dG(x_i, xi)/dn_x dS = V_n,i,
@@ -51,9 +51,10 @@ struct BemOptions {
   /// Linear solver per symmetry class: Auto = GMRES when the right-hand sides are few (6 modes and
   /// fewer than ~n/120 - 3 headings, n the system size), dense LU otherwise; or forced.
   enum class LinearSolver { Auto, LU, GMRES } linear_solver = LinearSolver::Auto;
-  /// Source distribution (indirect) or Green's theorem for the potential (direct); both use the mesh's
-  /// lid panels (if use_lid) for the irregular frequencies, each by its own extended equation.
-  enum class Formulation { Source, Potential } formulation = Formulation::Source;
+  /// Green's theorem for the potential (direct, the default: hydro/bem/README.md, "Default") or source
+  /// distribution (indirect); both use the mesh's lid panels (if use_lid) for the irregular
+  /// frequencies, each by its own extended equation.
+  enum class Formulation { Source, Potential } formulation = Formulation::Potential;
 };
 
 /// Results at one frequency, dimensional (SI), WAMIT-ordered [x y z roll pitch yaw] about opts.ref.

@@ -19,8 +19,9 @@ using namespace heavesim::bem;
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 
-BemOptions hemiOptions() {
+BemOptions hemiOptions() {  // the source formulation (the potential formulation's tests set it)
   BemOptions o;
+  o.formulation = BemOptions::Formulation::Source;
   o.rho = 1000.0;
   o.g = 9.81;
   return o;
