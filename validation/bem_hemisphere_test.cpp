@@ -9,6 +9,8 @@
 
 #include "hydro/bem/shapes.hpp"
 #include "hydro/bem/solver.hpp"
+#include "validation/bem_checks.hpp"
+#include "validation/check_assertions.hpp"
 #include "validation/hulme1982.hpp"
 
 using namespace heavesim;
@@ -18,6 +20,7 @@ using namespace heavesim::validation;
 TEST(BemHulme, HemisphereHeaveAndSurgeWithin2Percent) {
   const PanelMesh m = hemisphereMesh(1.0, 32, 32, true, false);
   BemOptions o;
+  o.formulation = BemOptions::Formulation::Source;
   o.rho = 1000.0;
   o.g = 9.81;
   o.jobs = 2;
@@ -45,6 +48,7 @@ TEST(BemFiniteDepth, SteppedCylinderHeaveAgainstEigenfunctionExpansion) {
   // first-order (Richardson) extrapolation 2 f(0.05) - f(0.1) lie within 1 % of MEEM (the two
   // independent methods of the source agree to ~1 %). Lid on (irregular-frequency removal).
   BemOptions o;
+  o.formulation = BemOptions::Formulation::Source;
   o.rho = 1023.0;
   o.g = 9.81;
   o.depth = 1.001;
@@ -94,3 +98,10 @@ TEST(BemFiniteDepth, SteppedCylinderPotentialFormulation) {
     EXPECT_LT(std::abs(e[1][q]), 0.015) << q;
   }
 }
+
+// The `heavesim validate` rows of case "bem" (validation/bem_checks.hpp): the potential formulation with
+// its lid on 16 x 16 per quarter, K a = 0.5 and 1.
+TEST(BemChecks, HemisphereHulmeRows) { expectAllPass(bemHemisphereHulme()); }
+
+// The VolturnUS-S limits' rows (label slow: the shipped mesh, 2538 panels, two limit problems).
+TEST(BemChecks, VolturnusLimitsRows) { expectAllPass(bemVolturnusLimits()); }
