@@ -6,9 +6,9 @@
 // free-surface Green function G (green.hpp); the body condition at each panel centroid x_i,
 //   -2 pi sigma_i + sum_j sigma_j int_{S_j} dG(x_i, xi)/dn_x dS = V_n,i,
 // n out of the body into the fluid. Chosen because the same source distribution, extended over an
-// interior free-surface lid L with the extra condition phi = 0 on L (Ohmatsu 1975, Kleinman 1982:
-// the interior Dirichlet problem has no eigenvalues, so the irregular frequencies disappear), is a
-// plain square system; and because it yields velocities directly. The potential on the body,
+// interior free-surface lid L with the extra condition dphi/dz = 0 on L approached from inside the
+// body (the interior problem then has no eigenvalues near the irregular frequencies; phi = 0 was
+// tried and measured worse, hydro/bem/README.md), is a plain square system; and because it yields velocities directly. The potential on the body,
 // phi_i = sum_j S_ij sigma_j, then gives the forces.
 // Potential: Green's theorem in the fluid, at each centroid x_i,
 //   2 pi phi_i - sum_j phi_j int_{S_j} dG(x_i, xi)/dn_xi dS = -sum_j (dphi/dn)_j int_{S_j} G dS,

@@ -335,7 +335,9 @@ TEST(BemPotential, HemisphereLimitsConvergeAtSecondOrder) {
     const double e[2] = {std::abs(limitAddedMass(m, true, o)(2, 2) / massUnit(o) - 0.5),
                          std::abs(limitAddedMass(m, false, o)(0, 0) / massUnit(o) - 0.5)};
     for (int d = 0; d < 2; ++d) {
-      if (n > 4) EXPECT_LT(e[d], 0.3 * prev[d]) << n << " " << d;  // second order: 0.25
+      if (n > 4) {
+        EXPECT_LT(e[d], 0.3 * prev[d]) << n << " " << d;  // second order: 0.25
+      }
       prev[d] = e[d];
     }
   }
@@ -358,7 +360,9 @@ TEST(BemPotential, HemisphereInWavesAgainstHulmeAndConsistency) {
     for (int d = 0; d < 4; ++d) {
       const double e = std::abs(v[d] / hulme[d] - 1.0);
       EXPECT_LT(e, n == 8 ? 0.02 : 0.005) << n << " " << d;
-      if (n == 16) EXPECT_LT(e, 0.4 * prev[d]) << d;
+      if (n == 16) {
+        EXPECT_LT(e, 0.4 * prev[d]) << d;
+      }
       prev[d] = e;
     }
   }
