@@ -604,40 +604,15 @@ Scenario loadScenario(const std::string* path, const std::vector<std::string>& o
     validate(s.rig);
     return s;
   }
-  // parse the base document (for its syntax errors), then graft the overrides into its tree
+  // parse the base document (for its syntax errors), then set the overrides in its tree
   const std::string name = (path ? *path : std::string("<built-in default>")) + " with --set";
-  InputNode base = path ? InputNode::loadFile(*path) : InputNode::loadString(scenarioYaml(Scenario{}), name);
-  YAML::Node root = YAML::Clone(base.raw());
+  const InputNode base = path ? InputNode::loadFile(*path) : InputNode::loadString(scenarioYaml(Scenario{}), name);
+  std::vector<std::pair<std::string, std::string>> settings;
   for (const std::string& o : overrides) {
     const size_t eq = o.find('=');
-    const std::string key = o.substr(0, eq), value = o.substr(eq + 1);
-    YAML::Node v;
-    try {
-      v = YAML::Load(value);
-    } catch (const YAML::Exception& e) {
-      throw InputError("--set " + key + ": expected a YAML value, got '" + value + "' (" + e.msg + ")");
-    }
-    std::vector<std::string> parts;
-    for (size_t b = 0;;) {
-      const size_t d = key.find('.', b);
-      parts.push_back(key.substr(b, d == std::string::npos ? std::string::npos : d - b));
-      if (d == std::string::npos) break;
-      b = d + 1;
-    }
-    std::vector<YAML::Node> chain{root};
-    for (size_t i = 0; i + 1 < parts.size(); ++i) {
-      YAML::Node next = chain.back()[parts[i]];
-      if (!next.IsDefined() || next.IsNull()) {
-        chain.back()[parts[i]] = YAML::Node(YAML::NodeType::Map);
-        next = chain.back()[parts[i]];
-      }
-      if (!next.IsMap()) throw InputError("--set " + key + ": expected a key inside a map, got '" + parts[i] + "' (not a map)");
-      chain.push_back(next);
-    }
-    chain.back()[parts.back()] = v;
+    settings.emplace_back(o.substr(0, eq), o.substr(eq + 1));
   }
-  Scenario s = parseScenario(InputNode(root, "", std::make_shared<const std::string>(name)),
-                             path ? directoryOf(*path) : std::string());
+  Scenario s = parseScenario(base.withSettings(settings, name), path ? directoryOf(*path) : std::string());
   s.name = name;
   return s;
 }

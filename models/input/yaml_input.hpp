@@ -3,15 +3,16 @@
 // errors (checkKeys). Used by the model-file and scenario loaders.
 #pragma once
 
+#include <cstdint>
 #include <initializer_list>
 #include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
-#include <yaml-cpp/yaml.h>
 
 namespace heavesim {
 
@@ -30,8 +31,18 @@ inline constexpr size_t kMaxEchoChars = 80;
 /// `text` cut to kMaxEchoChars characters (with its length) for an error message.
 std::string truncateEcho(const std::string& text);
 
+namespace detail {
+struct YamlDocument;  ///< the parsed tree (yaml_input.cpp)
+}
+
 /// Strict YAML reading: one document per file, no key twice in a map (anywhere), at most
-/// kMaxYamlBytes and kMaxYamlDepth levels; a directory is not a file.
+/// kMaxYamlBytes and kMaxYamlDepth levels; a directory is not a file. Anchors and aliases are
+/// supported (an alias stands for its anchored node, marks included); an alias inside the node it
+/// names is refused.
+///
+/// The file is read with yaml-cpp's event parser into a compact tree of our own (no yaml-cpp node
+/// graph): a model file of 10,000 bodies loads in a fraction of a second (bench/README.md). An
+/// InputNode is a cheap view of one node of that tree (the tree is shared and immutable).
 class InputNode {
  public:
   /// Parses a file (throws InputError naming the file on I/O or syntax errors).
@@ -39,18 +50,24 @@ class InputNode {
   /// Parses text; `name` stands for the file in messages.
   static InputNode loadString(const std::string& text, const std::string& name);
 
-  InputNode(YAML::Node node, std::string path, std::shared_ptr<const std::string> file);
+  /// For `--set KEY=VALUE` options: a copy of this tree (a loaded root) with each VALUE (YAML text)
+  /// set at its KEY (a dotted path of map keys; maps are created where a key is absent or empty);
+  /// messages then name `name` as the file. InputError "--set KEY: ..." for a VALUE that is not
+  /// YAML or a KEY that passes through a non-map.
+  InputNode withSettings(const std::vector<std::pair<std::string, std::string>>& key_values,
+                         const std::string& name) const;
 
-  bool isMap() const { return node_.IsMap(); }
-  bool isSequence() const { return node_.IsSequence(); }
-  bool isScalar() const { return node_.IsScalar(); }
+  bool isMap() const;
+  bool isSequence() const;
+  bool isScalar() const;
   bool has(const std::string& key) const;
   /// Required child: error "missing key" if absent.
   InputNode operator[](const std::string& key) const;
   std::optional<InputNode> optional(const std::string& key) const;
   /// Sequence elements.
   std::vector<InputNode> elements() const;
-  size_t size() const { return node_.size(); }
+  /// Elements of a sequence, pairs of a map, 0 otherwise.
+  size_t size() const;
   /// Fails on any key of this map not in `allowed`.
   void checkKeys(std::initializer_list<const char*> allowed) const;
   /// Keys of a map, in file order.
@@ -75,14 +92,16 @@ class InputNode {
   [[noreturn]] void fail(const std::string& expected) const;  ///< "expected <expected>, got <value>"
   [[noreturn]] void failMessage(const std::string& message) const;  ///< where() + message
   const std::string& path() const { return path_; }
-  const YAML::Node& raw() const { return node_; }
 
  private:
+  InputNode(std::shared_ptr<const detail::YamlDocument> doc, uint32_t item, std::string path);
   std::string describe() const;  ///< the value as written, for messages
-  std::string keyOf(const YAML::Node& key) const;  ///< a map key as text; InputError if not scalar
-  YAML::Node node_;
+  std::string keyOf(uint32_t key) const;  ///< a map key as text; InputError if not scalar
+  std::string childPath(const std::string& key) const;
+  uint32_t find(const std::string& key) const;  ///< the value item of `key`, kNone if absent
+  std::shared_ptr<const detail::YamlDocument> doc_;
+  uint32_t item_ = 0;
   std::string path_;
-  std::shared_ptr<const std::string> file_;
 };
 
 }  // namespace heavesim

@@ -103,6 +103,24 @@ TEST(Scenario, SetOverridesReplaceOrAddKeys) {
     EXPECT_NE(std::string(e.what()).find("wave: unknown key"), std::string::npos) << e.what();
   }
   EXPECT_THROW(loadScenario(nullptr, {"noequals"}), InputError);
+  // a value is YAML read as strictly as a file; a path through a non-map is named
+  auto error = [](const std::vector<std::string>& o) {
+    try {
+      loadScenario(nullptr, o);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(error({"waves={amplitude: 2, amplitude: 8}"}).find("waves.amplitude: duplicate key"), std::string::npos)
+      << error({"waves={amplitude: 2, amplitude: 8}"});
+  EXPECT_EQ(error({"waves.amplitude.x=1"}), "--set waves.amplitude.x: expected a key inside a map, got 'amplitude' (not a map)");
+  EXPECT_NE(error({"waves.amplitude=[1"}).find("--set waves.amplitude: expected a YAML value, got '[1'"), std::string::npos)
+      << error({"waves.amplitude=[1"});
+  // later settings see earlier ones; a whole map may be set
+  const Scenario m = loadScenario(nullptr, {"waves={amplitude: 3, period: 12}", "waves.period=9"});
+  EXPECT_EQ(m.rig.platform.amplitude, 3.0);
+  EXPECT_EQ(m.rig.platform.period, 9.0);
 }
 
 TEST(Scenario, ErrorsNameFileLineColumnAndKey) {

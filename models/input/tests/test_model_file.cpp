@@ -1,5 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <climits>
+#include <cmath>
+#include <cstring>
+
+#include <yaml-cpp/yaml.h>
+
 #include "models/input/model_file.hpp"
 #include "solver/algorithms.hpp"
 
@@ -143,4 +149,99 @@ TEST(ModelFile, ImpossibleJointsAndInertiasAreRefused) {
                 .find("bodies[0].added_inertia: expected a positive semi-definite 6x6 matrix"),
             std::string::npos)
       << errorOf(head + "    joint: {type: free}\n    mass: 1\n    inertia: [1, 1, 1, 0, 0, 0]\n" + neg + "]\n");
+}
+
+// The reader builds its own tree from yaml-cpp's parser events (no yaml-cpp node graph); these
+// check what that tree must keep from YAML: anchors and aliases, the strict checks through them,
+// and numbers read exactly as yaml-cpp's conversions read them.
+TEST(YamlInput, AnchorsAndAliasesStandForTheirNode) {
+  // an alias used for the second body's joint and centre of mass: the same model as written out
+  const std::string body_a = "  - {name: a, parent: world, joint: &j {type: revolute, axis: [0, 0, 1]}, mass: 1, com: &c [0, 0, -0.5]}\n";
+  const Model plain = loadModelString("bodies:\n" + body_a +
+                                      "  - {name: b, parent: a, joint: {type: revolute, axis: [0, 0, 1]}, mass: 2, com: [0, 0, -0.5]}\n");
+  const Model aliased = loadModelString("bodies:\n" + body_a + "  - {name: b, parent: a, joint: *j, mass: 2, com: *c}\n");
+  ASSERT_EQ(aliased.nv, 2);
+  for (int i = 1; i < plain.nbodies(); ++i) {
+    EXPECT_EQ(aliased.inertia[i], plain.inertia[i]) << i;
+    EXPECT_EQ(aliased.joint[i].axis, plain.joint[i].axis) << i;
+  }
+  // errors in an aliased node point at the anchored node
+  const std::string e =
+      errorOf("bodies:\n  - {name: &n a, parent: world, joint: {type: fixed}, mass: 1}\n  - {name: *n, parent: a, joint: {type: fixed}, mass: 1}\n");
+  EXPECT_EQ(e.rfind("m.yaml:2:", 0), 0u) << e;
+  EXPECT_NE(e.find("bodies[1].name: expected a unique body name other than 'world', got 'a'"), std::string::npos) << e;
+}
+
+TEST(YamlInput, RecursiveAliasesAndDeepNestingThroughAliasesAreRefused) {
+  EXPECT_EQ(errorOf("bodies: []\nx: &a [1, *a]\n"),
+            "m.yaml:2:11: x[1]: an alias inside the node its anchor names (a recursive structure)");
+  // 40 levels anchored, then used 40 levels deep: 80 levels in the tree
+  std::string deep = "bodies: []\nx: &d ";
+  for (int k = 0; k < 40; ++k) deep += "[";
+  for (int k = 0; k < 40; ++k) deep += "]";
+  deep += "\ny: ";
+  for (int k = 0; k < 40; ++k) deep += "[";
+  deep += "*d";
+  for (int k = 0; k < 40; ++k) deep += "]";
+  const std::string e = errorOf(deep + "\n");
+  EXPECT_NE(e.find("m.yaml:3:"), std::string::npos) << e;
+  EXPECT_NE(e.find("levels deep"), std::string::npos) << e;
+  EXPECT_NE(errorOf("bodies: []\nx: *nowhere\n").find("m.yaml:2:"), std::string::npos);
+}
+
+TEST(YamlInput, DuplicateKeysAreFoundInLargeMapsToo) {
+  // more keys than the reader compares one by one: it then looks keys up in a hash index
+  std::string m;
+  for (int k = 0; k < 30; ++k) m += "k" + std::to_string(k) + ": 1\n";
+  EXPECT_EQ(errorOf(m + "k5: 2\n"), "m.yaml:31:1: k5: duplicate key (first given at line 6)");
+  EXPECT_EQ(errorOf("a:\n  b:\n" + std::string("    - {x: 1, y: 2, x: 3}\n")),
+            "m.yaml:3:20: a.b[0].x: duplicate key (first given at line 3)");
+  EXPECT_NE(errorOf(m + "bodies: []\n").find("unknown key"), std::string::npos) << errorOf(m + "bodies: []\n");
+}
+
+TEST(YamlInput, NumbersAreReadAsYamlCppReadsThem) {
+  const std::vector<std::string> texts = {
+      "1", "-2.5", "+3", ".5", "-.5", "5.", "1e3", "1E-3", "+1.5e+2", "-0", "0", "007", "0x1A", "010", "1e400",
+      "-1e400", "4.9e-324", "1e-400", "1_000", " 5", "5 ", ".inf", "-.inf", ".nan", "nan", "inf", "1e", "--1", "0.1",
+      "123456789012345678901234567890", "9223372036854775807", "9223372036854775808", "-9223372036854775808",
+      "0.30000000000000004", "2.2250738585072014e-308", "1.7976931348623157e308", "1.7976931348623159e308", "", "e5"};
+  std::string list = "values:\n";
+  for (const std::string& t : texts) list += "  - '" + t + "'\n";
+  const InputNode root = InputNode::loadString(list, "n.yaml");
+  const std::vector<InputNode> values = root["values"].elements();
+  ASSERT_EQ(values.size(), texts.size());
+  for (size_t k = 0; k < texts.size(); ++k) {
+    double want = 0.0;
+    const bool double_ok = YAML::convert<double>::decode(YAML::Node(texts[k]), want) && std::isfinite(want);
+    try {
+      const double got = values[k].asDouble();
+      EXPECT_TRUE(double_ok) << "'" << texts[k] << "' read as " << got;
+      EXPECT_EQ(std::memcmp(&got, &want, sizeof got), 0) << "'" << texts[k] << "': " << got << " vs " << want;
+    } catch (const InputError&) {
+      EXPECT_FALSE(double_ok) << "'" << texts[k] << "' refused, yaml-cpp reads " << want;
+    }
+    long want_int = 0;
+    const bool int_ok = YAML::convert<long>::decode(YAML::Node(texts[k]), want_int);
+    try {
+      EXPECT_EQ(values[k].asInt(LONG_MIN, LONG_MAX), want_int) << "'" << texts[k] << "'";
+      EXPECT_TRUE(int_ok) << "'" << texts[k] << "'";
+    } catch (const InputError&) {
+      EXPECT_FALSE(int_ok) << "'" << texts[k] << "' refused, yaml-cpp reads " << want_int;
+    }
+  }
+}
+
+TEST(YamlInput, LongChainsLoadInFileOrder) {
+  std::string m = "bodies:\n";
+  const int n = 2000;
+  for (int k = 0; k < n; ++k)
+    m += "  - name: b" + std::to_string(k) + "\n    parent: " + (k ? "b" + std::to_string(k - 1) : std::string("world")) +
+         "\n    joint: {type: prismatic, axis: [0, 0, 1]}\n    mass: " + std::to_string(k + 1) + "\n";
+  const Model model = loadModelString(m, "chain.yaml");
+  ASSERT_EQ(model.nv, n);
+  for (int i = 1; i <= n; i += 499) {
+    EXPECT_EQ(model.parent[i], i - 1);
+    EXPECT_EQ(model.name[i], "b" + std::to_string(i - 1));
+    EXPECT_EQ(model.mass[i], i);
+  }
 }
