@@ -59,12 +59,11 @@ int cmdDynamics(int argc, char** argv) {
   const Eigen::VectorXd v = vectorOption(vm, "v", Eigen::VectorXd::Zero(model.nv), "nv");
   Eigen::VectorXd tau = vectorOption(vm, "tau", Eigen::VectorXd::Zero(model.nv), "nv");
   if (vm.count("passive")) passiveJointForces(model, q, v, tau);
-  Data data(model);
+  const bool print_matrix = model.nv <= kMassMatrixPrintLimit || vm.count("mass-matrix");
+  Data data(model, print_matrix);  // the dense nv x nv matrix only when printed (800 MB at nv = 10,000)
   const Eigen::VectorXd qdd = aba(model, data, q, v, tau);
   const Eigen::VectorXd qdd_in = vectorOption(vm, "qdd", qdd, "nv");
   const Eigen::VectorXd tau_id = rnea(model, data, q, v, qdd_in);
-  const bool print_matrix = model.nv <= kMassMatrixPrintLimit || vm.count("mass-matrix");
-  const Eigen::MatrixXd M = print_matrix ? crba(model, data, q) : Eigen::MatrixXd();
   const Eigen::VectorXd nle = nonLinearEffects(model, data, q, v);
   nlohmann::json out;
   out["nq"] = model.nq;
@@ -74,7 +73,7 @@ int cmdDynamics(int argc, char** argv) {
   out["tau"] = toJson(tau);
   out["qdd"] = toJson(qdd);
   if (print_matrix)
-    out["mass_matrix"] = toJson(M);
+    out["mass_matrix"] = toJson(crba(model, data, q));
   else
     out["mass_matrix"] = "omitted: nv = " + std::to_string(model.nv) + " > " + std::to_string(kMassMatrixPrintLimit) +
                          " (pass --mass-matrix to print it)";

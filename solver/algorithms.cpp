@@ -433,6 +433,7 @@ const Eigen::MatrixXd& crba(const Model& model, Data& data, const ConstVecRef& q
     if (p > 0) Ic[p] += Ic[i];
   }
   Eigen::MatrixXd& M = data.M;
+  if (M.rows() != model.nv) M.setZero(model.nv, model.nv);  // a Data built without the mass matrix
   double* Mp = M.data();
   const Eigen::Index n = M.rows();
   double col[6];

@@ -169,7 +169,7 @@ Eigen::VectorXd Model::neutralConfiguration() const {
   return q;
 }
 
-Data::Data(const Model& model) {
+Data::Data(const Model& model, bool mass_matrix) {
   const int n = model.nbodies();
   X_parent_body.assign(n, SE3::Identity());
   X_world_body.assign(n, SE3::Identity());
@@ -192,7 +192,7 @@ Data::Data(const Model& model) {
   umulti.assign(n, Vec6::Zero());
   tau = Eigen::VectorXd::Zero(model.nv);
   qdd = Eigen::VectorXd::Zero(model.nv);
-  M = Eigen::MatrixXd::Zero(model.nv, model.nv);
+  if (mass_matrix) M = Eigen::MatrixXd::Zero(model.nv, model.nv);
   nle = Eigen::VectorXd::Zero(model.nv);
 }
 

@@ -96,7 +96,9 @@ class Model {
 
 /// Preallocated workspace for the algorithms; sized once from the model.
 struct Data {
-  explicit Data(const Model& model);
+  /// `mass_matrix` false leaves M empty (nv x nv doubles: 800 MB for a 10,000-body chain), for
+  /// users that never call crba; crba then sizes it on its first call (allocating once).
+  explicit Data(const Model& model, bool mass_matrix = true);
 
   std::vector<SE3> X_parent_body;  ///< joint transform composed with its placement
   std::vector<SE3> X_world_body;   ///< body poses
@@ -125,7 +127,7 @@ struct Data {
 
   Eigen::VectorXd tau;   ///< RNEA output
   Eigen::VectorXd qdd;   ///< ABA output
-  Eigen::MatrixXd M;     ///< CRBA output (both triangles)
+  Eigen::MatrixXd M;     ///< CRBA output (both triangles); empty until crba if built without it
   Eigen::VectorXd nle;   ///< bias forces C(q, v) + gravity
 };
 

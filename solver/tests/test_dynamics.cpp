@@ -66,6 +66,22 @@ TEST(Dynamics, AbaEqualsCrbaSolveOnRandomTrees) {
   }
 }
 
+// A Data built without the mass matrix (cmd dynamics on large models) holds no nv x nv storage;
+// crba sizes it when first called and gives the same matrix as a fully preallocated Data.
+TEST(Dynamics, DataWithoutMassMatrixSizesItOnTheFirstCrba) {
+  for (unsigned s = 0; s < 6; ++s) {
+    Case c = randomCase(100 + s, s % 2 == 0);
+    Data full(c.model), lean(c.model, false);
+    EXPECT_EQ(lean.M.size(), 0);
+    const Eigen::VectorXd qdd = aba(c.model, lean, c.q, c.v, c.tau);
+    EXPECT_EQ(lean.M.size(), 0) << "aba needs no mass matrix";
+    EXPECT_LT((qdd - aba(c.model, full, c.q, c.v, c.tau)).norm(), 1e-14 * (1.0 + qdd.norm()));
+    const Eigen::MatrixXd M = crba(c.model, full, c.q);
+    EXPECT_EQ(crba(c.model, lean, c.q), M) << "seed " << s;
+    EXPECT_EQ(crba(c.model, lean, c.q), M) << "second call, seed " << s;
+  }
+}
+
 TEST(Dynamics, RneaInvertsAba) {
   for (unsigned s = 100; s < 124; ++s) {
     Case c = randomCase(s, false);
