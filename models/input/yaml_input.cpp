@@ -560,7 +560,13 @@ double InputNode::asPositive() const {
 long InputNode::asInt(long lo, long hi) const {
   if (!isScalar()) fail("an integer");
   long x = 0;
-  if (!decodeNumber(doc_->scalar(item_), x)) fail("an integer");
+  if (!decodeNumber(doc_->scalar(item_), x)) {
+    // a number with an integer value is an integer whatever its notation (max_steps: 1e9, 2.0)
+    double d = 0.0;
+    if (!decodeNumber(doc_->scalar(item_), d) || !std::isfinite(d) || d != std::trunc(d) || std::fabs(d) >= 0x1p63)
+      fail("an integer");
+    x = static_cast<long>(d);
+  }
   if (x < lo || x > hi) fail("an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
   return x;
 }

@@ -77,6 +77,7 @@ class InputNode {
   /// A number in [lo, hi] (inclusive); `what` describes the range for the message.
   double asDouble(double lo, double hi) const;
   double asPositive() const;  ///< > 0
+  /// An integer in [lo, hi]; also a number whose value is one in another notation (1e9, 2.0).
   long asInt(long lo, long hi) const;
   bool asBool() const;
   std::string asString() const;

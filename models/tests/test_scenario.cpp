@@ -117,6 +117,12 @@ TEST(Scenario, SetOverridesReplaceOrAddKeys) {
   EXPECT_EQ(error({"waves.amplitude.x=1"}), "--set waves.amplitude.x: expected a key inside a map, got 'amplitude' (not a map)");
   EXPECT_NE(error({"waves.amplitude=[1"}).find("--set waves.amplitude: expected a YAML value, got '[1'"), std::string::npos)
       << error({"waves.amplitude=[1"});
+  // integer keys take integers in any notation (docs/scenario.md: max_steps "integer in [1, 1e9]")
+  EXPECT_EQ(loadScenario(nullptr, {"integrator.max_steps=1e9"}).integrator.max_steps, 1000000000);
+  EXPECT_NE(error({"integrator.max_steps=2.5"}).find("max_steps: expected an integer, got '2.5'"), std::string::npos)
+      << error({"integrator.max_steps=2.5"});
+  EXPECT_NE(error({"integrator.max_steps=2e9"}).find("expected an integer in [1, 1000000000], got '2e9'"), std::string::npos)
+      << error({"integrator.max_steps=2e9"});
   // later settings see earlier ones; a whole map may be set
   const Scenario m = loadScenario(nullptr, {"waves={amplitude: 3, period: 12}", "waves.period=9"});
   EXPECT_EQ(m.rig.platform.amplitude, 3.0);

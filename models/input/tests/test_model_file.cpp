@@ -220,8 +220,13 @@ TEST(YamlInput, NumbersAreReadAsYamlCppReadsThem) {
     } catch (const InputError&) {
       EXPECT_FALSE(double_ok) << "'" << texts[k] << "' refused, yaml-cpp reads " << want;
     }
+    // integers as yaml-cpp reads them, and numbers of integer value in any notation (1e3, 2.0)
     long want_int = 0;
-    const bool int_ok = YAML::convert<long>::decode(YAML::Node(texts[k]), want_int);
+    bool int_ok = YAML::convert<long>::decode(YAML::Node(texts[k]), want_int);
+    if (!int_ok && double_ok && want == std::trunc(want) && std::fabs(want) < 0x1p63) {
+      int_ok = true;
+      want_int = static_cast<long>(want);
+    }
     try {
       EXPECT_EQ(values[k].asInt(LONG_MIN, LONG_MAX), want_int) << "'" << texts[k] << "'";
       EXPECT_TRUE(int_ok) << "'" << texts[k] << "'";
