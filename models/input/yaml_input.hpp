@@ -40,9 +40,9 @@ struct YamlDocument;  ///< the parsed tree (yaml_input.cpp)
 /// supported (an alias stands for its anchored node, marks included); an alias inside the node it
 /// names is refused.
 ///
-/// The file is read with yaml-cpp's event parser into a compact tree of our own (no yaml-cpp node
-/// graph): a model file of 10,000 bodies loads in a fraction of a second (bench/README.md). An
-/// InputNode is a cheap view of one node of that tree (the tree is shared and immutable).
+/// The file is read with yaml-cpp's event parser into a compact tree of our own, without yaml-cpp's
+/// node graph (a third of YAML::Load's time, a fraction of its memory: bench/README.md, "Model
+/// files at scale"). An InputNode is a cheap view of one node of that tree (shared, immutable).
 class InputNode {
  public:
   /// Parses a file (throws InputError naming the file on I/O or syntax errors).
