@@ -289,6 +289,33 @@ TEST(CliIo, AFullFilesystemIsReportedForRunSweepAndHydro) {
   fs::remove_all(mnt);
 }
 
+// A read-only filesystem as the output directory itself (it exists, nothing can be written in it):
+// exit 5 naming the file, for run, sweep and hydro.
+TEST(CliIo, AReadOnlyFilesystemIsReportedForRunSweepAndHydro) {
+  const auto mnt = tempDir("rofs");
+  fs::create_directories(mnt);
+  if (std::system(("mount -t tmpfs -o ro,size=64k heavesim_ro " + mnt.string() + " 2>/dev/null").c_str()) != 0) {
+    fs::remove_all(mnt);
+    GTEST_SKIP() << "cannot mount a tmpfs here (not root?)";
+  }
+  auto r = run(std::string("run ") + kShort + " --no-plots --out " + mnt.string());
+  EXPECT_EQ(r.code, 5) << r.output;
+  EXPECT_NE(r.output.find(mnt.string() + "/"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("Read-only file system"), std::string::npos) << r.output;
+  r = run(std::string("sweep ") + kShort + " --param dsc.apv_factor=1,1.2 --jobs 2 --out " + mnt.string());
+  EXPECT_EQ(r.code, 5) << r.output;
+  EXPECT_NE(r.output.find("cannot write " + mnt.string() + "/"), std::string::npos) << r.output;
+  r = run(std::string("hydro fit ") + HEAVESIM_SOURCE_ROOT + "/hydro/data/volturnus_s/IEA-15-240-RWT-UMaineSemi.1 --out " +
+          mnt.string());
+  EXPECT_EQ(r.code, 5) << r.output;
+  EXPECT_NE(r.output.find("cannot write " + (mnt / "fit.json").string()), std::string::npos) << r.output;
+  r = run(std::string("run ") + kShort + " --no-plots --out " + (mnt / "sub").string());
+  EXPECT_EQ(r.code, 5) << r.output;
+  EXPECT_NE(r.output.find("cannot create directory"), std::string::npos) << r.output;
+  EXPECT_EQ(std::system(("umount " + mnt.string()).c_str()), 0);
+  fs::remove_all(mnt);
+}
+
 namespace {
 /// sweep.csv rows without the run-specific columns (wall time, the case's scenario path), keyed by case.
 std::map<std::string, std::vector<std::string>> comparableRows(const fs::path& csv) {
