@@ -228,18 +228,18 @@ inline void projectWorldS(const Model& m, const Data& d, int i, const Force& f, 
     for (int r = 0; r < nv; ++r) out[r] = d.oSm[i].col(r).dot(f);
 }
 
-/// Spatial inertia of body i in world coordinates (about the world origin).
-inline void worldInertia(const Model& m, int i, const SE3& X_world_body, Mat6& I) {
-  if (!m.rigid[i]) {
-    I = inertiaToParent(X_world_body, m.inertia[i]);
+/// Spatial inertia in world coordinates (about the world origin) of a body of inertia `inertia`
+/// (body frame) with rigid parameters (mass, com, Ic) where `rigid`.
+inline void worldInertia(bool rigid, const Mat6& inertia, double mass, const Vec3& com, const Mat3& Ic,
+                         const SE3& X_world_body, Mat6& I) {
+  if (!rigid) {
+    I = inertiaToParent(X_world_body, inertia);
     return;
   }
   // A = R Ic R^T + m (|c|^2 1 - c c^T), H = m [c]x, M = m 1; scalar code on the symmetric
   // upper triangle (Eigen's 3x3 products are not competitive here).
-  const double mass = m.mass[i];
   const Mat3& R = X_world_body.R;
-  const Mat3& Ic = m.I_com[i];
-  const Vec3 c = R * m.com[i] + X_world_body.p;
+  const Vec3 c = R * com + X_world_body.p;
   double T[3][3];  // T = R Ic
   for (int r = 0; r < 3; ++r)
     for (int k = 0; k < 3; ++k) T[r][k] = R(r, 0) * Ic(0, k) + R(r, 1) * Ic(1, k) + R(r, 2) * Ic(2, k);
@@ -260,6 +260,52 @@ inline void worldInertia(const Model& m, int i, const SE3& X_world_body, Mat6& I
   I(3, 2) = -my, I(4, 2) = mx, I(5, 2) = 0.0;
   I.bottomRightCorner<3, 3>() = mass * Mat3::Identity();
 }
+
+/// Spatial inertia of body i in world coordinates (about the world origin).
+inline void worldInertia(const Model& m, int i, const SE3& X_world_body, Mat6& I) {
+  worldInertia(m.rigid[i] != 0, m.inertia[i], m.mass[i], m.com[i], m.I_com[i], X_world_body, I);
+}
+
+/// M(j, i) = S_j^T (Ic_i S_i) for every body i with a moving joint and its ancestors j (fixed
+/// joints have no columns), from the composite inertias data.IA and the world-frame subspaces.
+inline void fillMassMatrix(const Model& model, Data& data) {
+  const int nb = model.nbodies();
+  const int* parent = model.parent.data();
+  const int* idx_v = model.idx_v.data();
+  const Joint* joint = model.joint.data();
+  const Mat6* Ic = data.IA.data();
+  const Motion* oS = data.oS.data();
+  Eigen::MatrixXd& M = data.M;
+  double* Mp = M.data();
+  const Eigen::Index n = M.rows();
+  double col[6];
+  for (int i = 1; i < nb; ++i) {
+    const int nvi = joint[i].nv();
+    const int vi = idx_v[i];
+    for (int k = 0; k < nvi; ++k) {
+      Force F;  // Ic_i S_i[:, k]
+      if (nvi == 1)
+        F.noalias() = Ic[i] * oS[i];
+      else
+        F.noalias() = Ic[i] * data.oSm[i].col(k);
+      projectWorldS(model, data, i, F, col);
+      for (int r = 0; r < nvi; ++r) Mp[(vi + r) + n * (vi + k)] = col[r];
+      for (int jb = parent[i]; jb > 0; jb = parent[jb]) {
+        const int nvj = joint[jb].nv();
+        const int vj = idx_v[jb];
+        if (nvj == 1)
+          col[0] = oS[jb].dot(F);
+        else
+          projectWorldS(model, data, jb, F, col);
+        for (int r = 0; r < nvj; ++r) {
+          Mp[(vj + r) + n * (vi + k)] = col[r];
+          Mp[(vi + k) + n * (vj + r)] = col[r];
+        }
+      }
+    }
+  }
+}
+
 }  // namespace
 
 // The articulated-body algorithm in world coordinates: articulated inertias of children are
@@ -424,44 +470,135 @@ const Eigen::MatrixXd& crba(const Model& model, Data& data, const ConstVecRef& q
   }
   // raw arrays: Eigen's packet stores may alias anything, so vector members would be reloaded
   const int* parent = model.parent.data();
-  const int* idx_v = model.idx_v.data();
-  const Joint* joint = model.joint.data();
   Mat6* Ic = data.IA.data();
-  const Motion* oS = data.oS.data();
   for (int i = nb - 1; i >= 1; --i) {
     const int p = parent[i];
     if (p > 0) Ic[p] += Ic[i];
   }
-  Eigen::MatrixXd& M = data.M;
-  double* Mp = M.data();
-  const Eigen::Index n = M.rows();
-  double col[6];
+  fillMassMatrix(model, data);
+  return data.M;
+}
+
+FixedJointMerge::FixedJointMerge(const Model& model) {
+  const int nb = model.nbodies();
+  mover.assign(static_cast<size_t>(nb), 0);
+  X_mover_body.assign(static_cast<size_t>(nb), SE3::Identity());
+  needs_acceleration.assign(static_cast<size_t>(nb), 0);
+  inertia.assign(static_cast<size_t>(nb), Mat6::Zero());
+  added_inertia.assign(static_cast<size_t>(nb), Mat6::Zero());
+  rigid.assign(static_cast<size_t>(nb), 1);
+  has_added.assign(static_cast<size_t>(nb), 0);
+  mass.assign(static_cast<size_t>(nb), 0.0);
+  com.assign(static_cast<size_t>(nb), Vec3::Zero());
+  I_com.assign(static_cast<size_t>(nb), Mat3::Zero());
+  std::vector<char> merged(static_cast<size_t>(nb), 0), parts_rigid(static_cast<size_t>(nb), 1);
   for (int i = 1; i < nb; ++i) {
-    const int nvi = joint[i].nv();
-    const int vi = idx_v[i];
-    for (int k = 0; k < nvi; ++k) {
-      Force F;  // Ic_i S_i[:, k]
-      if (nvi == 1)
-        F.noalias() = Ic[i] * oS[i];
-      else
-        F.noalias() = Ic[i] * data.oSm[i].col(k);
-      projectWorldS(model, data, i, F, col);
-      for (int r = 0; r < nvi; ++r) Mp[(vi + r) + n * (vi + k)] = col[r];
-      for (int jb = parent[i]; jb > 0; jb = parent[jb]) {
-        const int nvj = joint[jb].nv();
-        const int vj = idx_v[jb];
-        if (nvj == 1)
-          col[0] = oS[jb].dot(F);
-        else
-          projectWorldS(model, data, jb, F, col);
-        for (int r = 0; r < nvj; ++r) {
-          Mp[(vj + r) + n * (vi + k)] = col[r];
-          Mp[(vi + k) + n * (vj + r)] = col[r];
-        }
-      }
+    const size_t k = static_cast<size_t>(i);
+    const int p = model.parent[k];
+    if (model.joint[k].type != JointType::Fixed) {
+      mover[k] = i;
+      inertia[k] = model.inertia[k];
+      added_inertia[k] = model.added_inertia[k];
+      parts_rigid[k] = model.rigid[k];
+      for (int j = i; j > 0; j = model.parent[static_cast<size_t>(j)]) needs_acceleration[static_cast<size_t>(j)] = 1;
+      continue;
+    }
+    const int m = p == 0 ? 0 : mover[static_cast<size_t>(p)];
+    mover[k] = m;
+    X_mover_body[k] = p == 0 ? model.joint[k].X_parent_joint
+                             : X_mover_body[static_cast<size_t>(p)] * model.joint[k].X_parent_joint;
+    if (m == 0) continue;
+    const size_t mk = static_cast<size_t>(m);
+    inertia[mk] += inertiaToParent(X_mover_body[k], model.inertia[k]);
+    added_inertia[mk] += inertiaToParent(X_mover_body[k], model.added_inertia[k]);
+    parts_rigid[mk] = parts_rigid[mk] && model.rigid[k];
+    merged[mk] = 1;
+  }
+  for (int i = 1; i < nb; ++i) {
+    const size_t k = static_cast<size_t>(i);
+    if (mover[k] != i) continue;
+    has_added[k] = added_inertia[k].any() ? 1 : 0;
+    if (!merged[k]) {  // nothing welded to it: the model's own parameters, bit for bit
+      rigid[k] = model.rigid[k], mass[k] = model.mass[k], com[k] = model.com[k], I_com[k] = model.I_com[k];
+      continue;
+    }
+    rigid[k] = parts_rigid[k] && rigidParts(inertia[k], mass[k], com[k], I_com[k]) ? 1 : 0;
+  }
+}
+
+void biasForcesAndMass(const Model& model, const FixedJointMerge& merge, Data& data, const Force* f_ext) {
+  const int nb = model.nbodies();
+  // raw arrays: Eigen's packet stores may alias anything, so vector members would be reloaded
+  const int* parent = model.parent.data();
+  const int* idx_v = model.idx_v.data();
+  const Joint* joint = model.joint.data();
+  const int* mover = merge.mover.data();
+  const char* needs_acc = merge.needs_acceleration.data();
+  const SE3* X_parent_body = data.X_parent_body.data();
+  const SE3* X_mover_body = merge.X_mover_body.data();
+  const Motion* vel = data.v.data();
+  const Motion* cv = data.c.data();
+  Motion* acc = data.oa.data();  // body-frame accelerations with the -g root trick (qdd = 0)
+  Force* f = data.f.data();
+  const Motion a0 = rootAcceleration(model, data);
+  // forward: accelerations where a moving body needs them; forces of the moving bodies (with
+  // their welded descendants' inertia); external forces of welded bodies moved to their mover
+  for (int i = 1; i < nb; ++i) {
+    const int m = mover[i], p = parent[i];
+    if (m != i) {
+      if (f_ext && m > 0 && (f_ext[i].array() != 0.0).any()) f[m] -= X_mover_body[i].actForce(f_ext[i]);
+      if (needs_acc[i]) acc[i] = X_parent_body[i].actInvMotion(p == 0 ? a0 : acc[p]);
+      continue;
+    }
+    Motion& ab = acc[i];
+    if (p == 0) {
+      ab = X_parent_body[i].actInvMotion(a0);
+    } else {
+      ab = X_parent_body[i].actInvMotion(acc[p]);
+      ab += cv[i];
+    }
+    const Mat6& I = merge.inertia[static_cast<size_t>(i)];
+    const Motion& vb = vel[i];
+    f[i].noalias() = I * ab;
+    f[i] += crossForce(vb, I * vb);
+    if (f_ext) f[i] -= f_ext[i];
+    if (merge.has_added[static_cast<size_t>(i)]) {
+      const Vec3 g_body = data.X_world_body[static_cast<size_t>(i)].R.transpose() * model.gravity;
+      f[i] += merge.added_inertia[static_cast<size_t>(i)] * motion(Vec3::Zero(), g_body);
     }
   }
-  return M;
+  // backward: joint forces, the rest to the parent's mover
+  double* nle = data.nle.data();
+  for (int i = nb - 1; i >= 1; --i) {
+    if (mover[i] != i) continue;
+    if (joint[i].type == JointType::Revolute)
+      nle[idx_v[i]] = joint[i].axis.dot(f[i].head<3>());
+    else
+      projectS(model, i, f[i], nle + idx_v[i]);
+    const int p = parent[i];
+    const int m = p == 0 ? 0 : mover[p];
+    if (m == 0) continue;
+    if (m == p)
+      f[p] += X_parent_body[i].actForce(f[i]);
+    else
+      f[m] += X_mover_body[p].actForce(X_parent_body[i].actForce(f[i]));
+  }
+  // mass matrix: composite inertias of the moving bodies in world coordinates (as crba)
+  Mat6* Ic = data.IA.data();
+  for (int i = 1; i < nb; ++i) {
+    if (mover[i] != i) continue;
+    const size_t k = static_cast<size_t>(i);
+    worldSubspace(model, data, i);
+    worldInertia(merge.rigid[k] != 0, merge.inertia[k], merge.mass[k], merge.com[k], merge.I_com[k],
+                 data.X_world_body[k], Ic[i]);
+  }
+  for (int i = nb - 1; i >= 1; --i) {
+    if (mover[i] != i) continue;
+    const int p = parent[i];
+    const int m = p == 0 ? 0 : mover[p];
+    if (m > 0) Ic[m] += Ic[i];
+  }
+  fillMassMatrix(model, data);  // fixed joints: no columns, and no rows above
 }
 
 const Eigen::VectorXd& nonLinearEffects(const Model& model, Data& data, const ConstVecRef& q,

@@ -9,6 +9,8 @@
 // dampers are NOT included implicitly: add passiveJointForces() where wanted.
 #pragma once
 
+#include <vector>
+
 #include <Eigen/Core>
 
 #include "solver/model.hpp"
@@ -41,6 +43,30 @@ const Eigen::MatrixXd& crba(const Model& model, Data& data, const ConstVecRef& q
 /// Bias forces C(q, v) q-dot + g(q) - J^T f_ext (= rnea with qdd = 0): data.nle.
 const Eigen::VectorXd& nonLinearEffects(const Model& model, Data& data, const ConstVecRef& q,
                                         const ConstVecRef& v, const Force* f_ext = nullptr);
+
+/// The tree with its fixed joints merged (derived once from a Model, for biasForcesAndMass):
+/// a body welded to its parent by a fixed joint carries no joint force, so its inertia and
+/// external force can be moved, once, to the nearest body above it whose joint moves (its
+/// "mover"). Bodies welded to the world (mover 0) take no part in the dynamics.
+struct FixedJointMerge {
+  explicit FixedJointMerge(const Model& model);
+  std::vector<int> mover;         ///< per body: itself if its joint moves, else its parent's mover (0: the world)
+  std::vector<SE3> X_mover_body;  ///< per body: constant pose of the body in its mover's frame
+  std::vector<char> needs_acceleration;  ///< per body: a moving body is at or below it (and it is not welded to the world)
+  /// per moving body: its inertia plus its welded descendants' (body frame), the non-gravitating
+  /// part of it, and rigid parameters of the sum where it is rigid (as Model::rigid, mass, ...)
+  std::vector<Mat6> inertia, added_inertia;
+  std::vector<char> rigid, has_added;
+  std::vector<double> mass;
+  std::vector<Vec3> com;
+  std::vector<Mat3> I_com;
+};
+
+/// With forwardKinematics(q, v) done in data (X_parent_body, X_world_body, v, c): the bias
+/// forces data.nle (= nonLinearEffects) and the mass matrix data.M (= crba) on the merged tree,
+/// without recomputing the joint transforms; the same quantities to rounding. Leaves data.a
+/// (body accelerations) untouched; uses data.oa, data.f, data.IA, data.oS, data.oSm as scratch.
+void biasForcesAndMass(const Model& model, const FixedJointMerge& merge, Data& data, const Force* f_ext = nullptr);
 
 /// tau_out += -stiffness (q - q_rest) - damping v for 1-DOF joints.
 void passiveJointForces(const Model& model, const ConstVecRef& q, const ConstVecRef& v, VecRef tau_out);

@@ -1,6 +1,8 @@
 #include "solver/constrained_system.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <stdexcept>
 
 #include <Eigen/QR>
@@ -34,6 +36,7 @@ void PointToPointSpring::apply(double, const Model&, const Data& data, const Con
 ConstrainedMultibody::ConstrainedMultibody(Model model, std::vector<LoopClosure> closures,
                                            std::vector<std::shared_ptr<const AppliedForces>> forces)
     : model_(std::move(model)),
+      merge_(model_),
       set_(model_, std::move(closures)),
       forces_(std::move(forces)),
       data_(model_),
@@ -67,21 +70,14 @@ void ConstrainedMultibody::resize() {
   const int ni = nv - nc;
   if (ni < 0) return;
   Gd_.setZero(nc, nc);
-  Gi_.setZero(nc, ni);
+  piv_.assign(static_cast<size_t>(nc), 0);
   X_.setZero(nc, ni);
-  N_.setZero(nv, ni);
   MN_.setZero(nv, ni);
   Mr_.setZero(ni, ni);
-  gamma_.setZero(nc);
   y_.setZero(nc);
-  p_.setZero(nv);
   r_.setZero(nv);
   z_.setZero(ni);
   rd_.setZero(nc);
-  lu_d_ = Eigen::PartialPivLU<Eigen::MatrixXd>(nc);
-  // compute() sizes the factor and sets its status: Eigen's LLT(size) constructor leaves the status
-  // uninitialised, and the move assignment that followed it read that value (UBSan: invalid enum load).
-  llt_r_.compute(Eigen::MatrixXd::Identity(ni, ni));
 }
 
 void ConstrainedMultibody::choosePartition() {
@@ -121,23 +117,20 @@ void ConstrainedMultibody::forcesAndMass(double t, const ConstVecRef& q, const C
   for (auto& f : f_ext_) f.setZero();
   passiveJointForces(model_, q, v, tau_);
   for (const auto& fe : forces_) fe->apply(t, model_, data_, q, v, tau_, f_ext_.data());
-  const Eigen::VectorXd& nle = nonLinearEffects(model_, data_, q, v, f_ext_.data());
-  f_ = tau_ - nle;
-  M_ = crba(model_, data_, q);
+  biasForcesAndMass(model_, merge_, data_, f_ext_.data());  // from the kinematics in data_
+  f_ = tau_ - data_.nle;
+  M_ = data_.M;
 }
 
 void ConstrainedMultibody::evaluate(bool jacobian, bool bias) {
-  evaluateConstraints(model_, data_, set_, cd_, jacobian, bias);
-  gatherActive(set_, cd_.g_all, g_);
-  if (jacobian) gatherActive(set_, cd_.G_all, G_);
-  if (bias) gatherActive(set_, cd_.bias_all, bias_);
+  evaluateActiveConstraints(model_, data_, set_, cd_, jacobian, bias, g_, G_, bias_);
 }
 
 void ConstrainedMultibody::accelerations(double t, const ConstVecRef& q, const ConstVecRef& v, double alpha,
                                          double beta, VecRef qdd, VecRef lambda) {
   const int nv = model_.nv, nc = set_.nc();
-  // one kinematics pass for the constraints (poses, velocities, velocity-product accelerations)
-  // and the force elements; the constraints are evaluated before RNEA overwrites data_.v, data_.a
+  // one kinematics pass for the constraints (poses, velocities, velocity-product accelerations),
+  // the force elements, the bias forces and the mass matrix
   forwardKinematics(model_, data_, q, v, zero_v_);
   evaluate(true, true);
   forcesAndMass(t, q, v);
@@ -156,49 +149,190 @@ void ConstrainedMultibody::accelerations(double t, const ConstVecRef& q, const C
   lambda = sol_.tail(nc);
 }
 
+namespace {
+
+// Small dense factorisations on column-major n x n storage (leading dimension n), written out
+// because Eigen's dynamic-size LU and triangular solves cost more in dispatch than in arithmetic
+// at the sizes of a mechanism's constraint set (about 8 x 8). No allocation.
+
+/// In place P A = L U with partial pivoting (L unit lower, U upper); piv[k]: the row swapped
+/// with row k at step k. False if a pivot column is zero.
+bool luFactor(double* A, int n, int* piv) {
+  for (int k = 0; k < n; ++k) {
+    double* ck = A + static_cast<ptrdiff_t>(n) * k;
+    int p = k;
+    double amax = std::abs(ck[k]);
+    for (int i = k + 1; i < n; ++i)
+      if (std::abs(ck[i]) > amax) amax = std::abs(ck[i]), p = i;
+    piv[k] = p;
+    if (!(amax > 0.0)) return false;
+    if (p != k)
+      for (int j = 0; j < n; ++j) std::swap(A[k + static_cast<ptrdiff_t>(n) * j], A[p + static_cast<ptrdiff_t>(n) * j]);
+    const double d = ck[k];
+    for (int i = k + 1; i < n; ++i) ck[i] /= d;
+    for (int j = k + 1; j < n; ++j) {
+      double* cj = A + static_cast<ptrdiff_t>(n) * j;
+      const double u = cj[k];
+      for (int i = k + 1; i < n; ++i) cj[i] -= ck[i] * u;
+    }
+  }
+  return true;
+}
+
+/// x := A^-1 x with the factors of luFactor.
+void luSolve(const double* A, int n, const int* piv, double* x) {
+  for (int k = 0; k < n; ++k)
+    if (piv[k] != k) std::swap(x[k], x[piv[k]]);
+  for (int k = 0; k < n; ++k) {
+    const double* c = A + static_cast<ptrdiff_t>(n) * k;
+    const double xk = x[k];
+    for (int i = k + 1; i < n; ++i) x[i] -= c[i] * xk;
+  }
+  for (int k = n - 1; k >= 0; --k) {
+    const double* c = A + static_cast<ptrdiff_t>(n) * k;
+    x[k] /= c[k];
+    const double xk = x[k];
+    for (int i = 0; i < k; ++i) x[i] -= c[i] * xk;
+  }
+}
+
+/// x := A^-T x with the factors of luFactor (A^T = U^T L^T P).
+void luSolveTransposed(const double* A, int n, const int* piv, double* x) {
+  for (int k = 0; k < n; ++k) {  // U^T y = x
+    const double* c = A + static_cast<ptrdiff_t>(n) * k;
+    double s = x[k];
+    for (int i = 0; i < k; ++i) s -= c[i] * x[i];
+    x[k] = s / c[k];
+  }
+  for (int k = n - 1; k >= 0; --k) {  // L^T z = y
+    const double* c = A + static_cast<ptrdiff_t>(n) * k;
+    double s = x[k];
+    for (int i = k + 1; i < n; ++i) s -= c[i] * x[i];
+    x[k] = s;
+  }
+  for (int k = n - 1; k >= 0; --k)
+    if (piv[k] != k) std::swap(x[k], x[piv[k]]);
+}
+
+/// In place A = L L^T (lower triangle) of a symmetric A; false unless positive definite.
+bool choleskyFactor(double* A, int n) {
+  for (int k = 0; k < n; ++k) {
+    double* ck = A + static_cast<ptrdiff_t>(n) * k;
+    double d = ck[k];
+    for (int j = 0; j < k; ++j) d -= A[k + static_cast<ptrdiff_t>(n) * j] * A[k + static_cast<ptrdiff_t>(n) * j];
+    if (!(d > 0.0)) return false;
+    d = std::sqrt(d);
+    ck[k] = d;
+    for (int i = k + 1; i < n; ++i) {
+      double s = ck[i];
+      for (int j = 0; j < k; ++j) s -= A[i + static_cast<ptrdiff_t>(n) * j] * A[k + static_cast<ptrdiff_t>(n) * j];
+      ck[i] = s / d;
+    }
+  }
+  return true;
+}
+
+/// x := A^-1 x with the factor of choleskyFactor.
+void choleskySolve(const double* L, int n, double* x) {
+  for (int k = 0; k < n; ++k) {
+    const double* c = L + static_cast<ptrdiff_t>(n) * k;
+    x[k] /= c[k];
+    for (int i = k + 1; i < n; ++i) x[i] -= c[i] * x[k];
+  }
+  for (int k = n - 1; k >= 0; --k) {
+    const double* c = L + static_cast<ptrdiff_t>(n) * k;
+    double s = x[k];
+    for (int i = k + 1; i < n; ++i) s -= c[i] * x[i];
+    x[k] = s / c[k];
+  }
+}
+
+}  // namespace
+
 bool ConstrainedMultibody::partitionedSolve(const ConstVecRef& v, double alpha, double beta, VecRef qdd,
                                             VecRef lambda) {
-  const int nc = set_.nc(), ni = static_cast<int>(ind_.size());
-  // gamma = G qdd: -Gdot v - 2 alpha G v - beta^2 g
+  const int nv = model_.nv, nc = set_.nc(), ni = static_cast<int>(ind_.size());
+  const int* dep = dep_.data();
+  const int* ind = ind_.data();
+  const double* M = M_.data();  // column-major nv x nv, symmetric
+  const double* f = f_.data();
+  const auto Mcol = [&](int j) { return M + static_cast<ptrdiff_t>(nv) * j; };
+  double* X = X_.data();  // nc x ni: G_d^-1 G_i
+  double* y = y_.data();  // nc: G_d^-1 gamma
   if (nc > 0) {
-    for (int k = 0; k < nc; ++k) Gd_.col(k) = G_.col(dep_[static_cast<size_t>(k)]);
-    for (int k = 0; k < ni; ++k) Gi_.col(k) = G_.col(ind_[static_cast<size_t>(k)]);
-    lu_d_.compute(Gd_);
-    const auto d = lu_d_.matrixLU().diagonal().cwiseAbs();
-    if (!(d.minCoeff() > 1e-9 * d.maxCoeff())) return false;
-    gamma_.noalias() = (-2.0 * alpha) * G_ * v;
-    gamma_ -= bias_ + (beta * beta) * g_;
-    y_ = lu_d_.solve(gamma_);
-    X_ = lu_d_.solve(Gi_);
+    for (int k = 0; k < nc; ++k) Gd_.col(k) = G_.col(dep[k]);
+    if (!luFactor(Gd_.data(), nc, piv_.data())) return false;
+    double dmin = std::abs(Gd_(0, 0)), dmax = dmin;
+    for (int k = 1; k < nc; ++k) dmin = std::min(dmin, std::abs(Gd_(k, k))), dmax = std::max(dmax, std::abs(Gd_(k, k)));
+    if (!(dmin > 1e-9 * dmax)) return false;
+    // gamma = G qdd: -Gdot v - 2 alpha G v - beta^2 g
+    const double* G = G_.data();
+    for (int k = 0; k < nc; ++k) y[k] = 0.0;
+    for (int j = 0; j < nv; ++j) {
+      const double vj = v[j];
+      const double* Gj = G + static_cast<ptrdiff_t>(nc) * j;
+      for (int k = 0; k < nc; ++k) y[k] += Gj[k] * vj;
+    }
+    for (int k = 0; k < nc; ++k) y[k] = (-2.0 * alpha) * y[k] - (bias_[k] + (beta * beta) * g_[k]);
+    luSolve(Gd_.data(), nc, piv_.data(), y);
+    for (int a = 0; a < ni; ++a) {
+      double* Xa = X + static_cast<ptrdiff_t>(nc) * a;
+      const double* Ga = G + static_cast<ptrdiff_t>(nc) * ind[a];
+      for (int k = 0; k < nc; ++k) Xa[k] = Ga[k];
+      luSolve(Gd_.data(), nc, piv_.data(), Xa);
+    }
   }
-  // N = [-X; 1] and p = [y; 0] scattered to the velocity coordinates
+  // qdd = p + N z with N = [-X; 1] (rows dep, ind) and p = [y; 0]: the reduced system
+  // (N^T M N) z = N^T (f - M p); MN = M N, r = f - M p
+  double* MN = MN_.data();
+  for (int a = 0; a < ni; ++a) {
+    double* MNa = MN + static_cast<ptrdiff_t>(nv) * a;
+    const double* Ma = Mcol(ind[a]);
+    for (int i = 0; i < nv; ++i) MNa[i] = Ma[i];
+    for (int k = 0; k < nc; ++k) {
+      const double x = X[k + static_cast<ptrdiff_t>(nc) * a];
+      const double* Mk = Mcol(dep[k]);
+      for (int i = 0; i < nv; ++i) MNa[i] -= Mk[i] * x;
+    }
+  }
+  double* r = r_.data();
+  for (int i = 0; i < nv; ++i) r[i] = f[i];
   for (int k = 0; k < nc; ++k) {
-    const int j = dep_[static_cast<size_t>(k)];
-    N_.row(j) = -X_.row(k);
-    p_[j] = y_[k];
+    const double* Mk = Mcol(dep[k]);
+    for (int i = 0; i < nv; ++i) r[i] -= Mk[i] * y[k];
   }
-  for (int k = 0; k < ni; ++k) {
-    const int j = ind_[static_cast<size_t>(k)];
-    N_.row(j).setZero();
-    N_(j, k) = 1.0;
-    p_[j] = 0.0;
+  double* Mr = Mr_.data();
+  double* z = z_.data();
+  for (int b = 0; b < ni; ++b) {
+    const double* Xb = X + static_cast<ptrdiff_t>(nc) * b;
+    for (int a = 0; a < ni; ++a) {
+      const double* MNa = MN + static_cast<ptrdiff_t>(nv) * a;
+      double s = MNa[ind[b]];
+      for (int k = 0; k < nc; ++k) s -= Xb[k] * MNa[dep[k]];
+      Mr[b + static_cast<ptrdiff_t>(ni) * a] = s;
+    }
+    double s = r[ind[b]];
+    for (int k = 0; k < nc; ++k) s -= Xb[k] * r[dep[k]];
+    z[b] = s;
   }
-  MN_.noalias() = M_ * N_;
-  Mr_.noalias() = N_.transpose() * MN_;
-  r_ = f_;
-  r_.noalias() -= M_ * p_;
-  z_.noalias() = N_.transpose() * r_;
-  llt_r_.compute(Mr_);
-  if (llt_r_.info() != Eigen::Success) return false;
-  llt_r_.solveInPlace(z_);
-  qdd = p_;
-  qdd.noalias() += N_ * z_;
-  // G^T lambda = f - M qdd, whose dependent rows determine lambda
+  if (!choleskyFactor(Mr, ni)) return false;
+  choleskySolve(Mr, ni, z);
+  for (int b = 0; b < ni; ++b) qdd[ind[b]] = z[b];
+  for (int k = 0; k < nc; ++k) {
+    double s = y[k];
+    for (int b = 0; b < ni; ++b) s -= X[k + static_cast<ptrdiff_t>(nc) * b] * z[b];
+    qdd[dep[k]] = s;
+  }
+  // G^T lambda = f - M qdd, whose dependent rows determine lambda (M symmetric: its columns)
   if (nc > 0) {
-    r_ = f_;
-    r_.noalias() -= M_ * qdd;
-    for (int k = 0; k < nc; ++k) rd_[k] = r_[dep_[static_cast<size_t>(k)]];
-    lambda = lu_d_.transpose().solve(rd_);
+    for (int k = 0; k < nc; ++k) {
+      const double* Mk = Mcol(dep[k]);
+      double s = f[dep[k]];
+      for (int i = 0; i < nv; ++i) s -= Mk[i] * qdd[i];
+      rd_[k] = s;
+    }
+    luSolveTransposed(Gd_.data(), nc, piv_.data(), rd_.data());
+    lambda = rd_;
   }
   if (!qdd.allFinite() || !lambda.allFinite()) return false;
   return true;

@@ -145,7 +145,7 @@ class ConstrainedMultibody {
 
  private:
   void resize();
-  /// Applied forces (force elements, passive joints), bias forces (RNEA) and M (CRBA) into f_, M_,
+  /// Applied forces (force elements, passive joints), bias forces and M (biasForcesAndMass, fixed joints merged) into f_, M_,
   /// with forwardKinematics(q, v) already in data_ (dynamicsTerms without it).
   void forcesAndMass(double t, const ConstVecRef& q, const ConstVecRef& v);
   /// Chooses the dependent columns dep_ (independent ind_) from G_ (active rows): column-pivoted QR.
@@ -154,6 +154,7 @@ class ConstrainedMultibody {
   bool partitionedSolve(const ConstVecRef& v, double alpha, double beta, VecRef qdd, VecRef lambda);
 
   Model model_;
+  FixedJointMerge merge_;  ///< the tree with its fixed joints merged (bias forces and mass matrix)
   ConstraintSet set_;
   std::vector<std::shared_ptr<const AppliedForces>> forces_;
   Data data_;
@@ -166,10 +167,9 @@ class ConstrainedMultibody {
   // coordinate partitioning (accelerations)
   std::vector<int> dep_, ind_;  ///< dependent (nc) and independent (nv - nc) velocity columns
   bool partitioned_ = false;
-  Eigen::MatrixXd Gd_, Gi_, X_, N_, MN_, Mr_;
-  Eigen::VectorXd gamma_, y_, p_, r_, z_, rd_;
-  Eigen::PartialPivLU<Eigen::MatrixXd> lu_d_;
-  Eigen::LLT<Eigen::MatrixXd> llt_r_;
+  Eigen::MatrixXd Gd_, X_, MN_, Mr_;  ///< G_d (then its LU factors), G_d^-1 G_i, M N, N^T M N (then its Cholesky factor)
+  std::vector<int> piv_;               ///< row swaps of the LU of G_d
+  Eigen::VectorXd y_, r_, z_, rd_;
 };
 
 /// x = (q, v); see the file comment.

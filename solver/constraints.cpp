@@ -95,7 +95,10 @@ ConstraintData::ConstraintData(const Model& model, const ConstraintSet& set)
       G_all(Eigen::MatrixXd::Zero(set.nrows(), model.nv)),
       bias_all(Eigen::VectorXd::Zero(set.nrows())),
       J_a(6, model.nv),
-      J_b(6, model.nv) {}
+      J_b(6, model.nv) {
+  all_rows.resize(static_cast<size_t>(set.nrows()));
+  for (int r = 0; r < set.nrows(); ++r) all_rows[static_cast<size_t>(r)] = r;
+}
 
 void pointJacobian(const Model& model, const Data& data, int i, const Vec3& p, Eigen::Matrix<double, 6, Eigen::Dynamic>& J) {
   J.setZero();
@@ -118,13 +121,19 @@ void pointJacobian(const Model& model, const Data& data, int i, const Vec3& p, E
   }
 }
 
-void evaluateConstraints(const Model& model, const Data& data, const ConstraintSet& set, ConstraintData& cd,
-                         bool jacobian, bool bias) {
+namespace {
+
+/// Evaluates the rows list[0..n) (indices into set.rows(), ascending) into g[k], G.row(k) and
+/// b[k] (k = 0..n-1): the closure's kinematics once per closure with a listed row.
+template <class GOut>
+void evaluateRows(const Model& model, const Data& data, const ConstraintSet& set, ConstraintData& cd, bool jacobian,
+                  bool bias, const int* list, int n, double* g_out, GOut& G_out, double* b_out) {
   const auto& closures = set.closures();
   const auto& rows = set.rows();
-  int r = 0;
-  for (size_t k = 0; k < closures.size(); ++k) {
-    const LoopClosure& c = closures[k];
+  int idx = 0;
+  while (idx < n) {
+    const int k = rows[static_cast<size_t>(list[idx])].closure;
+    const LoopClosure& c = closures[static_cast<size_t>(k)];
     const SE3& Xa = data.X_world_body[c.body_a];
     const SE3& Xb = data.X_world_body[c.body_b];
     const Mat3 Ra = Xa.R * c.X_a_joint.R, Rb = Xb.R * c.X_b_joint.R;
@@ -146,35 +155,48 @@ void evaluateConstraints(const Model& model, const Data& data, const ConstraintS
       alpha_a = Xa.R * data.a[c.body_a].head<3>();
       alpha_b = Xb.R * data.a[c.body_b].head<3>();
     }
-    for (; r < set.nrows() && rows[static_cast<size_t>(r)].closure == static_cast<int>(k); ++r) {
-      const int local = rows[static_cast<size_t>(r)].local;
+    for (; idx < n && rows[static_cast<size_t>(list[idx])].closure == k; ++idx) {
+      const int local = rows[static_cast<size_t>(list[idx])].local;
+      const int r = idx;
       if (local < 3 && c.type != ClosureType::Prismatic) {
-        cd.g_all[r] = d[local];
-        if (jacobian) cd.G_all.row(r) = cd.J_b.row(3 + local) - cd.J_a.row(3 + local);
-        if (bias) cd.bias_all[r] = ab[local] - aa[local];
+        g_out[r] = d[local];
+        if (jacobian) G_out.row(r) = cd.J_b.row(3 + local) - cd.J_a.row(3 + local);
+        if (bias) b_out[r] = ab[local] - aa[local];
       } else if (local < 3) {
         const Vec3 u = Ra.col(local);
         const Vec3 uxd = u.cross(d);
-        cd.g_all[r] = u.dot(d);
+        g_out[r] = u.dot(d);
         if (jacobian)
-          cd.G_all.row(r) = u.transpose() * (cd.J_b.bottomRows<3>() - cd.J_a.bottomRows<3>()) +
-                            uxd.transpose() * cd.J_a.topRows<3>();
+          G_out.row(r) = u.transpose() * (cd.J_b.bottomRows<3>() - cd.J_a.bottomRows<3>()) +
+                         uxd.transpose() * cd.J_a.topRows<3>();
         if (bias) {
           const Vec3 dv = vb - va, udot = wa.cross(u);
-          cd.bias_all[r] = alpha_a.dot(uxd) + wa.dot(udot.cross(d) + u.cross(dv)) + udot.dot(dv) + u.dot(ab - aa);
+          b_out[r] = alpha_a.dot(uxd) + wa.dot(udot.cross(d) + u.cross(dv)) + udot.dot(dv) + u.dot(ab - aa);
         }
       } else {
         const RotRow rr = rotationRow(c.type, local);
         const Vec3 u = Ra.col(rr.u), w = Rb.col(rr.w);
         const Vec3 cvec = rr.s * w.cross(u);
-        cd.g_all[r] = rr.s * u.dot(w);
-        if (jacobian) cd.G_all.row(r) = cvec.transpose() * (cd.J_b.topRows<3>() - cd.J_a.topRows<3>());
+        g_out[r] = rr.s * u.dot(w);
+        if (jacobian) G_out.row(r) = cvec.transpose() * (cd.J_b.topRows<3>() - cd.J_a.topRows<3>());
         if (bias)
-          cd.bias_all[r] = cvec.dot(alpha_b - alpha_a) +
-                           rr.s * (wb - wa).dot(wb.cross(w).cross(u) + w.cross(wa.cross(u)));
+          b_out[r] = cvec.dot(alpha_b - alpha_a) + rr.s * (wb - wa).dot(wb.cross(w).cross(u) + w.cross(wa.cross(u)));
       }
     }
   }
+}
+
+}  // namespace
+
+void evaluateConstraints(const Model& model, const Data& data, const ConstraintSet& set, ConstraintData& cd,
+                         bool jacobian, bool bias) {
+  evaluateRows(model, data, set, cd, jacobian, bias, cd.all_rows.data(), set.nrows(), cd.g_all.data(), cd.G_all,
+               cd.bias_all.data());
+}
+
+void evaluateActiveConstraints(const Model& model, const Data& data, const ConstraintSet& set, ConstraintData& cd,
+                               bool jacobian, bool bias, VecRef g, Eigen::Ref<Eigen::MatrixXd> G, VecRef b) {
+  evaluateRows(model, data, set, cd, jacobian, bias, set.active().data(), set.nc(), g.data(), G, b.data());
 }
 
 void gatherActive(const ConstraintSet& set, const Eigen::VectorXd& all, VecRef out) {

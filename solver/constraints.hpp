@@ -78,6 +78,7 @@ struct ConstraintData {
   Eigen::MatrixXd G_all;      ///< Jacobian rows of all rows (nrows x nv)
   Eigen::VectorXd bias_all;   ///< Gdot v of all rows
   Eigen::Matrix<double, 6, Eigen::Dynamic> J_a, J_b;  ///< [omega; point velocity] Jacobians (world)
+  std::vector<int> all_rows;  ///< 0 .. nrows - 1
 };
 
 /// Evaluates all rows. Needs forwardKinematics(q) (residuals, Jacobian) and, for the bias term,
@@ -85,6 +86,11 @@ struct ConstraintData {
 /// Does not allocate.
 void evaluateConstraints(const Model& model, const Data& data, const ConstraintSet& set, ConstraintData& cd,
                          bool jacobian, bool bias);
+
+/// The same for the active rows only, straight into g, G and b (active-row order; b only with
+/// `bias`, G only with `jacobian`); each row as evaluateConstraints computes it. Does not allocate.
+void evaluateActiveConstraints(const Model& model, const Data& data, const ConstraintSet& set, ConstraintData& cd,
+                               bool jacobian, bool bias, VecRef g, Eigen::Ref<Eigen::MatrixXd> G, VecRef b);
 
 /// Active rows of an all-rows vector / matrix.
 void gatherActive(const ConstraintSet& set, const Eigen::VectorXd& all, VecRef out);

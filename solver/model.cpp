@@ -79,8 +79,6 @@ Model::Model() {
   I_com.push_back(Mat3::Zero());
 }
 
-namespace {
-/// Splits a spatial inertia into (mass, com, I_com) when it has rigid-body structure.
 bool rigidParts(const Mat6& I, double& m, Vec3& c, Mat3& Ic) {
   m = I(3, 3);
   const double scale = 1e-12 * (1.0 + I.cwiseAbs().maxCoeff());
@@ -98,7 +96,6 @@ bool rigidParts(const Mat6& I, double& m, Vec3& c, Mat3& Ic) {
   Ic = I.topLeftCorner<3, 3>() + m * cx * cx;
   return true;
 }
-}  // namespace
 
 int Model::addBody(int parent_index, const Joint& j, const Mat6& I, std::string body_name) {
   const int i = nbodies();

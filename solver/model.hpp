@@ -94,6 +94,10 @@ class Model {
   std::unordered_map<std::string, int> index_of_name_;  ///< name -> body index, kept by addBody
 };
 
+/// Splits a spatial inertia into (mass m, centre of mass c, rotational inertia Ic about it) when it
+/// has rigid-body structure (to 1e-12 of its largest entry); false otherwise.
+bool rigidParts(const Mat6& I, double& m, Vec3& c, Mat3& Ic);
+
 /// Preallocated workspace for the algorithms; sized once from the model.
 struct Data {
   explicit Data(const Model& model);

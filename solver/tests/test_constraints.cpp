@@ -472,3 +472,60 @@ TEST(Constraints, DaeWithExtraStatesLagForceClosedForm) {
   }
   EXPECT_EQ(dae.componentName(2), "e[0]");
 }
+
+// The active-row evaluation (evaluateActiveConstraints, used by ConstrainedMultibody) gives the
+// rows of the all-rows evaluation bit for bit, and the partitioned accelerations (coordinate
+// partitioning with the written-out small LU and Cholesky factorisations) solve the KKT system
+// M qdd + G^T lambda = f, G qdd = -Gdot v - 2 alpha G v - beta^2 g, off the constraint manifold
+// (g != 0) and at velocities not tangent to it: four-bar (3 of 5 rows dropped) and slider-crank.
+TEST(Constraints, ActiveRowsAndPartitionedAccelerationsSolveTheKktSystem) {
+  FourBar fb;
+  SliderCrank sc(true);
+  auto spring = std::make_shared<PointToPointSpring>(2, Vec3(0.3, 0, 0), 0, Vec3(0.1, 0.5, 0), 50.0, 0.3, 0.5);
+  struct Mech {
+    ConstrainedMultibody sys;
+    Eigen::Vector3d q0;
+  };
+  double th3, th4;
+  fb.angles(0.4, th3, th4);
+  std::vector<Mech> mechs;
+  mechs.push_back({ConstrainedMultibody(fb.model, fb.closures, {}), Eigen::Vector3d(0.4, th3 - 0.4, th4)});
+  mechs.push_back({ConstrainedMultibody(sc.model, sc.closures, {spring}), Eigen::Vector3d(0.9, -1.2, 0.3)});
+  std::mt19937 rng(11);
+  for (Mech& m : mechs) {
+    ConstrainedMultibody& sys = m.sys;
+    AssemblyOptions opt;
+    opt.held = {0};
+    const AssemblyResult as = sys.assemble(m.q0, Eigen::Vector3d(1.0, 0, 0), opt);
+    const int nv = sys.model().nv, nc = sys.nc();
+    ASSERT_LT(nc, sys.constraints().nrows());  // redundant rows were dropped
+    for (int trial = 0; trial < 5; ++trial) {
+      const Eigen::VectorXd q = as.q + 1e-3 * testmodels::randomVector(rng, nv);
+      const Eigen::VectorXd v = testmodels::randomVector(rng, nv, 2.0);
+      const double alpha = 2.0, beta = 3.0;
+      Eigen::VectorXd qdd(nv), lambda(nc);
+      sys.accelerations(0.1, q, v, alpha, beta, qdd, lambda);
+      const Eigen::MatrixXd& M = sys.massMatrix();
+      const Eigen::MatrixXd& G = sys.G();
+      const Eigen::VectorXd res_v = M * qdd + G.transpose() * lambda - sys.forces();
+      const Eigen::VectorXd res_c = G * qdd + sys.gdotv() + 2.0 * alpha * (G * v) + beta * beta * sys.g();
+      const double scale = 1.0 + M.cwiseAbs().maxCoeff() * qdd.cwiseAbs().maxCoeff() + sys.forces().cwiseAbs().maxCoeff();
+      EXPECT_LT(res_v.cwiseAbs().maxCoeff(), 1e-12 * scale);
+      EXPECT_LT(res_c.cwiseAbs().maxCoeff(), 1e-12 * (1.0 + G.cwiseAbs().maxCoeff() * qdd.cwiseAbs().maxCoeff()));
+      // active rows: the same numbers as the all-rows evaluation (kinematics of q, v, 0)
+      Data& d = sys.data();
+      forwardKinematics(sys.model(), d, q, v, Eigen::VectorXd::Zero(nv));
+      ConstraintData cd(sys.model(), sys.constraints());
+      evaluateConstraints(sys.model(), d, sys.constraints(), cd, true, true);
+      Eigen::VectorXd g_all(nc), b_all(nc), g_act(nc), b_act(nc);
+      Eigen::MatrixXd G_all(nc, nv), G_act(nc, nv);
+      gatherActive(sys.constraints(), cd.g_all, g_all);
+      gatherActive(sys.constraints(), cd.G_all, G_all);
+      gatherActive(sys.constraints(), cd.bias_all, b_all);
+      evaluateActiveConstraints(sys.model(), d, sys.constraints(), cd, true, true, g_act, G_act, b_act);
+      EXPECT_EQ(g_act, g_all);
+      EXPECT_EQ(G_act, G_all);
+      EXPECT_EQ(b_act, b_all);
+    }
+  }
+}

@@ -261,3 +261,35 @@ TEST(Dynamics, CrbaEqualsRneaAndKineticEnergyAtRandomStates) {
     EXPECT_NEAR(0.5 * c.v.dot(M * c.v), T, 1e-12 * (1.0 + T)) << "seed " << s;
   }
 }
+
+// The bias forces and mass matrix on the tree with its fixed joints merged (biasForcesAndMass,
+// used by ConstrainedMultibody) against RNEA and CRBA on the unmerged tree: random trees of every
+// joint type (fixed joints welded to the world, to moving bodies and between them), external
+// forces on every body, added inertia on some bodies (also welded ones), a translating base.
+TEST(Dynamics, MergedFixedJointsGiveRneaBiasAndCrbaMass) {
+  int merged_bodies = 0, world_welded = 0;
+  for (unsigned s = 400; s < 424; ++s) {
+    Case c = randomCase(s, s % 2 == 0);
+    std::mt19937 rng(s);
+    for (int i = 1; i < c.model.nbodies(); i += 3) {
+      const Mat6 A = randomInertia(rng);
+      c.model.addAddedInertia(i, 0.5 * (A + A.transpose()));
+    }
+    const FixedJointMerge merge(c.model);
+    for (int i = 1; i < c.model.nbodies(); ++i) {
+      merged_bodies += merge.mover[static_cast<size_t>(i)] != i && merge.mover[static_cast<size_t>(i)] > 0;
+      world_welded += merge.mover[static_cast<size_t>(i)] == 0;
+    }
+    Data d(c.model), dm(c.model);
+    d.base_acceleration = dm.base_acceleration = Vec3(0.3, -0.2, 1.1);
+    const Eigen::VectorXd nle = nonLinearEffects(c.model, d, c.q, c.v, c.f_ext.data());
+    const Eigen::MatrixXd M = crba(c.model, d, c.q);
+    forwardKinematics(c.model, dm, c.q, c.v);
+    biasForcesAndMass(c.model, merge, dm, c.f_ext.data());
+    const double scale_f = 1.0 + nle.cwiseAbs().maxCoeff(), scale_m = 1.0 + M.cwiseAbs().maxCoeff();
+    EXPECT_LT((dm.nle - nle).cwiseAbs().maxCoeff(), 1e-12 * scale_f) << "seed " << s;
+    EXPECT_LT((dm.M - M).cwiseAbs().maxCoeff(), 1e-12 * scale_m) << "seed " << s;
+  }
+  EXPECT_GT(merged_bodies, 5);
+  EXPECT_GT(world_welded, 2);
+}
