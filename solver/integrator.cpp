@@ -364,6 +364,17 @@ IntegratorStats integrateCvode(OdeSystem& sys, const Eigen::VectorXd& x0, const 
       }
       if (!klu) user.csc_values.resize(pattern.nnz());
       check(CVodeSetJacFn(mem.get(), cvodeJac), "CVodeSetJacFn");
+      if (user.structured) {
+        // A structured Jacobian (the rig on the floating platform) holds its linear blocks exactly
+        // and varies slowly in the rest: re-evaluating it every 51 steps and refactoring every 20
+        // (CVODE's defaults) cost 154 Jacobians and 472 setups in the default 600 s run, with 1.05
+        // Newton iterations per step. With at most 1000 / 200 steps between them, setups follow
+        // CVODE's own triggers (step-size and order changes through dgmax, convergence failures):
+        // 10 Jacobians, 57 setups, 9,307 Newton iterations for 9,247 steps, the time series within
+        // 2e-8 m (bench/README.md, issue 15 item 2).
+        check(CVodeSetJacEvalFrequency(mem.get(), 1000), "CVodeSetJacEvalFrequency");
+        check(CVodeSetLSetupFrequency(mem.get(), 200), "CVodeSetLSetupFrequency");
+      }
     }
   } else {
     NLS.reset(SUNNonlinSol_FixedPoint(y.get(), 0, ctx.get()));
