@@ -52,7 +52,7 @@ struct FixedJointMerge {
   explicit FixedJointMerge(const Model& model);
   std::vector<int> mover;         ///< per body: itself if its joint moves, else its parent's mover (0: the world)
   std::vector<SE3> X_mover_body;  ///< per body: constant pose of the body in its mover's frame
-  std::vector<char> needs_acceleration;  ///< per body: a moving body is at or below it (and it is not welded to the world)
+  std::vector<char> needs_acceleration;  ///< per body: a moving body is at or below it (its acceleration is needed)
   /// per moving body: its inertia plus its welded descendants' (body frame), the non-gravitating
   /// part of it, and rigid parameters of the sum where it is rigid (as Model::rigid, mass, ...)
   std::vector<Mat6> inertia, added_inertia;

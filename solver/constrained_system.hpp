@@ -145,8 +145,9 @@ class ConstrainedMultibody {
 
  private:
   void resize();
-  /// Applied forces (force elements, passive joints), bias forces and M (biasForcesAndMass, fixed joints merged) into f_, M_,
-  /// with forwardKinematics(q, v) already in data_ (dynamicsTerms without it).
+  /// Applied forces (force elements, passive joints), bias forces and M (biasForcesAndMass, fixed
+  /// joints merged) into f_, M_, with forwardKinematics(q, v) already in data_ (dynamicsTerms
+  /// without it).
   void forcesAndMass(double t, const ConstVecRef& q, const ConstVecRef& v);
   /// Chooses the dependent columns dep_ (independent ind_) from G_ (active rows): column-pivoted QR.
   void choosePartition();
@@ -167,7 +168,8 @@ class ConstrainedMultibody {
   // coordinate partitioning (accelerations)
   std::vector<int> dep_, ind_;  ///< dependent (nc) and independent (nv - nc) velocity columns
   bool partitioned_ = false;
-  Eigen::MatrixXd Gd_, X_, MN_, Mr_;  ///< G_d (then its LU factors), G_d^-1 G_i, M N, N^T M N (then its Cholesky factor)
+  /// G_d (then its LU factors), G_d^-1 G_i, M N, N^T M N (then its Cholesky factor)
+  Eigen::MatrixXd Gd_, X_, MN_, Mr_;
   std::vector<int> piv_;               ///< row swaps of the LU of G_d
   Eigen::VectorXd y_, r_, z_, rd_;
 };
