@@ -25,22 +25,29 @@ HarmonicSeries::HarmonicSeries(std::vector<double> omega, std::vector<Vec6c> amp
   const double want = std::ceil(table_end / h_) + 2.0;
   nodes_ = static_cast<int>(std::min<double>(want, kMaxNodes));
   table_.assign(static_cast<std::size_t>(nodes_) * kStride, 0.0);
-  for (std::size_t k = 0; k < w_.size(); ++k) {
-    const double w = w_[k];
-    const Complex step = std::polar(1.0, w * h_);
-    Complex rot(1.0, 0.0);
-    const Vec6c& A = A_[k];
-    for (int n = 0; n < nodes_; ++n) {
-      if (n % kReanchor == 0) rot = std::polar(1.0, w * h_ * n);
-      double* p = &table_[static_cast<std::size_t>(n) * kStride];
-      for (int i = 0; i < 6; ++i) {
-        const double re = A(i).real() * rot.real() - A(i).imag() * rot.imag();
-        const double im = A(i).real() * rot.imag() + A(i).imag() * rot.real();
-        p[i] += re;
-        p[6 + i] -= w * im;
-        p[12 + i] -= w * w * re;
+  std::vector<Complex> step(w_.size());
+  for (std::size_t k = 0; k < w_.size(); ++k) step[k] = std::polar(1.0, w_[k] * h_);
+  // block by block of kReanchor nodes (9 KB, in the L1 cache), every component into the block:
+  // the same sums in the same order as component by component over the whole table, which
+  // streamed the table (1.4 MB for 600 s at 3.14 rad/s) through memory once per component
+  for (int n0 = 0; n0 < nodes_; n0 += kReanchor) {
+    const int n1 = std::min(nodes_, n0 + kReanchor);
+    double* const block = &table_[static_cast<std::size_t>(n0) * kStride];
+    for (std::size_t k = 0; k < w_.size(); ++k) {
+      const double w = w_[k];
+      Complex rot = std::polar(1.0, w * h_ * n0);
+      const Vec6c& A = A_[k];
+      for (int n = n0; n < n1; ++n) {
+        double* p = block + static_cast<std::size_t>(n - n0) * kStride;
+        for (int i = 0; i < 6; ++i) {
+          const double re = A(i).real() * rot.real() - A(i).imag() * rot.imag();
+          const double im = A(i).real() * rot.imag() + A(i).imag() * rot.real();
+          p[i] += re;
+          p[6 + i] -= w * im;
+          p[12 + i] -= w * w * re;
+        }
+        rot *= step[k];
       }
-      rot *= step;
     }
   }
 }

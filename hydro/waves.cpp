@@ -1,6 +1,8 @@
 #include "hydro/waves.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 #include <stdexcept>
@@ -44,6 +46,42 @@ double WaveField::elevation(double t, double x, double y) const {
   for (const WaveComponent& c : components)
     eta += c.amplitude * std::cos(c.omega * t - c.k * (x * std::cos(c.heading) + y * std::sin(c.heading)) + c.phase);
   return ramp(t) * eta;
+}
+
+std::vector<double> WaveField::elevations(const std::vector<double>& t, double x, double y) const {
+  constexpr std::size_t kRestart = 64;  // samples per exact restart of the rotation
+  const std::size_t n = t.size();
+  std::vector<double> eta(n, 0.0);
+  std::vector<double> phase0(components.size());
+  for (std::size_t k = 0; k < components.size(); ++k) {
+    const WaveComponent& c = components[k];
+    phase0[k] = c.phase - c.k * (x * std::cos(c.heading) + y * std::sin(c.heading));
+  }
+  // block by block of kRestart samples, every component into the block
+  for (std::size_t m0 = 0; m0 < n; m0 += kRestart) {
+    const std::size_t m1 = std::min(n, m0 + kRestart);
+    // evenly spaced within a few ulps (t[m] = t0 + m dt rounded)? then rotate, else cosines
+    const double dt = m1 - m0 > 1 ? (t[m1 - 1] - t[m0]) / static_cast<double>(m1 - 1 - m0) : 0.0;
+    bool even = true;
+    for (std::size_t m = m0; m < m1 && even; ++m)
+      even = std::abs(t[m] - (t[m0] + static_cast<double>(m - m0) * dt)) <=
+             16.0 * std::numeric_limits<double>::epsilon() * std::max(std::abs(t[m]), std::abs(t[m0]));
+    for (std::size_t k = 0; k < components.size(); ++k) {
+      const WaveComponent& c = components[k];
+      if (!even) {
+        for (std::size_t m = m0; m < m1; ++m) eta[m] += c.amplitude * std::cos(c.omega * t[m] + phase0[k]);
+        continue;
+      }
+      Complex rot = std::polar(c.amplitude, c.omega * t[m0] + phase0[k]);
+      const Complex step = std::polar(1.0, c.omega * dt);
+      for (std::size_t m = m0; m < m1; ++m) {
+        eta[m] += rot.real();
+        rot *= step;
+      }
+    }
+  }
+  for (std::size_t m = 0; m < n; ++m) eta[m] *= ramp(t[m]);
+  return eta;
 }
 
 WaveField regularWave(double amplitude, double period, double heading, double phase, double depth,

@@ -39,6 +39,12 @@ struct WaveField {
   double ramp(double t) const;
   /// Surface elevation (m) at world (x, y), ramp included.
   double elevation(double t, double x, double y) const;
+  /// elevation(t[m], x, y) at increasing times t[m] (an output grid): in each block of 64 evenly
+  /// spaced samples every component's phasor is rotated from sample to sample by one complex
+  /// multiplication instead of a cosine, restarted exactly (std::polar) at each block; a block
+  /// that is not evenly spaced (e.g. a last sample clamped to the end) takes the cosines.
+  /// Differences from elevation() are rounding-level (no drift across blocks).
+  std::vector<double> elevations(const std::vector<double>& t, double x, double y) const;
 };
 
 /// One regular wave. amplitude m, period s, heading rad, phase rad. Throws HydroInputError

@@ -1,8 +1,11 @@
 // Airy waves, dispersion, spectra and excitation.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
+#include <vector>
 
 #include "hydro/errors.hpp"
 #include "hydro/waves.hpp"
@@ -77,6 +80,29 @@ TEST(Waves, IrregularSeaVarianceAndSeeds) {
   const WaveField b = irregularWave(js, 400, 0.1, 3.0, 42), c = irregularWave(js, 400, 0.1, 3.0, 43);
   EXPECT_EQ(a.components[17].phase, b.components[17].phase);
   EXPECT_NE(a.components[17].phase, c.components[17].phase);
+}
+
+// The elevation on an output grid by rotation (WaveField::elevations) against a cosine per
+// component and sample (elevation): 600 s every 0.05 s plus a last sample off the grid, ramped,
+// away from the origin; 200 components: differences at the rounding level of the sum.
+TEST(Waves, ElevationsOnAGridEqualTheDirectSum) {
+  WaveField a = irregularWave(makeSpectrum(4.0, 10.0, 3.3), 200, 0.314, 3.14, 7, 0.4);
+  a.ramp_time = 30.0;
+  std::vector<double> t = {0.0};
+  while (t.back() < 600.0) t.push_back(0.05 * static_cast<double>(t.size()));
+  t.push_back(600.0123);  // uneven last block: cosines
+  double amp = 0.0;
+  for (const WaveComponent& c : a.components) amp += c.amplitude;
+  for (const auto& [x, y] : {std::pair{0.0, 0.0}, std::pair{35.0, -12.0}}) {
+    const std::vector<double> e = a.elevations(t, x, y);
+    ASSERT_EQ(e.size(), t.size());
+    double err = 0.0;
+    for (std::size_t m = 0; m < t.size(); ++m) err = std::max(err, std::abs(e[m] - a.elevation(t[m], x, y)));
+    EXPECT_LT(err, 1e-13 * amp) << "at (" << x << ", " << y << ")";
+  }
+  const WaveField r = regularWave(2.0, 10.0, 0.0, 0.3);
+  EXPECT_NEAR(r.elevations({0.0, 2.5, 5.0}, 0.0, 0.0)[1], 2.0 * std::cos(kPi / 2 + 0.3), 1e-15);
+  EXPECT_TRUE(r.elevations({}, 0.0, 0.0).empty());
 }
 
 TEST(Waves, RegularWaveElevationRampAndErrors) {
