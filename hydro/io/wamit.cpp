@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <array>
-#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -12,6 +11,7 @@
 #include <numbers>
 #include <set>
 #include <sstream>
+#include <string_view>
 
 #include "hydro/errors.hpp"
 
@@ -21,38 +21,54 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-// Reads a file line by line, splitting whitespace-separated tokens; strips CR.
+// Reads a file line by line, splitting whitespace-separated tokens; strips CR. The file is read
+// into memory at once and split in place (no stream per line, no locale call per character: the
+// 2 MB VolturnUS-S .3 was 10 % of `heavesim platform`).
 class LineReader {
  public:
-  explicit LineReader(std::string path) : path_(std::move(path)), in_(path_) {
-    if (!in_) throw HydroInputError(path_, 0, "file", "cannot open for reading");
+  explicit LineReader(std::string path) : path_(std::move(path)) {
+    std::ifstream in(path_, std::ios::binary | std::ios::ate);
+    if (!in) throw HydroInputError(path_, 0, "file", "cannot open for reading");
+    const std::streamoff size = in.tellg();
+    if (size > 0) {  // one allocation and one read (a stream into a growing string copied it 7 times)
+      text_.resize(static_cast<std::size_t>(size));
+      in.seekg(0);
+      in.read(text_.data(), size);
+      text_.resize(static_cast<std::size_t>(in.gcount()));
+    } else if (size < 0) {  // not seekable (a pipe): as a stream
+      in.clear();
+      std::ostringstream all;
+      all << in.rdbuf();
+      text_ = std::move(all).str();
+    }
   }
   // Next non-blank line; false at end of file.
   bool next() {
-    std::string& s = buf_;
-    while (std::getline(in_, s)) {
-      ++line_;
-      if (!s.empty() && s.back() == '\r') s.pop_back();
-      // whitespace-separated tokens (what istream >> std::string splits on), without a stream per line
-      tokens_.clear();
+    std::string_view s;
+    while (nextLine(s)) {
+      // whitespace-separated tokens (the characters isspace takes in the C locale)
+      std::size_t n = 0;
       const char* p = s.data();
       const char* const end = p + s.size();
-      auto space = [](char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; };
       while (p != end) {
         while (p != end && space(*p)) ++p;
         const char* b = p;
         while (p != end && !space(*p)) ++p;
-        if (p != b) tokens_.emplace_back(b, p);
+        if (p == b) break;
+        if (n == tokens_.size()) tokens_.emplace_back();
+        tokens_[n++].assign(b, p);
       }
-      if (!tokens_.empty()) return true;
+      tokens_.resize(n);
+      if (n > 0) return true;
     }
+    tokens_.clear();
     return false;
   }
   // Raw next line (may be blank); false at EOF.
   bool nextRaw(std::string& s) {
-    if (!std::getline(in_, s)) return false;
-    ++line_;
-    if (!s.empty() && s.back() == '\r') s.pop_back();
+    std::string_view v;
+    if (!nextLine(v)) return false;
+    s.assign(v);
     return true;
   }
   const std::vector<std::string>& tokens() const { return tokens_; }
@@ -70,21 +86,22 @@ class LineReader {
   }
   double number(std::size_t k, const std::string& field) const {
     const std::string& token = tokens_.at(k);
+    // std::from_chars (correctly rounded, as strtod; no locale, no copy) on the token as written;
+    // else with a Fortran double exponent (D, d) as E; strtod for what from_chars leaves (a
+    // leading '+', hexadecimal, out of range: overflow is then caught as not finite, underflow
+    // gives strtod's denormal or zero as before)
+    double v = 0.0;
     std::string fortran;
     const std::string* t = &token;
-    if (token.find_first_of("Dd") != std::string::npos) {
+    auto r = std::from_chars(token.data(), token.data() + token.size(), v);
+    if ((r.ec != std::errc() || r.ptr != token.data() + token.size()) && token.find_first_of("Dd") != std::string::npos) {
       fortran = token;
       for (char& c : fortran)
         if (c == 'D' || c == 'd') c = 'E';  // Fortran double exponent
       t = &fortran;
+      r = std::from_chars(t->data(), t->data() + t->size(), v);
     }
-    // std::from_chars (correctly rounded, as strtod; no locale, no copy); strtod for what it
-    // leaves (a leading '+', hexadecimal, out of range: overflow is then caught as not finite,
-    // underflow gives strtod's denormal or zero as before)
-    double v = 0.0;
-    const char* b = t->data();
-    const char* e = b + t->size();
-    const auto r = std::from_chars(b, e, v);
+    const char* e = t->data() + t->size();
     if (r.ec != std::errc() || r.ptr != e) {
       char* end = nullptr;
       v = std::strtod(t->c_str(), &end);
@@ -101,10 +118,23 @@ class LineReader {
   }
 
  private:
+  static bool space(char c) { return c == ' ' || (c >= '\t' && c <= '\r'); }  // space, \t \n \v \f \r
+  // The next line without its '\n' and a trailing '\r'; false at the end of the text.
+  bool nextLine(std::string_view& s) {
+    if (pos_ >= text_.size()) return false;
+    const std::size_t nl = text_.find('\n', pos_);
+    const std::size_t stop = nl == std::string::npos ? text_.size() : nl;
+    s = std::string_view(text_).substr(pos_, stop - pos_);
+    pos_ = nl == std::string::npos ? text_.size() : nl + 1;
+    ++line_;
+    if (!s.empty() && s.back() == '\r') s.remove_suffix(1);
+    return true;
+  }
+
   std::string path_;
-  std::ifstream in_;
+  std::string text_;      // the whole file
+  std::size_t pos_ = 0;   // start of the next line in text_
   int line_ = 0;
-  std::string buf_;
   std::vector<std::string> tokens_;
 };
 
