@@ -98,10 +98,11 @@ int cmdPlatform(int argc, char** argv) {
       double r, rd, rdd;
       base.motion.ramp().evaluate(t, r, rd, rdd);
       ts.push_back(t);
-      eta.push_back(sea ? sea->elevation(t, 0.0, 0.0) : r * a * std::cos(om * t + w.phase));
+      if (!sea) eta.push_back(r * a * std::cos(om * t + w.phase));
       disp.push_back(m.x);
       vel.push_back(m.v);
     }
+    if (sea) eta = sea->elevations(ts, 0.0, 0.0);
   } else {
   VesselParams vp = sc.rig.hydrodynamic;
   vp.wave = {w.waves ? w.amplitude : 0.0, w.period, w.phase, w.ramp_duration};
@@ -160,11 +161,12 @@ int cmdPlatform(int argc, char** argv) {
     if (convolution && is_history[k] && k > 0) sys.recordAccepted(t, x);
     if (!is_output[k]) return;
     ts.push_back(t);
-    eta.push_back(waves ? waves->elevation(t, 0.0, 0.0) : 0.0);
     disp.push_back(sys.displacement(x));
     vel.push_back(sys.velocity(x));
   });
   integration_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - int0).count();
+  // the wave at the origin on the output grid (a rotation per component and sample, no cosine)
+  eta = waves ? waves->elevations(ts, 0.0, 0.0) : std::vector<double>(ts.size(), 0.0);
   radiation_states = sys.stateSpace().nstates;
   fit_cached = vessel.radiationFitFromCache();
   }
