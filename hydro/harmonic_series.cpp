@@ -25,6 +25,14 @@ HarmonicSeries::HarmonicSeries(std::vector<double> omega, std::vector<Vec6c> amp
   const double want = std::ceil(table_end / h_) + 2.0;
   nodes_ = static_cast<int>(std::min<double>(want, kMaxNodes));
   table_.assign(static_cast<std::size_t>(nodes_) * kStride, 0.0);
+  // channels that some component drives (head seas: no sway, roll, yaw; a heave RAO: heave only);
+  // the others stay zero in the table
+  int channel[6], nch = 0;
+  for (int i = 0; i < 6; ++i) {
+    bool used = false;
+    for (const Vec6c& A : A_) used = used || A(i) != Complex(0.0, 0.0);
+    if (used) channel[nch++] = i;
+  }
   std::vector<Complex> step(w_.size());
   for (std::size_t k = 0; k < w_.size(); ++k) step[k] = std::polar(1.0, w_[k] * h_);
   // block by block of kReanchor nodes (9 KB, in the L1 cache), every component into the block:
@@ -39,7 +47,8 @@ HarmonicSeries::HarmonicSeries(std::vector<double> omega, std::vector<Vec6c> amp
       const Vec6c& A = A_[k];
       for (int n = n0; n < n1; ++n) {
         double* p = block + static_cast<std::size_t>(n - n0) * kStride;
-        for (int i = 0; i < 6; ++i) {
+        for (int c = 0; c < nch; ++c) {
+          const int i = channel[c];
           const double re = A(i).real() * rot.real() - A(i).imag() * rot.imag();
           const double im = A(i).real() * rot.imag() + A(i).imag() * rot.real();
           p[i] += re;
