@@ -88,6 +88,7 @@ int cmdPlatform(int argc, char** argv) {
   DofMask dofs = kAllDofs;     // the free DOFs (prescribed: the table's six)
   int radiation_states = 0;    // of the floating platform's state-space radiation
   bool fit_cached = false;     // the radiation fit was read from the cache (radiationCacheDirectory)
+  Method method = sc.integrator.method;  // the one used (platformOnlyIntegrator)
   if (prescribed) {
     // platform.rao_file: the table's motion of the reference point (no integration)
     const PrescribedBase base = makePrescribedBase(sc.rig);
@@ -134,7 +135,8 @@ int cmdPlatform(int argc, char** argv) {
   const double dt_h = convolution ? sys.historyStep() : 0.0;
   std::vector<double> grid = times;
   std::vector<char> is_output(times.size(), 1), is_history;
-  IntegratorOptions integ = sc.integrator;
+  IntegratorOptions integ = platformOnlyIntegrator(sc);  // integrator.method auto: CVODE Adams
+  method = integ.method;
   if (convolution) {
     const std::vector<double> hist = outputTimes(0.0, sc.duration, dt_h);
     grid.clear();
@@ -254,7 +256,7 @@ int cmdPlatform(int argc, char** argv) {
         "[simulation.analysis_start, end] (statistics_window_s), the output samples every simulation.output_step";
   }
   if (prescribed) summary["platform"] = {{"motion", "prescribed"}, {"rao_file", w.rao_file}};
-  summary["integrator"] = {{"method", prescribed ? "none (prescribed motion)" : methodName(sc.integrator.method)}, {"steps", stats.steps},
+  summary["integrator"] = {{"method", prescribed ? "none (prescribed motion)" : methodName(method)}, {"steps", stats.steps},
                            {"rhs_evaluations", stats.rhs_evaluations}, {"jacobian_evaluations", stats.jacobian_evaluations},
                            {"error_test_failures", stats.error_test_failures}, {"nonlinear_failures", stats.nonlinear_failures}};
   summary["integration_wall_time_s"] = integration_s;

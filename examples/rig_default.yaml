@@ -120,7 +120,7 @@ simulation:
   analysis_start: 120        # steady-state window for the amplitudes starts here, s
   max_output_rows: 5000000   # refuse runs with more output rows (duration / output_step)
 integrator:
-  method: cvode-bdf          # rk4 | cvode-adams | cvode-bdf | ida
+  method: auto          # auto (cvode-bdf for the rig, cvode-adams for heavesim platform) | rk4 | cvode-adams | cvode-bdf | ida
   rtol: 1e-08                # CVODE / IDA relative tolerance
   atol: 1e-09                # CVODE / IDA absolute tolerance (state units)
   rk4_step: 0.001           # s

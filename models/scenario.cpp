@@ -288,6 +288,14 @@ Scenario::Scenario() {
   integrator.linear_solver = LinearSolver::Auto;
 }
 
+IntegratorOptions platformOnlyIntegrator(const Scenario& s) {
+  IntegratorOptions o = s.integrator;
+  // a Newton-matrix solver chosen (dense or klu) or BDF's stability limit detection asks for BDF
+  if (s.integrator_auto && o.linear_solver == LinearSolver::Auto && !o.stability_limit_detection)
+    o.method = Method::CvodeAdams;
+  return o;
+}
+
 Scenario parseScenario(const InputNode& root, const std::string& base_dir) {
   Scenario s;
   s.name = "";
@@ -478,8 +486,12 @@ Scenario parseScenario(const InputNode& root, const std::string& base_dir) {
     n->checkKeys({"method", "rtol", "atol", "rk4_step", "max_step", "max_steps", "linear_solver",
                   "multiplier_atol", "nonlinear_convergence", "max_order", "stability_limit_detection",
                   "baumgarte_alpha", "baumgarte_beta"});
-    if (auto c = n->optional("method"))
-      s.integrator.method = parseMethod(c->asChoice({"rk4", "cvode-adams", "cvode-bdf", "ida"}));
+    if (auto c = n->optional("method")) {
+      const std::string m = c->asChoice({"auto", "rk4", "cvode-adams", "cvode-bdf", "ida"});
+      s.integrator_auto = m == "auto";
+      // auto: the rig's method here (platformOnlyIntegrator resolves the platform's)
+      s.integrator.method = s.integrator_auto ? Scenario().integrator.method : parseMethod(m);
+    }
     if (auto c = n->optional("rtol")) s.integrator.rtol = c->asPositive();
     if (auto c = n->optional("atol")) s.integrator.atol = c->asPositive();
     if (auto c = n->optional("rk4_step")) s.integrator.dt = c->asPositive();
@@ -770,7 +782,8 @@ std::string scenarioYaml(const Scenario& s) {
        "  analysis_start: " << fmt(s.analysis_start) << "        # steady-state window for the amplitudes starts here, s\n"
        "  max_output_rows: " << s.max_output_rows << "   # refuse runs with more output rows (duration / output_step)\n"
        "integrator:\n"
-       "  method: " << methodName(s.integrator.method) << "          # rk4 | cvode-adams | cvode-bdf | ida\n"
+       "  method: " << (s.integrator_auto ? std::string("auto") : std::string(methodName(s.integrator.method)))
+    << "          # auto (cvode-bdf for the rig, cvode-adams for heavesim platform) | rk4 | cvode-adams | cvode-bdf | ida\n"
        "  rtol: " << fmt(s.integrator.rtol) << "                # CVODE / IDA relative tolerance\n"
        "  atol: " << fmt(s.integrator.atol) << "                # CVODE / IDA absolute tolerance (state units)\n"
        "  rk4_step: " << fmt(s.integrator.dt) << "           # s\n"

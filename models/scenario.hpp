@@ -34,6 +34,9 @@ struct Scenario {
   double analysis_start = 120.0; ///< start of the steady-state window for the first-harmonic amplitudes, s
   long max_output_rows = 5000000; ///< larger requests (duration / output_step + 1) are refused before running
   IntegratorOptions integrator;  ///< method, rtol, atol, dt (RK4 step), max_step
+  /// integrator.method: auto (the default): `integrator.method` holds the rig's method (CVODE
+  /// BDF) and platformOnlyIntegrator() resolves the floating platform's; false: the method given.
+  bool integrator_auto = true;
   bool write_timeseries = true;
   RunChecks checks;              ///< ratings and thresholds of the run's warnings (section `checks`)
   SeaSpec sea;                   ///< waves.type and the keys of irregular seas and elevation records
@@ -50,6 +53,14 @@ Scenario loadScenarioString(const std::string& text, const std::string& name);
 /// `--set key.path=value` overrides applied to the YAML text before parsing: the value (YAML
 /// syntax) replaces or adds the key. Errors in the value are reported as `--set key.path: ...`.
 Scenario loadScenario(const std::string* path, const std::vector<std::string>& overrides);
+
+/// The integrator of `heavesim platform` (the floating platform alone). With integrator.method:
+/// auto it is CVODE Adams: the platform's 131 states are not stiff at the scenario tolerances
+/// (Adams' fixed-point corrector converges in 2 RHS per step, fewer steps than BDF and no Newton
+/// matrix: less integration CPU, as accurate; bench/README.md), unless an option of CVODE BDF is
+/// set (linear_solver: dense or klu, stability_limit_detection: true): then CVODE BDF. An explicit
+/// method is kept.
+IntegratorOptions platformOnlyIntegrator(const Scenario& s);
 
 /// The complete scenario as commented YAML (every key, SI units).
 std::string scenarioYaml(const Scenario& s);

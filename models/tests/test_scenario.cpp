@@ -83,6 +83,32 @@ TEST(Scenario, ValuesAreRead) {
   EXPECT_EQ(d.integrator.max_steps, 500);
 }
 
+// integrator.method: auto (the default) is CVODE BDF for the rig and CVODE Adams for the platform
+// alone, BDF there too when a BDF option is set; an explicit method is kept for both.
+TEST(Scenario, IntegratorMethodAutoPerSystem) {
+  const Scenario d;
+  EXPECT_TRUE(d.integrator_auto);
+  EXPECT_EQ(d.integrator.method, Method::CvodeBdf);
+  EXPECT_EQ(platformOnlyIntegrator(d).method, Method::CvodeAdams);
+  const Scenario a = loadScenarioString("integrator: {method: auto}\n", "a.yaml");
+  EXPECT_EQ(a.integrator.method, Method::CvodeBdf);
+  EXPECT_EQ(platformOnlyIntegrator(a).method, Method::CvodeAdams);
+  for (const char* bdf_option : {"linear_solver: klu", "linear_solver: dense", "stability_limit_detection: true"}) {
+    const Scenario k = loadScenarioString(std::string("integrator: {") + bdf_option + "}\n", "k.yaml");
+    EXPECT_EQ(k.integrator.method, Method::CvodeBdf) << bdf_option;
+    EXPECT_EQ(platformOnlyIntegrator(k).method, Method::CvodeBdf) << bdf_option;
+  }
+  const Scenario b = loadScenarioString("integrator: {method: cvode-bdf}\n", "b.yaml");
+  EXPECT_FALSE(b.integrator_auto);
+  EXPECT_EQ(platformOnlyIntegrator(b).method, Method::CvodeBdf);
+  const Scenario r = loadScenarioString("integrator: {method: rk4}\n", "r.yaml");
+  EXPECT_EQ(platformOnlyIntegrator(r).method, Method::RK4);
+  // written back as given
+  EXPECT_NE(scenarioYaml(d).find("  method: auto "), std::string::npos);
+  EXPECT_NE(scenarioYaml(b).find("  method: cvode-bdf "), std::string::npos);
+  EXPECT_FALSE(loadScenarioString(scenarioYaml(b), "b2.yaml").integrator_auto);
+}
+
 TEST(Scenario, SetOverridesReplaceOrAddKeys) {
   const Scenario s = loadScenario(nullptr, {"waves.amplitude=2", "dsc.apv_factor=1.6", "friction.enabled=true"});
   EXPECT_EQ(s.rig.platform.amplitude, 2.0);
