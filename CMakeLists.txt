@@ -61,12 +61,23 @@ target_link_libraries(heavesim_sundials INTERFACE ${SUNDIALS_LIBS} ${KLU_LIB})
 
 # heavesim_add_tests(<name> SOURCES ... LIBS ...): one GoogleTest executable,
 # every TEST registered with CTest.
+# SLOW: a gtest filter pattern (e.g. "Suite.*") whose tests carry the CTest label `slow` (discovered
+# apart from the others; .ci/run's sanitizer stage leaves the label out).
 function(heavesim_add_tests name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "SLOW" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
-  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                       PROPERTIES ENVIRONMENT "HEAVESIM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  if(T_SLOW)
+    gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                         TEST_FILTER "-${T_SLOW}"
+                         PROPERTIES ENVIRONMENT "HEAVESIM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+    gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                         TEST_FILTER "${T_SLOW}"
+                         PROPERTIES ENVIRONMENT "HEAVESIM_SOURCE_DIR=${PROJECT_SOURCE_DIR}" LABELS slow)
+  else()
+    gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                         PROPERTIES ENVIRONMENT "HEAVESIM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  endif()
 endfunction()
 
 # Developers may configure a subset while other parts are under construction,

@@ -38,16 +38,9 @@ heavesim_add_tests(validation_rig SOURCES rig_validation_test.cpp LIBS heavesim_
 # The prescribed 6-DOF platform from an RAO file (issue 12).
 heavesim_add_tests(validation_rao_file SOURCES rao_file_validation_test.cpp LIBS heavesim_checks)
 # The rig on the hydrodynamic platform (issue 5): calm-water balance, coupled heave against the RAO;
-# and the note's study 4 on the drilling semi (issue 14: four 600 s coupled runs, label slow). As
-# heavesim_add_tests, discovered twice so that only the RigSemiValidation tests carry the label.
-add_executable(validation_rig_hydro rig_hydro_validation_test.cpp rig_semi_validation_test.cpp)
-target_link_libraries(validation_rig_hydro PRIVATE heavesim_checks GTest::gtest GTest::gtest_main)
-gtest_discover_tests(validation_rig_hydro DISCOVERY_MODE PRE_TEST WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                     TEST_FILTER "-RigSemiValidation.*"
-                     PROPERTIES ENVIRONMENT "HEAVESIM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(validation_rig_hydro DISCOVERY_MODE PRE_TEST WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                     TEST_FILTER "RigSemiValidation.*"
-                     PROPERTIES ENVIRONMENT "HEAVESIM_SOURCE_DIR=${PROJECT_SOURCE_DIR}" LABELS slow)
+# and the note's study 4 on the drilling semi (issue 14: four 600 s coupled runs, label slow).
+heavesim_add_tests(validation_rig_hydro SOURCES rig_hydro_validation_test.cpp rig_semi_validation_test.cpp
+                   LIBS heavesim_checks SLOW "RigSemiValidation.*")
 
 # The panel solver (issue 13): VolturnUS-S mesh against the shipped WAMIT database (a program;
 # its table is in validation/README.md).
@@ -56,14 +49,8 @@ target_link_libraries(bem_volturnus PRIVATE heavesim_hydro)
 target_compile_definitions(bem_volturnus PRIVATE HEAVESIM_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
 # Floating hemisphere against Hulme (1982): a 2 % test at two frequencies, and the table program.
 # BemChecks.VolturnusLimitsRows (the validate rows of the shipped 2538-panel mesh's limits, several CPU
-# seconds) carries the label slow: discovered twice as validation_rig_hydro.
-add_executable(validation_bem bem_hemisphere_test.cpp)
-target_link_libraries(validation_bem PRIVATE heavesim_checks GTest::gtest GTest::gtest_main)
-gtest_discover_tests(validation_bem DISCOVERY_MODE PRE_TEST WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                     TEST_FILTER "-BemChecks.VolturnusLimitsRows"
-                     PROPERTIES ENVIRONMENT "HEAVESIM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(validation_bem DISCOVERY_MODE PRE_TEST WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                     TEST_FILTER "BemChecks.VolturnusLimitsRows"
-                     PROPERTIES ENVIRONMENT "HEAVESIM_SOURCE_DIR=${PROJECT_SOURCE_DIR}" LABELS slow)
+# seconds) carries the label slow.
+heavesim_add_tests(validation_bem SOURCES bem_hemisphere_test.cpp LIBS heavesim_checks
+                   SLOW "BemChecks.VolturnusLimitsRows")
 add_executable(bem_hemisphere bem_hemisphere.cpp)
 target_link_libraries(bem_hemisphere PRIVATE heavesim_hydro)

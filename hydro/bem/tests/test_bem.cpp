@@ -102,21 +102,29 @@ TEST(BemRankine, ExactPanelIntegralMatchesQuadrature) {
   }
 }
 
-TEST(BemHemisphere, SymmetryReciprocityHaskindEnergy) {
-  const BemOptions o = hemiOptions();
-  const double Ka = 1.0, w = std::sqrt(Ka * o.g), k = Ka;
+namespace {
+/// The hemisphere at frequency w, headings 0 and 0.7 rad, on the whole 8 x 32 mesh, after checking that
+/// the quarter with ISX = ISY = 1 is the same discrete problem (A, B, heave excitation to 1e-8) and
+/// that the surge-pitch coupling (the only off-diagonal pairs of a hemisphere) is reciprocal.
+BemFrequencyResult quarterEqualsWholeAndReciprocal(const BemOptions& o, double w) {
   const BemFrequencyResult q = solveFrequency(hemisphereMesh(1.0, 8, 8, true, false), w, {0.0, 0.7}, o);
   const BemFrequencyResult f = solveFrequency(hemisphereMesh(1.0, 8, 32, false, false), w, {0.0, 0.7}, o);
-  // the quarter with ISX = ISY = 1 is the same discrete problem as the whole mesh
   for (int i = 0; i < 6; ++i)
     for (int j = 0; j < 6; ++j) {
       EXPECT_NEAR(q.A(i, j), f.A(i, j), 1e-8 * f.A(0, 0));
       EXPECT_NEAR(q.B(i, j), f.B(i, j), 1e-8 * f.B(0, 0));
     }
   for (int h = 0; h < 2; ++h) EXPECT_NEAR(std::abs(q.X[h](2) - f.X[h](2)), 0.0, 1e-8 * std::abs(f.X[h](2)));
-  // reciprocity: surge-pitch coupling both ways (the only off-diagonal pairs of a hemisphere)
   EXPECT_NEAR(f.A(0, 4), f.A(4, 0), 2e-3 * f.A(0, 0));
   EXPECT_NEAR(f.B(0, 4), f.B(4, 0), 2e-3 * f.B(0, 0));
+  return f;
+}
+}  // namespace
+
+TEST(BemHemisphere, SymmetryReciprocityHaskindEnergy) {
+  const BemOptions o = hemiOptions();
+  const double Ka = 1.0, w = std::sqrt(Ka * o.g), k = Ka;
+  const BemFrequencyResult f = quarterEqualsWholeAndReciprocal(o, w);
   // Haskind: the excitation from the radiation potentials equals the diffraction one
   for (int h = 0; h < 2; ++h)
     for (int m : {0, 1, 2}) {
@@ -366,16 +374,7 @@ TEST(BemPotential, HemisphereInWavesAgainstHulmeAndConsistency) {
       prev[d] = e;
     }
   }
-  const BemFrequencyResult q = solveFrequency(hemisphereMesh(1.0, 8, 8, true, false), w, {0.0, 0.7}, o);
-  const BemFrequencyResult f = solveFrequency(hemisphereMesh(1.0, 8, 32, false, false), w, {0.0, 0.7}, o);
-  for (int i = 0; i < 6; ++i)
-    for (int j = 0; j < 6; ++j) {
-      EXPECT_NEAR(q.A(i, j), f.A(i, j), 1e-8 * f.A(0, 0));
-      EXPECT_NEAR(q.B(i, j), f.B(i, j), 1e-8 * f.B(0, 0));
-    }
-  for (int h = 0; h < 2; ++h) EXPECT_NEAR(std::abs(q.X[h](2) - f.X[h](2)), 0.0, 1e-8 * std::abs(f.X[h](2)));
-  EXPECT_NEAR(f.A(0, 4), f.A(4, 0), 2e-3 * f.A(0, 0));
-  EXPECT_NEAR(f.B(0, 4), f.B(4, 0), 2e-3 * f.B(0, 0));
+  const BemFrequencyResult f = quarterEqualsWholeAndReciprocal(o, w);
   for (int h = 0; h < 2; ++h)
     for (int m : {0, 2}) EXPECT_NEAR(std::abs(f.X[h](m) - f.X_haskind[h](m)), 0.0, 1e-2 * std::abs(f.X[h](m))) << h << " " << m;
 }
