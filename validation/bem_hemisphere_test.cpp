@@ -37,6 +37,21 @@ TEST(BemHulme, HemisphereHeaveAndSurgeWithin2Percent) {
   }
 }
 
+namespace {
+/// The stepped cylinder's water (rho 1023 kg/m^3, g 9.81 m/s^2, depth 1.001 m) and its MEEM heave
+/// added mass (kg) and damping (N s/m) at m0 h = 1 (validation/README.md).
+BemOptions steppedCylinderOptions(BemOptions::Formulation formulation) {
+  BemOptions o;
+  o.formulation = formulation;
+  o.rho = 1023.0;
+  o.g = 9.81;
+  o.depth = 1.001;
+  o.jobs = 2;
+  return o;
+}
+constexpr double kSteppedA33 = 1600.79, kSteppedB33 = 3222.35;
+}  // namespace
+
 TEST(BemFiniteDepth, SteppedCylinderHeaveAgainstEigenfunctionExpansion) {
   // Finite depth: a stepped vertical cylinder (inner radius 0.5 m, draft 0.5 m; outer radius 1 m,
   // draft 0.25 m) heaving in h = 1.001 m at the wavenumber m0 = 1 1/m (m0 h = 1.001, half the depth
@@ -47,14 +62,9 @@ TEST(BemFiniteDepth, SteppedCylinderHeaveAgainstEigenfunctionExpansion) {
   // panel size (sharp edges): on panels of 0.1 m and 0.05 m the error must fall by half, and the
   // first-order (Richardson) extrapolation 2 f(0.05) - f(0.1) lie within 1 % of MEEM (the two
   // independent methods of the source agree to ~1 %). Lid on (irregular-frequency removal).
-  BemOptions o;
-  o.formulation = BemOptions::Formulation::Source;
-  o.rho = 1023.0;
-  o.g = 9.81;
-  o.depth = 1.001;
-  o.jobs = 2;
+  const BemOptions o = steppedCylinderOptions(BemOptions::Formulation::Source);
   const double w = std::sqrt(o.g * 1.0 * std::tanh(1.0 * o.depth));
-  const double ref[2] = {1600.79, 3222.35};
+  const double ref[2] = {kSteppedA33, kSteppedB33};
   double f[2][2];
   for (int m = 0; m < 2; ++m) {
     const PanelMesh mesh = steppedCylinderMesh(0.5, 0.5, 1.0, 0.25, m == 0 ? 8 : 16, m == 0 ? 0.1 : 0.05, true);
@@ -76,14 +86,9 @@ TEST(BemFiniteDepth, SteppedCylinderPotentialFormulation) {
   // The same stepped cylinder and MEEM reference as above, by the potential formulation (Green's
   // theorem, no lid: m0 h = 1 lies far below the first irregular frequency). Sharp edges in finite
   // depth: the error must fall with the panel size and stay within 1.5 % on the 0.05 m panels.
-  BemOptions o;
-  o.rho = 1023.0;
-  o.g = 9.81;
-  o.depth = 1.001;
-  o.jobs = 2;
-  o.formulation = BemOptions::Formulation::Potential;
+  const BemOptions o = steppedCylinderOptions(BemOptions::Formulation::Potential);
   const double w = std::sqrt(o.g * 1.0 * std::tanh(1.0 * o.depth));
-  const double ref[2] = {1600.79, 3222.35};
+  const double ref[2] = {kSteppedA33, kSteppedB33};
   double e[2][2];
   for (int m = 0; m < 2; ++m) {
     const PanelMesh mesh = steppedCylinderMesh(0.5, 0.5, 1.0, 0.25, m == 0 ? 8 : 16, m == 0 ? 0.1 : 0.05, false);
