@@ -53,8 +53,9 @@ void gk15(const F& f, double a, double b, V2& kronrod, V2& err, V2& absolute) {
 /// against it would split every interval down to the depth limit. The floor does not see noise that
 /// comes from cancellation inside f (a subtracted pole: terms far larger than f): such callers pass a
 /// smaller `max_depth`, since past it every interval near the pole would split (2^max_depth evaluations).
+/// The default, 41 levels of bisection (depths 0..40), is the limit the function always had.
 template <class F>
-V2 adaptive(const F& f, double a, double b, double tol, int max_depth = 40, int depth = 0) {
+V2 adaptive(const F& f, double a, double b, double tol, int max_depth = 41, int depth = 0) {
   V2 k, e, m;
   gk15(f, a, b, k, e, m);
   constexpr double kFloor = 50.0 * 2.220446049250313e-16;
