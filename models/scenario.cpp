@@ -604,11 +604,13 @@ Scenario loadScenarioString(const std::string& text, const std::string& name) {
 
 Scenario loadScenario(const std::string* path, const std::vector<std::string>& overrides) {
   // first the form of every override: `--set KEY VALUE` would otherwise take VALUE as the scenario file
+  std::vector<std::pair<std::string, std::string>> settings;
   for (const std::string& o : overrides) {
     const size_t eq = o.find('=');
     if (eq == std::string::npos || eq == 0)
       throw InputError("--set " + o + ": expected KEY=VALUE in one argument (e.g. --set waves.amplitude=8), got '" +
                        o + "'" + (eq == std::string::npos && path ? " followed by '" + *path + "'" : std::string()));
+    settings.emplace_back(o.substr(0, eq), o.substr(eq + 1));
   }
   if (overrides.empty()) {
     if (path) return loadScenarioFile(*path);
@@ -619,11 +621,6 @@ Scenario loadScenario(const std::string* path, const std::vector<std::string>& o
   // parse the base document (for its syntax errors), then set the overrides in its tree
   const std::string name = (path ? *path : std::string("<built-in default>")) + " with --set";
   const InputNode base = path ? InputNode::loadFile(*path) : InputNode::loadString(scenarioYaml(Scenario{}), name);
-  std::vector<std::pair<std::string, std::string>> settings;
-  for (const std::string& o : overrides) {
-    const size_t eq = o.find('=');
-    settings.emplace_back(o.substr(0, eq), o.substr(eq + 1));
-  }
   Scenario s = parseScenario(base.withSettings(settings, name), path ? directoryOf(*path) : std::string());
   s.name = name;
   return s;
