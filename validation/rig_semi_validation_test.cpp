@@ -38,7 +38,7 @@ TEST(RigSemiValidation, NoteStudy4OnTheDrillingSemi) {
       EXPECT_TRUE(r.pass()) << describe(r);
       ++asserted;
     }
-  EXPECT_GE(asserted, 6) << "platform heave at 1, 2, 4, 8 m, efficiency at 1 m, offset at 2 m";
+  EXPECT_EQ(asserted, 6) << "platform heave at 1, 2, 4, 8 m, efficiency at 1 m, offset at 2 m";
   for (const CheckRow& r : rows) std::printf("[ check ] %s%s\n", describe(r).c_str(), r.pass()            ? ""
                                                             : r.deviation.empty() ? "  (FAIL)"
                                                                                   : "  (known deviation)");
