@@ -501,7 +501,7 @@ FixedJointMerge::FixedJointMerge(const Model& model) {
       inertia[k] = model.inertia[k];
       added_inertia[k] = model.added_inertia[k];
       parts_rigid[k] = model.rigid[k];
-      for (int j = i; j > 0; j = model.parent[static_cast<size_t>(j)]) needs_acceleration[static_cast<size_t>(j)] = 1;
+      needs_acceleration[k] = 1;  // and its ancestors: the backward pass below
       continue;
     }
     const int m = p == 0 ? 0 : mover[static_cast<size_t>(p)];
@@ -514,6 +514,11 @@ FixedJointMerge::FixedJointMerge(const Model& model) {
     added_inertia[mk] += inertiaToParent(X_mover_body[k], model.added_inertia[k]);
     parts_rigid[mk] = parts_rigid[mk] && model.rigid[k];
     merged[mk] = 1;
+  }
+  // a moving body's ancestors need their accelerations too (parents precede their children)
+  for (int i = nb - 1; i >= 1; --i) {
+    const int p = model.parent[static_cast<size_t>(i)];
+    if (needs_acceleration[static_cast<size_t>(i)] && p > 0) needs_acceleration[static_cast<size_t>(p)] = 1;
   }
   for (int i = 1; i < nb; ++i) {
     const size_t k = static_cast<size_t>(i);
