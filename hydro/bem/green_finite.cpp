@@ -256,13 +256,14 @@ void FiniteDepthGreen::lookup(const Table& t, const std::vector<Term>& ts, doubl
 namespace {
 template <class W>
 FiniteDepthCorrection combine(double h, double R, double z, double zeta, const W& w) {
-  FiniteDepthCorrection c{0.0, 0.0, 0.0};
+  FiniteDepthCorrection c{0.0, 0.0, 0.0, 0.0};
   const double y2 = z + zeta + 2.0 * h, r2 = std::sqrt(R * R + y2 * y2);  // bottom image
   c.c += 1.0 / r2;
   c.c_R -= R / (r2 * r2 * r2);
   c.c_z -= y2 / (r2 * r2 * r2);
+  c.c_zeta -= y2 / (r2 * r2 * r2);
   const double Y[4] = {z + zeta, -(z + zeta) - 4.0 * h, z - zeta - 2.0 * h, zeta - z - 2.0 * h};
-  const double sz[4] = {1.0, -1.0, 1.0, -1.0};  // dY_i/dz
+  const double sz[4] = {1.0, -1.0, 1.0, -1.0}, szeta[4] = {1.0, -1.0, -1.0, 1.0};  // dY_i/dz, dY_i/dzeta
   for (int i = 0; i < 4; ++i) {
     cdouble o[3];
     w(i, R, Y[i], o);
@@ -275,6 +276,7 @@ FiniteDepthCorrection combine(double h, double R, double z, double zeta, const W
     c.c += o[0];
     c.c_R += o[1];
     c.c_z += sz[i] * o[2];
+    c.c_zeta += szeta[i] * o[2];
   }
   return c;
 }
@@ -285,7 +287,7 @@ FiniteDepthCorrection FiniteDepthGreen::eval(double R, double z, double zeta) co
   const double d = z - zeta;
   lookup(tA_, termsA_, R, z + zeta, a);
   lookup(tB_, termsB_, R, std::abs(d), b);
-  return {a[0] + b[0], a[1] + b[1], a[2] + (d < 0.0 ? -b[2] : b[2])};
+  return {a[0] + b[0], a[1] + b[1], a[2] + (d < 0.0 ? -b[2] : b[2]), a[2] + (d > 0.0 ? -b[2] : b[2])};
 }
 
 FiniteDepthCorrection FiniteDepthGreen::evalDirect(double R, double z, double zeta) const {

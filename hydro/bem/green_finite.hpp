@@ -44,6 +44,7 @@ struct FiniteDepthCorrection {
   cdouble c;     ///< C, 1/m
   cdouble c_R;   ///< dC/dR (R the horizontal distance), 1/m^2
   cdouble c_z;   ///< dC/dz (z the field point's vertical coordinate), 1/m^2
+  cdouble c_zeta;  ///< dC/dzeta (the source point's; C is symmetric in z, zeta), 1/m^2
 };
 
 /// The finite-depth correction for one frequency and depth, tabulated over the range of a body:

@@ -246,7 +246,7 @@ Influence influence(const Panel& p, const Vec3& x, Kind kind, double K, const Fi
           out.gxi.x() -= gr * dx;
           out.gxi.y() -= gr * dy;
         }
-        out.gxi.z() += qw[q] * fd->eval(R, qx[q].z(), x.z()).c_z;
+        out.gxi.z() += qw[q] * c.c_zeta;
       }
     }
   }

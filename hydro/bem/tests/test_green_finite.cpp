@@ -102,7 +102,10 @@ TEST(BemGreenFinite, TablesMatchTheirQuadrature) {
       const double z = zmin * std::fmod(0.713 * i + 0.05, 1.0), zeta = zmin * std::fmod(0.291 * i * i + 0.5, 1.0);
       const FiniteDepthCorrection a = fd.eval(R, z, zeta), b = fd.evalDirect(R, z, zeta);
       scale = std::max(scale, std::abs(b.c));
-      worst = std::max({worst, std::abs(a.c - b.c), std::abs(a.c_R - b.c_R) * h, std::abs(a.c_z - b.c_z) * h});
+      worst = std::max({worst, std::abs(a.c - b.c), std::abs(a.c_R - b.c_R) * h, std::abs(a.c_z - b.c_z) * h,
+                        std::abs(a.c_zeta - b.c_zeta) * h});
+      // C is symmetric in (z, zeta): its zeta-derivative is the z-derivative with the two swapped
+      EXPECT_NEAR(std::abs(b.c_zeta - fd.evalDirect(R, zeta, z).c_z), 0.0, 1e-12 * scale / h) << i;
     }
     std::printf("tables: nu %.3g h %.4g: worst %.2e of max |C| %.3e, %d k-nodes\n", nu, h, worst / scale, scale, fd.quadratureNodes());
     EXPECT_LT(worst, 1e-5 * scale) << nu << " " << h;
