@@ -105,8 +105,8 @@ int hydroBem(int argc, char** argv) {
     depth_m = h;
   }
   if (lid != "auto" && lid != "none") throw UsageError("--lid: expected auto or none, got '" + lid + "'");
-  if (formulation != "source" && formulation != "potential")
-    throw UsageError("--formulation: expected source or potential, got '" + formulation + "'");
+  const std::optional<bem::BemOptions::Formulation> form = bem::parseFormulation(formulation);
+  if (!form) throw UsageError("--formulation: expected source or potential, got '" + formulation + "'");
   const int jobs = vm["jobs"].as<int>();
   if (jobs < 1) throw UsageError("--jobs: must be >= 1");
   const HydroConstants c = hydroConstants(vm);
@@ -115,7 +115,7 @@ int hydroBem(int argc, char** argv) {
   o.g = c.g;
   o.jobs = jobs;
   o.depth = depth_m;
-  o.formulation = formulation == "potential" ? bem::BemOptions::Formulation::Potential : bem::BemOptions::Formulation::Source;
+  o.formulation = *form;
 
   const std::string mesh_path = vm["mesh"].as<std::string>();
   GdfMesh gdf = readGdfPanels(mesh_path);
@@ -155,7 +155,7 @@ int hydroBem(int argc, char** argv) {
                 (mesh.isx ? 2 : 1) * (mesh.isy ? 2 : 1), mesh.bodyCount() + nlid);
   log << buf;
   log << "formulation: " << formulation
-      << (formulation == "potential" ? " (Green's theorem for the potential on the panels, total diffraction potential)\n"
+      << (*form == bem::BemOptions::Formulation::Potential ? " (Green's theorem for the potential on the panels, total diffraction potential)\n"
                                      : " (source distribution)\n");
   if (std::isfinite(o.depth))
     std::snprintf(buf, sizeof buf,

@@ -120,12 +120,12 @@ int convergence(double ka, const std::vector<int>& ns, int jobs) {
 int main(int argc, char** argv) {
   for (int i = 1; i + 1 < argc; ++i)  // --formulation F anywhere: taken out of argv
     if (std::string(argv[i]) == "--formulation") {
-      const std::string f = argv[i + 1];
-      if (f != "source" && f != "potential") {
-        std::fprintf(stderr, "--formulation: expected source or potential, got '%s'\n", f.c_str());
+      const auto f = parseFormulation(argv[i + 1]);
+      if (!f) {
+        std::fprintf(stderr, "--formulation: expected source or potential, got '%s'\n", argv[i + 1]);
         return 2;
       }
-      gFormulation = f == "potential" ? BemOptions::Formulation::Potential : BemOptions::Formulation::Source;
+      gFormulation = *f;
       for (int k = i; k + 2 < argc + 1; ++k) argv[k] = argv[k + 2];
       argc -= 2;
       break;

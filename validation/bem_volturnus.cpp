@@ -47,12 +47,12 @@ int main(int argc, char** argv) {
       continue;
     }
     if (a == "--formulation" && i + 1 < argc) {
-      const std::string f = argv[++i];
-      if (f != "source" && f != "potential") {
-        std::fprintf(stderr, "--formulation: expected source or potential, got '%s'\n", f.c_str());
+      const auto f = parseFormulation(argv[++i]);
+      if (!f) {
+        std::fprintf(stderr, "--formulation: expected source or potential, got '%s'\n", argv[i]);
         return 2;
       }
-      formulation = f == "potential" ? BemOptions::Formulation::Potential : BemOptions::Formulation::Source;
+      formulation = *f;
       continue;
     }
     if (a == "--refine" && i + 1 < argc) {
@@ -81,7 +81,7 @@ int main(int argc, char** argv) {
   if (refine > 1) mesh = refinedMesh(mesh, refine);
   std::printf("mesh: %d panels (%d body, %d lid), ISX %d ISY %d, water depth %g m, %s formulation%s\n", mesh.size(),
               mesh.bodyCount(), mesh.size() - mesh.bodyCount(), mesh.isx, mesh.isy, depth,
-              formulation == BemOptions::Formulation::Potential ? "potential" : "source", lid ? "" : ", no lid");
+              formulationName(formulation), lid ? "" : ", no lid");
   BemOptions o;
   o.formulation = formulation;
   o.use_lid = lid;

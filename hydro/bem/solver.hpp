@@ -30,6 +30,8 @@
 #include <complex>
 #include <functional>
 #include <limits>
+#include <optional>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -56,6 +58,17 @@ struct BemOptions {
   /// frequencies, each by its own extended equation.
   enum class Formulation { Source, Potential } formulation = Formulation::Potential;
 };
+
+/// The formulation named `source` or `potential` (the command-line spelling), none for another name.
+inline std::optional<BemOptions::Formulation> parseFormulation(std::string_view name) {
+  if (name == "source") return BemOptions::Formulation::Source;
+  if (name == "potential") return BemOptions::Formulation::Potential;
+  return std::nullopt;
+}
+/// The command-line name of a formulation.
+inline const char* formulationName(BemOptions::Formulation f) {
+  return f == BemOptions::Formulation::Potential ? "potential" : "source";
+}
 
 /// Results at one frequency, dimensional (SI), WAMIT-ordered [x y z roll pitch yaw] about opts.ref.
 struct BemFrequencyResult {
