@@ -15,6 +15,7 @@ const char* closureTypeName(ClosureType t) {
     case ClosureType::Prismatic: return "prismatic";
     case ClosureType::Spherical: return "spherical";
     case ClosureType::Fixed: return "fixed";
+    case ClosureType::InPlane: return "in-plane";
   }
   return "?";
 }
@@ -27,14 +28,18 @@ std::vector<int> localRows(ClosureType t) {
     case ClosureType::Prismatic: return {0, 1, 3, 4, 5};
     case ClosureType::Spherical: return {0, 1, 2};
     case ClosureType::Fixed: return {0, 1, 2, 3, 4, 5};
+    case ClosureType::InPlane: return {2};
   }
   return {};
 }
 
+/// Translation rows along the axes of J_a (else along the world axes).
+bool jointAxisRow(ClosureType t) { return t == ClosureType::Prismatic || t == ClosureType::InPlane; }
+
 std::string rowLabel(ClosureType t, int local) {
   static const char* axis[] = {"x", "y", "z"};
   if (local < 3)
-    return t == ClosureType::Prismatic ? std::string("translation along joint ") + axis[local]
+    return jointAxisRow(t) ? std::string("translation along joint ") + axis[local]
                                        : std::string("translation along world ") + axis[local];
   return std::string("rotation about joint ") + axis[local - 3];
 }
@@ -158,7 +163,7 @@ void evaluateRows(const Model& model, const Data& data, const ConstraintSet& set
     for (; idx < n && rows[static_cast<size_t>(list[idx])].closure == k; ++idx) {
       const int local = rows[static_cast<size_t>(list[idx])].local;
       const int r = idx;
-      if (local < 3 && c.type != ClosureType::Prismatic) {
+      if (local < 3 && !jointAxisRow(c.type)) {
         g_out[r] = d[local];
         if (jacobian) G_out.row(r) = cd.J_b.row(3 + local) - cd.J_a.row(3 + local);
         if (bias) b_out[r] = ab[local] - aa[local];

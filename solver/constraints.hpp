@@ -7,9 +7,12 @@
 //   prismatic  orientations equal, origin of J_b on the z axis of J_a            5 rows
 //   spherical  origins coincide                                                  3 rows
 //   fixed      frames coincide                                                   6 rows
+//   in-plane   origin of J_b in the x-y plane of J_a (J_b free to slide in that
+//              plane and to rotate; e.g. a load hanging along J_a's z axis)      1 row
 // Candidate rows (local index): 0..2 translation, 3..5 rotation.
 //   translation (revolute, spherical, fixed): world components of p_b - p_a (m)
 //   translation (prismatic): x_a . (p_b - p_a), y_a . (p_b - p_a) with the axes of J_a (m)
+//   translation (in-plane): z_a . (p_b - p_a) (m)
 //   rotation: dot products of frame axes, ~ small rotation angle of J_b relative to J_a about
 //             the axes of J_a (rad): x: z_a.y_b (revolute: -y_a.z_b), y: x_a.z_b, z: y_a.x_b.
 // For each row: the residual g(q), the Jacobian row G (d g / dt = G v exactly, v the tree's
@@ -31,7 +34,7 @@
 
 namespace heavesim {
 
-enum class ClosureType { Revolute, Prismatic, Spherical, Fixed };
+enum class ClosureType { Revolute, Prismatic, Spherical, Fixed, InPlane };
 const char* closureTypeName(ClosureType t);
 
 struct LoopClosure {

@@ -129,9 +129,10 @@ CheckRows rigSemiNoteStudy(std::vector<RigSemiStudyRun>* details) {
   // the rows the model is known to miss on this hull (measured; validation/README.md, rig-semi)
   const std::string pitch_deviation =
       "the semi pitches about 0.01 rad/m at 10 s (fore and aft columns about half a wavelength apart); the derrick "
-      "top's centripetal acceleration pulls the soft compensator off mid-stroke, the mean offset grows with a^2, so "
-      "crown heave and efficiency miss the note and the stroke reaches the end stops at 8 m: the note's platform "
-      "pitched less (validation/README.md, rig-semi)";
+      "top's centripetal acceleration and tilt on the masses that ride in the derrick (crown block, travelling block, "
+      "top drive; the hanging string moves along the earth vertical) pull the soft compensator off mid-stroke, the "
+      "mean offset grows with a^2, so crown heave and efficiency miss the note and the stroke reaches the end stops "
+      "at 8 m: the note's platform pitched less (validation/README.md, rig-semi)";
   for (const RigSemiStudyRun& s : runs) {
     const double a = s.amplitude;
     const RigRunSummary& r = s.run;

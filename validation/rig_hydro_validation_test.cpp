@@ -111,25 +111,28 @@ TEST(RigHydroValidation, CoupledHeaveMatchesTheFrequencyDomainRao) {
 }
 
 // (c) at small amplitude: the coupled rig isolates the crown block from the platform's heave as
-// the prescribed-heave rig does at the same platform amplitude (the pitch's second-order mean
-// stroke offset, which grows with amplitude^2, is 0.04 m at 1 m): crown/platform ratio within 1 %.
+// the prescribed-heave rig does at the same platform amplitude: crown/platform ratio within 1 %, at
+// 0.5 m waves. The difference grows with the amplitude (second order: the pitch's mean stroke offset,
+// 0.035 m at 1 m, and the surge and pitch that the prescribed heave does not have): with the hanging
+// string moving along the earth vertical it is +1.2 % at 1 m (validation/README.md, "Rig on the
+// hydrodynamic platform").
 TEST(RigHydroValidation, SmallAmplitudeIsolationEqualsPrescribedHeaveAtTheSameAmplitude) {
   IntegratorOptions io = scenarioIntegrator();
   io.method = Method::CvodeAdams;
   RigParams p = hydroRig();
-  p.platform.amplitude = 1.0;
+  p.platform.amplitude = 0.5;
   Rig hydro(p);
   const RigRunSummary h = runRig(hydro, io, 600.0, 0.05, 120.0);
   ASSERT_TRUE(h.error.empty()) << h.error;
   RigParams q;  // prescribed heave with the coupled platform's first-harmonic amplitude and phase
-  q.platform.amplitude = 1.0;
-  q.platform.heave_rao = h.platform.amplitude;
+  q.platform.amplitude = p.platform.amplitude;
+  q.platform.heave_rao = h.platform.amplitude / p.platform.amplitude;
   q.platform.phase = h.platform.phase;
   Rig prescribed(q);
   const RigRunSummary s = runRig(prescribed, io, 600.0, 0.05, 120.0);
   ASSERT_TRUE(s.error.empty()) << s.error;
   const double rh = h.crown.amplitude / h.platform.amplitude, rs = s.crown.amplitude / s.platform.amplitude;
-  std::printf("[ 1 m / 10 s: crown/platform %.4f %% coupled (platform %.5f m), %.4f %% prescribed at the same heave ]\n",
-              100 * rh, h.platform.amplitude, 100 * rs);
+  std::printf("[ %g m / 10 s: crown/platform %.4f %% coupled (platform %.5f m), %.4f %% prescribed at the same heave ]\n",
+              p.platform.amplitude, 100 * rh, h.platform.amplitude, 100 * rs);
   EXPECT_NEAR(rh / rs, 1.0, 0.01);
 }

@@ -8,8 +8,9 @@
 // mean stroke offset from 1 to 2 m). Printed, DEVIATION in `heavesim validate`: the note's rows the
 // model misses (validation/
 // README.md, "The note's study 4 on the drilling semi"): the hull's pitch offsets the stroke's mean by
-// 0.07 m at 1 m, growing with a^2, which stiffens the mechanism (efficiency falls with the amplitude)
-// and drives it into the end stops at 8 m.
+// 0.06 m at 1 m (the derrick top's centripetal acceleration and tilt on the crown block, travelling
+// block and top drive; the hanging string moves along the earth vertical), growing with a^2, which
+// stiffens the mechanism (efficiency falls with the amplitude) and drives it into the end stops at 8 m.
 #include <cstdio>
 #include <string>
 #include <vector>

@@ -58,13 +58,15 @@ RigTree buildRigTree(const RigParams& p, const DrillStringLoad& load, const RigP
     m.addBody(L.crown, Joint::fixed(), block(p.drill_string.travelling_block_mass, Vec3(0, 0, -kTravellingBlockDrop)),
               "travelling_block");
     m.addBody(L.crown, Joint::fixed(), block(p.drill_string.top_drive_mass, Vec3(0, 0, -kTopDriveDrop)), "top_drive");
-    // hydrodynamic platform or prescribed 6-DOF motion (platform.rao_file): the string's mass at
-    // the hook (rig.hpp)
-    const bool rotating = platform || p.platform.rao_table;
-    b.string_com = Vec3(0, 0, -kStringTopDrop - (rotating ? 0.0 : 0.5 * load.string_length));
-    L.string = m.addBody(L.crown, Joint::fixed(),
-                         rigidInertia(load.string_mass, b.string_com, (load.string_mass * Mat3::Identity()).eval()),
-                         "drill_string");
+    // prescribed heave: fixed below the crown block at its own centre; prescribed 6-DOF motion
+    // (platform.rao_file): the string's mass at the hook; hydrodynamic platform: its own body,
+    // moving along the earth vertical with the hook (below, after the mechanism)
+    if (!platform) {
+      b.string_com = Vec3(0, 0, -kStringTopDrop - (p.platform.rao_table ? 0.0 : 0.5 * load.string_length));
+      L.string = m.addBody(L.crown, Joint::fixed(),
+                           rigidInertia(load.string_mass, b.string_com, (load.string_mass * Mat3::Identity()).eval()),
+                           "drill_string");
+    }
   }
   L.v_stroke = m.idx_v[L.ahc_rod];
   L.q_stroke = m.idx_q[L.ahc_rod];
@@ -99,6 +101,20 @@ RigTree buildRigTree(const RigParams& p, const DrillStringLoad& load, const RigP
                            slender(ms.rocker_link, 0.5 * l2, l2), std::string("rocker_upper") + side);
     b.closures.push_back({std::string("rocker") + side + "_crown", ClosureType::Revolute, L.upper[k],
                           SE3(to_y, Vec3(0, 0, l2)), L.crown, SE3(to_y, pb)});
+  }
+  if (platform && p.string_model == DrillStringModel::Rigid) {
+    // the hanging string: prismatic along the earth z axis from the earth, its origin (and centre
+    // of mass) at the hook's rest height on the vertical through the platform's reference point,
+    // tied to the hook by one row, z_string = z_hook (in-plane closure: the hook stays in the
+    // string's horizontal plane and slides freely in it). Its weight, inertia and mud buoyancy act
+    // along the earth vertical only; the horizontal reaction goes to the earth (the well).
+    const double z_hook = platform->derrickPlacement().p.z() - kStringTopDrop;
+    b.string_com = Vec3::Zero();
+    L.string = m.addBody(0, Joint::prismatic(Vec3::UnitZ(), SE3(Mat3::Identity(), Vec3(0, 0, z_hook))),
+                         rigidInertia(load.string_mass, b.string_com, (load.string_mass * Mat3::Identity()).eval()),
+                         "drill_string");
+    b.closures.push_back({"drill_string_hook", ClosureType::InPlane, L.string, SE3::Identity(), L.crown,
+                          SE3(Mat3::Identity(), Vec3(0, 0, -kStringTopDrop))});
   }
   return b;
 }

@@ -26,10 +26,19 @@
 //
 // Hydrodynamic platform (RigParams::hydrodynamic.enabled; models/rig/vessel_coupling.hpp): the
 // platform is body 1 with a free joint from the EARTH frame, the derrick is fixed to it at the
-// crown-block reference height, there is no pseudo-gravity. The drill string's mass then sits at
-// the hook (kStringTopDrop below the crown block) instead of at its own centre 800 m lower: the
-// string hangs in the well, guided by the riser, and must not swing as a rigid 800 m pendulum
-// when the platform pitches (in pure heave both give the same dynamics).
+// crown-block reference height, there is no pseudo-gravity. The rigid drill string is then not
+// part of the derrick: it hangs in the well, guided by the riser, and moves axially with the
+// hook's vertical motion only (not as a rigid 800 m pendulum, nor carried around by the derrick
+// top when the platform pitches):
+//   drill_string           prismatic along the EARTH z axis from the earth, at the hook's rest
+//                          height on the vertical through the platform's reference point (its
+//                          mass there; the last body of the tree)
+//   closure (in-plane, 1 row): the hook point (kStringTopDrop below the crown block) in the
+//                          string's horizontal plane, i.e. z_string = z_hook
+// so the string's weight, inertia and buoyancy load the hook along the earth vertical only, and
+// the hook's horizontal motion (surge, the derrick top's pitch and roll motion) moves no string
+// mass. In pure heave this is the prescribed mode's dynamics. Prescribed 6-DOF motion
+// (platform.rao_file): the string's mass fixed at the hook.
 #pragma once
 
 #include <memory>
@@ -58,7 +67,7 @@ struct RigTree {
   Model model;
   std::vector<LoopClosure> closures;
   RigLayout layout;
-  Vec3 string_com;  ///< rigid string: its centre of mass in the crown block's frame, m
+  Vec3 string_com;  ///< rigid string: its centre of mass in its body's frame (the crown block's, or its own), m
 };
 
 /// The rig's tree; with `platform`, body 1 is the floating platform and the derrick is fixed to it.

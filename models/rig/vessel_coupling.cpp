@@ -105,6 +105,16 @@ Mat6 RigPlatform::attachedMassMatrix(const Model& m, const Data& data) {
   for (int i = 1; i < m.nbodies(); ++i) {
     const SE3& X = data.X_world_body[i];
     const Mat3 R = X.R;
+    if (m.parent[i] == 0 && m.joint[i].type == JointType::Prismatic) {
+      // a body sliding along an earth axis e from the earth, tied to the platform at its centre of
+      // mass r (the hanging drill string, topology.hpp): it moves with the platform point's velocity
+      // along e only, e . (v + omega x r) = c . [omega; v] with c = [r x e; e]
+      const Vec3 e = R * m.S[i].tail<3>(), r = X.p + R * m.com[i];
+      Vec6 c;
+      c << r.cross(e), e;
+      I += m.mass[i] * c * c.transpose();
+      continue;
+    }
     I += rigidInertia(m.mass[i], X.p + R * m.com[i], (R * m.I_com[i] * R.transpose()).eval());
   }
   return wamitToSpatial(I);

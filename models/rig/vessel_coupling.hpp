@@ -101,7 +101,9 @@ class RigPlatform {
                                        double vertical_force = 0.0);
 
   /// Rigid-body 6x6 mass matrix (WAMIT order, about the reference point) of the platform with
-  /// the rig's bodies rigidly attached, from the model's bodies at the poses in `data`.
+  /// the rig's bodies rigidly attached, from the model's bodies at the poses in `data`; a body on
+  /// a prismatic joint from the earth (the hanging drill string) counts along its axis only, as
+  /// if tied to the platform point at its centre of mass along that axis.
   static Mat6 attachedMassMatrix(const Model& m, const Data& data);
 
  private:

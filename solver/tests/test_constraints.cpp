@@ -70,8 +70,8 @@ TEST(Constraints, JacobianAndBiasMatchFiniteDifferencesOnRandomTrees) {
     Model model = testmodels::randomTree(rng, o);
     std::vector<LoopClosure> closures;
     const ClosureType types[] = {ClosureType::Revolute, ClosureType::Prismatic, ClosureType::Spherical,
-                                 ClosureType::Fixed};
-    for (int k = 0; k < 4; ++k) {
+                                 ClosureType::Fixed, ClosureType::InPlane};
+    for (int k = 0; k < 5; ++k) {
       std::uniform_int_distribution<int> pick(0, model.nbodies() - 1);
       int a = pick(rng), b = pick(rng);
       while (b == a) b = pick(rng);
@@ -79,7 +79,7 @@ TEST(Constraints, JacobianAndBiasMatchFiniteDifferencesOnRandomTrees) {
                           testmodels::randomTransform(rng)});
     }
     ConstraintSet set(model, closures);
-    EXPECT_EQ(set.nrows(), 5 + 5 + 3 + 6);
+    EXPECT_EQ(set.nrows(), 5 + 5 + 3 + 6 + 1);
     Data data(model);
     ConstraintData cd(model, set);
     const Eigen::VectorXd q = testmodels::randomConfiguration(rng, model);

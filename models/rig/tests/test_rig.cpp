@@ -9,8 +9,10 @@
 #include <limits>
 #include <new>
 #include <random>
+#include <string>
 #include <vector>
 
+#include <Eigen/LU>
 #include <gtest/gtest.h>
 
 #include "hydro/radiation.hpp"
@@ -19,6 +21,7 @@
 #include "models/rig/run.hpp"
 #include "models/vessel/volturnus.hpp"
 #include "pneumatics/inclined_cylinder.hpp"
+#include "solver/constraints.hpp"
 #include "solver/sparse_jacobian.hpp"
 
 #include "solver/tests/alloc_counter.hpp"
@@ -361,6 +364,103 @@ TEST(RigHydro, PlatformAndCrownKinematicsAgreeWithTheKernel) {
   EXPECT_NEAR(o.platform.zd, pointVelocity(d, L.platform, Vec3::Zero()).z(), 1e-12);
   EXPECT_NEAR(o.platform.zdd, pointAcceleration(d, L.platform, Vec3::Zero()).z(), 1e-9);
   EXPECT_NEAR(o.platform_displacement(4), std::asin(-qr.toRotationMatrix()(2, 0)), 1e-12);
+}
+
+// The rigid drill string on the hydrodynamic platform hangs in the well and moves along the earth
+// vertical with the hook (topology.hpp: its own body on an earth-z prismatic joint, tied to the hook
+// by one in-plane row). Independent formulation: the string eliminated by hand, as a point mass at
+// the hook that acts along the earth vertical only (Lagrange: M' = M + m J_z^T J_z,
+// f' = f - m J_z^T (a_bias,z + g) + J_z^T B, J_z the hook's vertical velocity row), the mechanism's
+// closures kept; on a pitching, surging platform with the stroke moving, both give the same
+// accelerations, the string's vertical acceleration is the hook's and its pull m (g + z_hook'') - B
+// is the hook load. The rigid point mass at the hook (all three directions, as before) differs.
+TEST(RigHydro, HangingStringMovesAlongTheEarthVerticalWithTheHook) {
+  RigParams p = hydroParams(RadiationModel::None);
+  p.platform.waves = false;
+  Rig rig(p);
+  RigOde ode(rig);
+  ConstrainedMultibody& sys = rig.system();
+  const Model& m = sys.model();
+  const RigLayout& L = rig.layout();
+  ASSERT_GE(L.string, 0);
+  ASSERT_EQ(m.parent[L.string], 0);
+  ASSERT_EQ(m.joint[L.string].type, JointType::Prismatic);
+  const int is = m.idx_v[L.string], vp = m.idx_v[L.platform];
+  Eigen::VectorXd x = rig.initialState();
+  const Quat qr(axisAngle(Vec3::UnitY(), 0.05));  // pitched 0.05 rad, surged, off mid-stroke
+  x[0] = 0.8;
+  x[3] = qr.w(), x[4] = qr.x(), x[5] = qr.y(), x[6] = qr.z();
+  x[L.q_stroke] = 0.5;
+  Eigen::VectorXd v = Eigen::VectorXd::Zero(m.nv);
+  v[vp + 4] = 0.3;   // pitch rate, rad/s (body frame)
+  v[vp + 0] = 0.2;   // surge velocity, m/s
+  v[L.v_stroke] = 0.4;
+  AssemblyOptions opt;
+  opt.held = {L.v_stroke};
+  for (int k = 0; k < 6; ++k) opt.held.push_back(vp + k);
+  const AssemblyResult a = sys.assemble(x.head(m.nq), v, opt);
+  x.head(m.nq) = a.q;
+  x.segment(m.nq, m.nv) = a.v;
+  Eigen::VectorXd xd(x.size());
+  ode.rhs(1.0, x.data(), xd.data());  // the force inputs (no AHC, no friction)
+  const Eigen::VectorXd q = a.q, vv = a.v;
+  Eigen::VectorXd qdd(m.nv), lambda(sys.nc());
+  sys.accelerations(1.0, q, vv, 0.0, 0.0, qdd, lambda);
+  const Eigen::MatrixXd M = sys.massMatrix(), G = sys.G();
+  const Eigen::VectorXd f = sys.forces(), bias = sys.gdotv();
+  // the hook: kinematics at the solved accelerations, and its vertical Jacobian row and bias
+  Data& d = sys.data();
+  const Vec3 hook_local(0.0, 0.0, -kStringTopDrop);
+  forwardKinematics(m, d, q, vv, qdd);
+  const double zdd_hook = pointAcceleration(d, L.crown, hook_local).z();
+  EXPECT_NEAR(qdd[is], zdd_hook, 1e-9 * (1.0 + std::abs(zdd_hook)));
+  EXPECT_GT(std::abs(zdd_hook), 0.1);  // the pitch's centripetal and angular accelerations, m/s^2
+  const double g = p.drill_string.gravity, ms = rig.drillString().string_mass, B = rig.buoyancy();
+  const RigOutputs o = ode.outputs(1.0, x);
+  EXPECT_NEAR(o.hook_load, ms * (g + zdd_hook) - B, 1e-9 * o.hook_load);
+  forwardKinematics(m, d, q, vv, Eigen::VectorXd::Zero(m.nv));
+  const Vec3 hook_world = pointPosition(d, L.crown, hook_local);
+  const Vec3 a_bias = pointAcceleration(d, L.crown, hook_local);
+  Eigen::Matrix<double, 6, Eigen::Dynamic> J(6, m.nv);
+  pointJacobian(m, d, L.crown, hook_world, J);
+  // reduced system: every coordinate but the string's, every active row but the string's
+  std::vector<int> cols, rows;
+  for (int k = 0; k < m.nv; ++k)
+    if (k != is) cols.push_back(k);
+  for (int r = 0; r < sys.nc(); ++r)
+    if (sys.rowName(r).find("drill_string_hook") == std::string::npos) rows.push_back(r);
+  ASSERT_EQ(static_cast<int>(rows.size()), sys.nc() - 1);
+  const int n = static_cast<int>(cols.size()), nc = static_cast<int>(rows.size());
+  auto reduced = [&](const Eigen::MatrixXd& Mh, const Eigen::VectorXd& fh) {
+    Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n + nc, n + nc);
+    Eigen::VectorXd rhs(n + nc);
+    K.topLeftCorner(n, n) = Mh;
+    for (int i = 0; i < nc; ++i)
+      for (int j = 0; j < n; ++j) K(n + i, j) = K(j, n + i) = G(rows[i], cols[j]);
+    rhs.head(n) = fh;
+    for (int i = 0; i < nc; ++i) rhs[n + i] = -bias[rows[i]];
+    return Eigen::VectorXd(K.partialPivLu().solve(rhs).head(n));
+  };
+  Eigen::MatrixXd Mr(n, n);
+  Eigen::VectorXd fr(n);
+  Eigen::MatrixXd Jr(3, n);
+  for (int i = 0; i < n; ++i) {
+    fr[i] = f[cols[i]];
+    for (int j = 0; j < n; ++j) Mr(i, j) = M(cols[i], cols[j]);
+    Jr.col(i) = J.block<3, 1>(3, cols[i]);
+  }
+  EXPECT_LT(M.row(is).cwiseAbs().sum() - M(is, is), 1e-9 * M(is, is));  // the string: its own subtree
+  const Eigen::RowVectorXd Jz = Jr.row(2);
+  const Eigen::VectorXd vertical =
+      reduced(Mr + ms * Jz.transpose() * Jz, fr - Jz.transpose() * (ms * (a_bias.z() + g) - B));
+  for (int i = 0; i < n; ++i) EXPECT_NEAR(qdd[cols[i]], vertical[i], 1e-7 * (1.0 + std::abs(vertical[i]))) << i;
+  // the string's mass rigidly at the hook (all three directions) moves the platform and stroke differently
+  const Eigen::VectorXd rigid = reduced(Mr + ms * Jr.transpose() * Jr,
+                                        fr - Jr.transpose() * (ms * (a_bias + Vec3(0.0, 0.0, g)) - Vec3(0.0, 0.0, B)));
+  const int istroke = static_cast<int>(std::find(cols.begin(), cols.end(), L.v_stroke) - cols.begin());
+  std::printf("[ stroke acceleration: vertical string %.6g m/s^2 (reduced %.6g), string rigidly at the hook %.6g ]\n",
+              qdd[L.v_stroke], vertical[istroke], rigid[istroke]);
+  EXPECT_GT(std::abs(rigid[istroke] - vertical[istroke]), 1e-4 * (1.0 + std::abs(vertical[istroke])));  // 1e3 x the agreement
 }
 
 TEST(RigHydro, ErrorsNameTheField) {

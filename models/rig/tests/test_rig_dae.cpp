@@ -310,6 +310,7 @@ TEST(RigDae, HydrodynamicPlatformMatchesTheOdeFormIncludingFeedForward) {
   MovingState s = movingState(rig);
   const int vp = m.idx_v[rig.layout().platform];
   s.v[vp + 5] = 0.5;  // platform heave velocity (free joint: angular first, body frame), m/s
+  s.v[m.idx_v[rig.layout().string]] += 0.5;  // and the hanging string with the hook (its closure row)
   for (int k = 0; k < rig.extraLayout().radiation_states; ++k)
     s.e[rig.extraLayout().radiation + k] = 1e4 * std::sin(1.0 + k);  // nonzero radiation states
   Eigen::VectorXd y, yp, res(dae.size());
