@@ -54,12 +54,12 @@ set key top left
 set xlabel 'Tp (s)'
 set xrange [9.5:14.5]
 set ylabel 'significant crown-block heave (m)'
-plot for [h in "4 6 8"] '$out/semi_irregular_study.csv' using (\$1 == h ? \$2 : NaN):5 with linespoints lw 2 title 'Hs '.h.' m, mean', \
-     for [h in "4 6 8"] '' using (\$1 == h ? \$2 : NaN):6 with linespoints dt 2 title 'Hs '.h.' m, p90'
+plot for [h in "4 6 8"] '$out/semi_irregular_study.csv' using (\$1 == h ? \$2 : NaN):5 with linespoints lw 2 lc (h / 2) title 'Hs '.h.' m, mean', \
+     for [h in "4 6 8"] '' using (\$1 == h ? \$2 : NaN):6 with linespoints dt 2 lc (h / 2) title 'Hs '.h.' m, p90'
 set ylabel 'efficiency 1 - std(crown)/std(platform) (%)'
 set key bottom right
-plot for [h in "4 6 8"] '$out/semi_irregular_study.csv' using (\$1 == h ? \$2 : NaN):(100 * \$9) with linespoints lw 2 title 'Hs '.h.' m, mean', \
-     for [h in "4 6 8"] '' using (\$1 == h ? \$2 : NaN):(100 * \$10) with linespoints dt 2 title 'Hs '.h.' m, p10'
+plot for [h in "4 6 8"] '$out/semi_irregular_study.csv' using (\$1 == h ? \$2 : NaN):(100 * \$9) with linespoints lw 2 lc (h / 2) title 'Hs '.h.' m, mean', \
+     for [h in "4 6 8"] '' using (\$1 == h ? \$2 : NaN):(100 * \$10) with linespoints dt 2 lc (h / 2) title 'Hs '.h.' m, p10'
 unset multiplot
 EOF
   echo "wrote $out/semi_irregular_study.csv and $out/semi_irregular_study.png"
