@@ -1,8 +1,8 @@
 // Design-study sweeps: a cartesian grid of scenario overrides, run case by case (in parallel,
 // resumable, shardable), with one summary row per case in DIR/sweep.csv. This header gathers the
 // sweep's parts:
-//   sweep_grid.hpp        the grid: swept parameters, cases, shards, scenario overrides
-//   sweep_runner.hpp      running the grid: resume, the worker pool, progress (CaseRunner)
+//   sweep_grid.hpp        the grid: swept parameters, cases, shards
+//   sweep_runner.hpp      running the grid: case scenarios, resume, the worker pool, progress (CaseRunner)
 //   sweep_process.hpp     the default CaseRunner: `heavesim run` as a child process
 //   sweep_interrupt.hpp   SIGINT / SIGTERM: stop launching, forward to the children
 //   sweep_table.hpp       DIR/sweep.csv from the finished cases; merging shards

@@ -104,35 +104,4 @@ std::vector<SweepCase> sweepGrid(const std::vector<SweepParam>& params) {
   return cases;
 }
 
-void applyOverride(YAML::Node& root, const std::string& path, const std::string& value) {
-  std::vector<std::string> keys;
-  std::stringstream ss(path);
-  for (std::string k; std::getline(ss, k, '.');) {
-    if (k.empty()) throw UsageError("override '" + path + "': empty key in the path");
-    keys.push_back(k);
-  }
-  if (keys.empty()) throw UsageError("override: empty path");
-  if (!root.IsMap()) root = YAML::Node(YAML::NodeType::Map);
-  YAML::Node cur = root;
-  std::string done;
-  for (size_t i = 0; i + 1 < keys.size(); ++i) {
-    done += (done.empty() ? "" : ".") + keys[i];
-    YAML::Node next = cur[keys[i]];
-    if (!next.IsDefined() || next.IsNull()) {
-      cur[keys[i]] = YAML::Node(YAML::NodeType::Map);
-      next = cur[keys[i]];
-    } else if (!next.IsMap()) {
-      throw UsageError("override '" + path + "': '" + done + "' is not a map");
-    }
-    cur.reset(next);  // rebind (plain assignment would overwrite the node's value)
-  }
-  YAML::Node v;
-  try {
-    v = YAML::Load(value);
-  } catch (const YAML::Exception& e) {
-    throw UsageError("override '" + path + "=" + value + "': not a YAML value (" + e.msg + ")");
-  }
-  cur[keys.back()] = v;
-}
-
 }  // namespace heavesim::app

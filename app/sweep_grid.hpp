@@ -1,13 +1,12 @@
 // The grid of a design-study sweep: swept parameters parsed from the command line, the cartesian
-// grid of cases, shards, and the scenario overrides that turn a grid point into a scenario.
+// grid of cases, and shards. (sweep_runner.cpp sets a case's values in the scenario as `run --set`
+// does: InputNode::withSettings.)
 // No files, no processes (sweep_runner.hpp runs the grid, sweep_table.hpp tabulates it).
 #pragma once
 
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <yaml-cpp/yaml.h>
 
 namespace heavesim::app {
 
@@ -31,10 +30,6 @@ struct SweepCase {
 
 /// The full cartesian grid, the first parameter varying slowest.
 std::vector<SweepCase> sweepGrid(const std::vector<SweepParam>& params);
-
-/// Sets `path` (dotted; map keys only) to the YAML scalar `value` in `root`, creating missing maps.
-/// Throws UsageError if a path element is not a map.
-void applyOverride(YAML::Node& root, const std::string& path, const std::string& value);
 
 /// `s` without leading and trailing blanks (spaces, tabs).
 std::string trimBlanks(const std::string& s);

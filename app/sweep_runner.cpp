@@ -9,12 +9,12 @@
 #include <thread>
 #include <tuple>
 
-#include <yaml-cpp/yaml.h>
-
 #include "app/common.hpp"
 #include "app/sweep_case_files.hpp"
 #include "app/sweep_interrupt.hpp"
 #include "app/sweep_table.hpp"
+#include "models/input/yaml_input.hpp"
+#include "models/scenario.hpp"
 
 namespace fs = std::filesystem;
 
@@ -49,16 +49,27 @@ void claimSweepDirectory(const SweepOptions& o) {
   }
 }
 
-/// The complete scenario of case `c` (YAML, with a comment header naming the case).
-std::string caseScenario(const SweepOptions& o, const YAML::Node& base, const SweepCase& c) {
-  YAML::Node scen = YAML::Clone(base);
-  for (const auto& s : o.sets) applyOverride(scen, s.first, s.second);
-  for (const auto& v : c.values) applyOverride(scen, v.first, v.second);
-  YAML::Emitter em;
-  em << scen;
+std::string caseLabel(const SweepCase& c);
+
+/// The base scenario with the --set values; `name` names it in messages as `run --set` does.
+struct SettledScenario {
+  InputNode tree;
+  std::string name;
+};
+
+/// The complete scenario of case `c` (YAML, with a comment header naming the case): the case's
+/// values set in `settled` (the base with the --set values) as `run --set` sets them
+/// (InputNode::withSettings). A value that is not YAML: UsageError naming the case.
+std::string caseScenario(const SettledScenario& settled, const SweepCase& c) {
+  std::string yaml;
+  try {
+    yaml = settled.tree.withSettings(c.values, settled.name).toYaml();
+  } catch (const InputError& e) {
+    throw UsageError("nothing was run or written: " + caseLabel(c) + ": " + e.what());
+  }
   std::string header = "# heavesim sweep case " + std::to_string(c.index) + ":";
   for (const auto& v : c.values) header += " " + v.first + "=" + v.second;
-  return header + "\n" + em.c_str() + "\n";
+  return header + "\n" + yaml;
 }
 
 std::string caseLabel(const SweepCase& c) {
@@ -69,7 +80,7 @@ std::string caseLabel(const SweepCase& c) {
 
 /// The one validation pass over the whole request, before anything is written: swept paths
 /// unique, the grid within its limit, every case's scenario valid (SweepOptions::validate_case).
-void validateRequest(const SweepOptions& o, const YAML::Node& base) {
+void validateRequest(const SweepOptions& o, const SettledScenario& settled) {
   for (size_t a = 0; a < o.params.size(); ++a) {
     for (size_t b = 0; b < a; ++b)
       if (o.params[a].path == o.params[b].path)
@@ -85,17 +96,16 @@ void validateRequest(const SweepOptions& o, const YAML::Node& base) {
                      std::to_string(o.max_cases) + " (--max-cases N raises it)");
   if (o.jobs < 1 || o.jobs > kMaxJobs)
     throw UsageError("--jobs: expected 1 to " + std::to_string(kMaxJobs) + ", got " + std::to_string(o.jobs));
-  if (!o.validate_case) return;
-  // A shared scenario problem is reported once, not per case: the base with the --set values.
   for (const SweepCase& c : sweepGrid(o.params)) {
     if (sweepInterrupted()) return;
     if (c.index % o.shards != o.shard - 1) continue;
-    o.validate_case(caseScenario(o, base, c), caseLabel(c));
+    const std::string yaml = caseScenario(settled, c);
+    if (o.validate_case) o.validate_case(yaml, caseLabel(c));
   }
 }
 
 /// The cases of this shard not finished yet, each with its scenario.yaml and case.json written.
-std::vector<SweepCase> prepareCases(const SweepOptions& o, const YAML::Node& base, SweepOutcome& outcome) {
+std::vector<SweepCase> prepareCases(const SweepOptions& o, const SettledScenario& settled, SweepOutcome& outcome) {
   std::vector<SweepCase> pending;
   for (const SweepCase& c : sweepGrid(o.params)) {
     if (sweepInterrupted()) break;  // SIGINT / SIGTERM while preparing: stop here
@@ -113,7 +123,7 @@ std::vector<SweepCase> prepareCases(const SweepOptions& o, const YAML::Node& bas
     if (ec) throw OutputError("cannot create " + dir.string() + ": " + ec.message());
     nlohmann::json values = nlohmann::json::object();
     for (const auto& v : c.values) values[v.first] = v.second;
-    writeTextAtomic(dir / "scenario.yaml", caseScenario(o, base, c));
+    writeTextAtomic(dir / "scenario.yaml", caseScenario(settled, c));
     writeTextAtomic(dir / "case.json", nlohmann::json({{"index", c.index}, {"values", values}}).dump(2) + "\n");
     pending.push_back(c);
   }
@@ -123,22 +133,22 @@ std::vector<SweepCase> prepareCases(const SweepOptions& o, const YAML::Node& bas
 }  // namespace
 
 SweepOutcome runSweep(const SweepOptions& o, const CaseRunner& runner) {
-  YAML::Node base(YAML::NodeType::Map);
-  if (!o.scenario_text.empty()) {
-    try {
-      base = YAML::Load(o.scenario_text);
-    } catch (const YAML::Exception& e) {
-      throw UsageError(o.scenario.string() + ": YAML syntax error: " + e.msg);
-    }
-  }
-  validateRequest(o, base);
+  // the base scenario with the --set values, as loadScenario makes it for `run --set` (without a
+  // file: the built-in scenario's YAML), so its errors (a value that is not YAML, a key given twice
+  // in it, a path through a non-map) read as run's; reported once, not per case
+  const bool built_in = o.scenario.empty() && o.scenario_text.empty();
+  const std::string file = built_in ? std::string("<built-in default>") : o.scenario.string();
+  const std::string name = file + " with --set";
+  const InputNode base = InputNode::loadString(built_in ? scenarioYaml(Scenario{}) : o.scenario_text, built_in ? name : file);
+  const SettledScenario settled{base.withSettings(o.sets, name), name};
+  validateRequest(o, settled);
   SweepOutcome outcome;
   if (sweepInterrupted()) {
     outcome.interrupted = true;
     return outcome;
   }
   claimSweepDirectory(o);
-  const std::vector<SweepCase> pending = prepareCases(o, base, outcome);
+  const std::vector<SweepCase> pending = prepareCases(o, settled, outcome);
   writeSweepCsv(o.out, o.params);
 
   std::mutex mutex;

@@ -176,6 +176,38 @@ TEST(CliSweep, BadParametersAreUsageErrors) {
   EXPECT_FALSE(fs::exists("/tmp/never_created_heavesim"));
 }
 
+// sweep sets --set and --param values as run sets --set values (one mechanism,
+// InputNode::withSettings): the same refusals with the same message, and the same scenario.
+TEST(CliSweep, SetAndParamValuesAreSetAsRunSetsThem) {
+  const auto dir = tempDir("sweep_set");
+  const std::string dup = " --set 'waves={amplitude: 2, amplitude: 8}'";
+  const auto ran = run("run" + dup + " --out " + (dir / "run").string());
+  const auto swept = run("sweep" + dup + " --param dsc.apv_factor=1,1.2 --out " + (dir / "sweep").string());
+  EXPECT_EQ(ran.code, 2) << ran.output;
+  EXPECT_EQ(swept.code, 2) << swept.output;  // yaml-cpp kept the first amplitude: the sweep ran
+  EXPECT_NE(ran.output.find("waves.amplitude: duplicate key"), std::string::npos) << ran.output;
+  EXPECT_EQ(swept.output, ran.output);
+  EXPECT_FALSE(fs::exists(dir / "sweep"));
+  // an override under an aliased map: the alias's other user keeps the anchored value in both
+  fs::create_directories(dir);
+  std::ofstream(dir / "s.yaml") << "drill_string:\n  drill_pipe: &pipe {length: 1200, linear_mass: 35, steel_area: 0.003403}\n"
+                                   "  heavy_weight_pipe: *pipe\n";
+  const std::string tiny = " --set simulation.duration=2 --set simulation.analysis_start=1 --set platform.ramp_duration=0.5 --no-plots ";
+  const std::string base = (dir / "s.yaml").string() + tiny;
+  ASSERT_EQ(run("run " + base + "--set drill_string.drill_pipe.length=1300 --out " + (dir / "run").string()).code, 0);
+  const auto r = run("sweep " + base + "--param drill_string.drill_pipe.length=1300 --quiet --out " + (dir / "sweep").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  // the effective scenario each run writes (after its first line, which names its source)
+  auto effective = [](const fs::path& p) {
+    const std::string text = heavesim::testcli::readText(p);
+    return text.substr(std::min(text.find('\n'), text.size()));
+  };
+  const std::string expected = effective(dir / "run" / "scenario.yaml");
+  EXPECT_NE(expected.find("heavy_weight_pipe: {length: 1200,"), std::string::npos) << expected;
+  EXPECT_EQ(effective(dir / "sweep" / "cases" / "case_00000" / "scenario.yaml"), expected);
+  fs::remove_all(dir);
+}
+
 TEST(CliRun, PlotsAndVtkAnimation) {
   const auto dir = tempDir("vtk");
   const auto r = run(std::string("run ") + kShort + " --vtk --vtk-step 1 --out " + dir.string());

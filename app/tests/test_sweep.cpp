@@ -6,8 +6,13 @@
 #include <fstream>
 #include <sstream>
 
+#include <yaml-cpp/yaml.h>
+
 #include "app/common.hpp"
 #include "app/sweep.hpp"
+#include "app/sweep_case_files.hpp"
+#include "models/input/yaml_input.hpp"
+#include "models/scenario.hpp"
 
 using namespace heavesim::app;
 namespace fs = std::filesystem;
@@ -100,16 +105,68 @@ TEST(Sweep, GridIsTheCartesianProductFirstParameterSlowest) {
   EXPECT_EQ(g[5].index, 5);
 }
 
-TEST(Sweep, OverridesCreateMapsAndReplaceValues) {
-  YAML::Node root = YAML::Load("a:\n  b: 1\n  c: keep\nd: 2\n");
-  applyOverride(root, "a.b", "3.5");
-  applyOverride(root, "x.y.z", "[1, 2]");
-  EXPECT_EQ(root["a"]["b"].as<double>(), 3.5);
-  EXPECT_EQ(root["a"]["c"].as<std::string>(), "keep");
-  EXPECT_EQ(root["d"].as<int>(), 2);
-  EXPECT_EQ(root["x"]["y"]["z"].size(), 2u);
-  EXPECT_THROW(applyOverride(root, "d.e", "1"), UsageError);  // d is a number, not a map
-  EXPECT_THROW(applyOverride(root, "a..b", "1"), UsageError);
+// A case's scenario is the base with the --set and the case's values set as `run --set` sets them
+// (InputNode::withSettings): an alias elsewhere keeps the anchored value, maps are created, and
+// a bad value is refused with run's message before anything is written.
+TEST(Sweep, CaseScenariosAreSetAsRunSetsThem) {
+  const fs::path dir = freshDir("settings");
+  auto runner = [&](const fs::path& d) {
+    std::ofstream(d / "summary.json") << R"({"efficiency": 0.5})";
+    return CaseResult{};
+  };
+  SweepOptions o;
+  o.scenario = "base.yaml";
+  o.scenario_text = "dsc: &d {apv_volume_factor: 1.0, kept: x}\nspare: *d\n";
+  o.params = {parseSweepParam("dsc.apv_volume_factor=1.2,1.4")};
+  o.sets = {{"a.b.c", "[1, 2]"}};
+  o.out = dir;
+  o.quiet = true;
+  runSweep(o, runner);
+  for (const auto& [c, f] : {std::pair{0, 1.2}, std::pair{1, 1.4}}) {
+    const YAML::Node s = YAML::LoadFile((caseDirectory(dir, c) / "scenario.yaml").string());
+    EXPECT_EQ(s["dsc"]["apv_volume_factor"].as<double>(), f) << c;
+    EXPECT_EQ(s["dsc"]["kept"].as<std::string>(), "x") << c;
+    EXPECT_EQ(s["spare"]["apv_volume_factor"].as<double>(), 1.0) << c;  // yaml-cpp's shared node changed both
+    EXPECT_EQ(s["a"]["b"]["c"].size(), 2u) << c;
+  }
+  fs::remove_all(dir);
+  // refused as run refuses them (InputError, run's message), nothing written
+  auto runError = [](const std::vector<std::string>& sets) {
+    try {
+      heavesim::loadScenario(nullptr, sets);
+    } catch (const heavesim::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  for (const auto& [key, value] : {std::pair<std::string, std::string>{"waves", "{amplitude: 2, amplitude: 8}"},
+                                   {"dsc.apv_factor.x", "1"}, {"waves.amplitude", "[1"}}) {
+    o.scenario.clear();
+    o.scenario_text.clear();
+    o.sets = {{key, value}};
+    std::string error = "accepted";
+    try {
+      runSweep(o, runner);
+    } catch (const heavesim::InputError& e) {
+      error = e.what();
+    }
+    EXPECT_EQ(error, runError({key + "=" + value})) << key;
+    EXPECT_NE(error, "accepted") << key;
+    EXPECT_FALSE(fs::exists(dir)) << key;
+  }
+  // a swept value that is not YAML: refused naming the case, nothing written
+  o.sets.clear();
+  o.params = {parseSweepParam("waves.amplitude=1,[2")};
+  try {
+    runSweep(o, runner);
+    ADD_FAILURE() << "accepted";
+  } catch (const UsageError& e) {
+    EXPECT_EQ(std::string(e.what()).find("nothing was run or written: case_00001 waves.amplitude=[2: --set waves.amplitude: "
+                                         "expected a YAML value, got '[2'"),
+              0u)
+        << e.what();
+  }
+  EXPECT_FALSE(fs::exists(dir));
 }
 
 TEST(Sweep, RunsRecordsFailuresAndResumes) {

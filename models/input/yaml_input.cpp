@@ -446,6 +446,63 @@ InputNode InputNode::withSettings(const std::vector<std::pair<std::string, std::
   return InputNode(std::move(doc), root, "");
 }
 
+std::string InputNode::toYaml() const {
+  const YamlDocument& d = *doc_;
+  auto children = [&](uint32_t i) {
+    const YamlItem& it = d.items[i];
+    const uint32_t n = it.kind == YamlItem::Kind::Map ? 2 * it.count : it.kind == YamlItem::Kind::Sequence ? it.count : 0;
+    return std::pair<uint32_t, uint32_t>{it.first, n};
+  };
+  // the uses of every item reachable from this node (a shared item's subtree counted once)
+  std::unordered_map<uint32_t, uint32_t> uses;
+  std::vector<uint32_t> todo{item_};
+  while (!todo.empty()) {
+    const uint32_t i = todo.back();
+    todo.pop_back();
+    if (uses[i]++ > 0) continue;
+    const auto [first, n] = children(i);
+    for (uint32_t k = 0; k < n; ++k) todo.push_back(d.children[first + k]);
+  }
+  std::unordered_map<uint32_t, std::string> anchors;  // shared items written so far
+  YAML::Emitter em;
+  // depth-first in document order: an anchor is always written before its aliases
+  auto emit = [&](auto& self, uint32_t i) -> void {
+    if (uses[i] > 1) {
+      if (const auto a = anchors.find(i); a != anchors.end()) {
+        em << YAML::Alias(a->second);
+        return;
+      }
+      const std::string name = "a" + std::to_string(anchors.size() + 1);
+      anchors.emplace(i, name);
+      em << YAML::Anchor(name);
+    }
+    const YamlItem& it = d.items[i];
+    const auto [first, n] = children(i);
+    switch (it.kind) {
+      case YamlItem::Kind::Null: em << YAML::Null; break;
+      case YamlItem::Kind::Scalar: em << std::string(d.scalar(it)); break;  // quoted where plain would read otherwise
+      case YamlItem::Kind::Sequence:
+        em << YAML::BeginSeq;
+        for (uint32_t k = 0; k < n; ++k) self(self, d.children[first + k]);
+        em << YAML::EndSeq;
+        break;
+      case YamlItem::Kind::Map:
+        em << YAML::BeginMap;
+        for (uint32_t k = 0; k < n; k += 2) {
+          em << YAML::Key;
+          self(self, d.children[first + k]);
+          em << YAML::Value;
+          self(self, d.children[first + k + 1]);
+        }
+        em << YAML::EndMap;
+        break;
+    }
+  };
+  emit(emit, item_);
+  if (!em.good()) throw std::logic_error("InputNode::toYaml: " + em.GetLastError());
+  return std::string(em.c_str()) + "\n";
+}
+
 bool InputNode::isMap() const { return doc_->items[item_].kind == YamlItem::Kind::Map; }
 bool InputNode::isSequence() const { return doc_->items[item_].kind == YamlItem::Kind::Sequence; }
 bool InputNode::isScalar() const { return doc_->items[item_].kind == YamlItem::Kind::Scalar; }

@@ -57,6 +57,13 @@ class InputNode {
   InputNode withSettings(const std::vector<std::pair<std::string, std::string>>& key_values,
                          const std::string& name) const;
 
+  /// This node as YAML text (block style) that loadString reads back as the same tree: the same
+  /// maps, lists, scalars and empty values in the same order. A node used at several places (an
+  /// alias target) is written once with an anchor and aliased at its later uses, so shared
+  /// subtrees stay shared and the text stays as small as the tree. Used by `heavesim sweep` to
+  /// write each case's scenario after withSettings.
+  std::string toYaml() const;
+
   bool isMap() const;
   bool isSequence() const;
   bool isScalar() const;

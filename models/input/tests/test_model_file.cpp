@@ -250,3 +250,32 @@ TEST(YamlInput, LongChainsLoadInFileOrder) {
     EXPECT_EQ(model.mass[i], i);
   }
 }
+
+// toYaml (what `heavesim sweep` writes for each case) reads back as the same tree: scalars that
+// plain YAML would read otherwise stay scalars, empty values stay empty, key order is kept, and a
+// shared subtree is written once (anchored), not once per use.
+TEST(YamlInput, ToYamlReadsBackAsTheSameTree) {
+  const InputNode n = InputNode::loadString(
+      "z: 1\na: {s: 'null', e: '', t: \"two\\nlines\", n: ~, k: [1, 'x: y', {p: q}]}\nb: &b {c: 1.5e-3}\nd: *b\n", "t.yaml");
+  const InputNode back = InputNode::loadString(n.toYaml(), "back.yaml");
+  EXPECT_EQ(back.keys(), (std::vector<std::string>{"z", "a", "b", "d"}));
+  EXPECT_EQ(back["a"]["s"].asString(), "null");
+  EXPECT_EQ(back["a"]["e"].asString(), "");
+  EXPECT_EQ(back["a"]["t"].asString(), "two\nlines");
+  EXPECT_FALSE(back["a"]["n"].isScalar() || back["a"]["n"].isMap() || back["a"]["n"].isSequence());
+  EXPECT_EQ(back["a"]["k"].elements()[1].asString(), "x: y");
+  EXPECT_EQ(back["a"]["k"].elements()[2]["p"].asString(), "q");
+  EXPECT_EQ(back["d"]["c"].asString(), "1.5e-3");
+  EXPECT_EQ(back.toYaml(), n.toYaml());
+  // four levels of ten aliases each over a list of ten: 10^5 scalars in the tree, a few lines of text
+  std::string bomb = "l0: &l0 [x, x, x, x, x, x, x, x, x, x]\n";
+  for (int l = 1; l <= 4; ++l) {
+    bomb += "l" + std::to_string(l) + ": &l" + std::to_string(l) + " [";
+    for (int k = 0; k < 10; ++k) bomb += (k ? ", *l" : "*l") + std::to_string(l - 1);
+    bomb += "]\n";
+  }
+  const std::string text = InputNode::loadString(bomb, "bomb.yaml").toYaml();
+  EXPECT_LT(text.size(), 2 * bomb.size()) << text;
+  EXPECT_EQ(InputNode::loadString(text, "back.yaml")["l4"].elements()[9].elements()[9].elements()[9].elements()[9].elements()[9].asString(),
+            "x");
+}
