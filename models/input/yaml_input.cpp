@@ -27,6 +27,8 @@ struct YamlItem {
   uint32_t first = 0;       ///< Scalar: offset in YamlDocument::text; containers: in children
   uint32_t count = 0;       ///< Scalar: length; Sequence: elements; Map: pairs
   uint32_t height = 0;      ///< levels below it (0 for a scalar), for the depth limit of aliases
+  /// Entries in YamlDocument::children from `first` (a map's: two per pair).
+  uint32_t childCount() const { return kind == Kind::Map ? 2 * count : kind == Kind::Sequence ? count : 0; }
 };
 
 struct YamlDocument {
@@ -39,17 +41,39 @@ struct YamlDocument {
   std::string_view scalar(const YamlItem& it) const { return std::string_view(text).substr(it.first, it.count); }
   std::string_view scalar(uint32_t i) const { return scalar(items[i]); }
   bool isScalar(uint32_t i) const { return items[i].kind == YamlItem::Kind::Scalar; }
-  uint32_t add(YamlItem::Kind kind, const YAML::Mark& mark) {
+  /// Appends an item (a container: empty until its children are set); returns its index.
+  uint32_t add(YamlItem::Kind kind, int32_t line = -1, int32_t column = -1) {
     YamlItem it;
     it.kind = kind;
     it.closed = kind == YamlItem::Kind::Null || kind == YamlItem::Kind::Scalar;
-    if (!mark.is_null()) {
-      it.line = mark.line;
-      it.column = mark.column;
-    }
+    it.line = line;
+    it.column = column;
     items.push_back(it);
     return static_cast<uint32_t>(items.size() - 1);
   }
+  uint32_t add(YamlItem::Kind kind, const YAML::Mark& mark) {
+    return mark.is_null() ? add(kind) : add(kind, mark.line, mark.column);
+  }
+  /// Appends a scalar item of text `value`; returns its index.
+  uint32_t addScalar(std::string_view value, int32_t line = -1, int32_t column = -1) {
+    const uint32_t i = add(YamlItem::Kind::Scalar, line, column);
+    items[i].first = static_cast<uint32_t>(text.size());
+    items[i].count = static_cast<uint32_t>(value.size());
+    text += value;
+    return i;
+  }
+  /// The index of the first pair of map item `map` whose key is the scalar `key`; the map's
+  /// number of pairs if there is none.
+  uint32_t pairOf(uint32_t map, std::string_view key) const {
+    const YamlItem& it = items[map];
+    for (uint32_t p = 0; p < it.count; ++p) {
+      const uint32_t k = children[it.first + 2 * p];
+      if (isScalar(k) && scalar(k) == key) return p;
+    }
+    return it.count;
+  }
+  /// The value item of `key` in item `i`; kNone if `i` is not a map or has no such key.
+  uint32_t valueOf(uint32_t i, std::string_view key) const;
 };
 
 }  // namespace detail
@@ -58,8 +82,16 @@ using detail::YamlDocument;
 using detail::YamlItem;
 
 namespace {
-
 constexpr uint32_t kNone = ~uint32_t{0};
+}  // namespace
+
+uint32_t YamlDocument::valueOf(uint32_t i, std::string_view key) const {
+  if (items[i].kind != YamlItem::Kind::Map) return kNone;
+  const uint32_t p = pairOf(i, key);
+  return p < items[i].count ? children[items[i].first + 2 * p + 1] : kNone;
+}
+
+namespace {
 
 std::string prefix(const std::string& file, int line, int column) {
   if (line < 0) return file + ": ";
@@ -102,10 +134,7 @@ class TreeBuilder : public YAML::EventHandler {
     remember(anchor);
   }
   void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor, const std::string& value) override {
-    const uint32_t i = doc_.add(YamlItem::Kind::Scalar, mark);
-    doc_.items[i].first = static_cast<uint32_t>(doc_.text.size());
-    doc_.items[i].count = static_cast<uint32_t>(value.size());
-    doc_.text += value;
+    const uint32_t i = mark.is_null() ? doc_.addScalar(value) : doc_.addScalar(value, mark.line, mark.column);
     attach(i, mark, 0);
     remember(anchor);
   }
@@ -286,15 +315,11 @@ bool decodeNumber(std::string_view s, T& x) {
 uint32_t importTree(YamlDocument& dst, const YamlDocument& src, uint32_t i) {
   // an alias (a shared subtree) is copied once per use: aliases cannot nest deeper than the depth limit
   const YamlItem& s = src.items[i];
+  if (s.kind == YamlItem::Kind::Scalar) return dst.addScalar(src.scalar(s), s.line, s.column);
   dst.items.push_back(s);
   const uint32_t d = static_cast<uint32_t>(dst.items.size() - 1);
-  if (s.kind == YamlItem::Kind::Scalar) {
-    dst.items[d].first = static_cast<uint32_t>(dst.text.size());
-    dst.text += src.scalar(s);
-    return d;
-  }
   if (s.kind == YamlItem::Kind::Null) return d;
-  const uint32_t n = s.kind == YamlItem::Kind::Map ? 2 * s.count : s.count;
+  const uint32_t n = s.childCount();
   std::vector<uint32_t> kids(n);
   for (uint32_t k = 0; k < n; ++k) kids[k] = importTree(dst, src, src.children[s.first + k]);
   dst.items[d].first = static_cast<uint32_t>(dst.children.size());
@@ -363,11 +388,50 @@ InputNode InputNode::loadString(const std::string& text, const std::string& name
     throw InputError(prefix(name, e.mark) + "YAML syntax error: " + truncateEcho(e.msg));
   }
   if (doc->root == kNone || doc->items[doc->root].kind == YamlItem::Kind::Null) {  // empty: an empty map
-    doc->root = doc->add(YamlItem::Kind::Map, YAML::Mark::null_mark());
+    doc->root = doc->add(YamlItem::Kind::Map);
   }
   const uint32_t root = doc->root;
   return InputNode(std::move(doc), root, "");
 }
+
+namespace {
+
+/// The value of a `--set KEY=VALUE`, parsed apart (its marks are in VALUE) and copied into `doc`.
+uint32_t settingValue(YamlDocument& doc, const std::string& key, const std::string& value) {
+  try {
+    YamlDocument scratch;
+    scratch.file = doc.file;
+    const uint32_t r = parseInto(scratch, value, key);
+    return r == kNone ? doc.add(YamlItem::Kind::Null) : importTree(doc, scratch, r);
+  } catch (const YAML::Exception& e) {
+    throw InputError("--set " + key + ": expected a YAML value, got '" + truncateEcho(value) + "' (" + e.msg + ")");
+  }
+}
+
+/// A copy of map item `map` with `child` as the value of `key` (replaced, or appended with a new
+/// key): copy on write, so that a map an alias shares elsewhere keeps its value there.
+uint32_t withChild(YamlDocument& doc, uint32_t map, std::string_view key, uint32_t child) {
+  YamlItem copy = doc.items[map];
+  const uint32_t p = doc.pairOf(map, key);
+  const uint32_t first = static_cast<uint32_t>(doc.children.size());
+  for (uint32_t c = 0; c < copy.childCount(); ++c) {
+    const uint32_t kid = doc.children[copy.first + c];  // (a range of the vector itself may not be inserted)
+    doc.children.push_back(kid);
+  }
+  if (p < copy.count) {
+    doc.children[first + 2 * p + 1] = child;
+  } else {
+    const uint32_t k = doc.addScalar(key);
+    doc.children.push_back(k);
+    doc.children.push_back(child);
+    ++copy.count;
+  }
+  copy.first = first;
+  doc.items.push_back(copy);
+  return static_cast<uint32_t>(doc.items.size() - 1);
+}
+
+}  // namespace
 
 InputNode InputNode::withSettings(const std::vector<std::pair<std::string, std::string>>& key_values,
                                   const std::string& name) const {
@@ -375,15 +439,7 @@ InputNode InputNode::withSettings(const std::vector<std::pair<std::string, std::
   doc->file = name;
   uint32_t root = item_;
   for (const auto& [key, value] : key_values) {
-    uint32_t v = kNone;
-    try {
-      YamlDocument scratch;  // parsed apart (its marks are in VALUE), then copied in
-      scratch.file = name;
-      const uint32_t r = parseInto(scratch, value, key);
-      v = r == kNone ? doc->add(YamlItem::Kind::Null, YAML::Mark::null_mark()) : importTree(*doc, scratch, r);
-    } catch (const YAML::Exception& e) {
-      throw InputError("--set " + key + ": expected a YAML value, got '" + truncateEcho(value) + "' (" + e.msg + ")");
-    }
+    uint32_t v = settingValue(*doc, key, value);
     std::vector<std::string> parts;
     for (size_t b = 0;;) {
       const size_t d = key.find('.', b);
@@ -391,55 +447,18 @@ InputNode InputNode::withSettings(const std::vector<std::pair<std::string, std::
       if (d == std::string::npos) break;
       b = d + 1;
     }
-    // copy on write: each map on the path is copied with its new child, so a map that an alias
-    // shares elsewhere keeps its value there
-    auto setChild = [&](uint32_t map, const std::string& k, uint32_t child) {
-      YamlItem copy = doc->items[map];
-      const uint32_t first = static_cast<uint32_t>(doc->children.size());
-      bool found = false;
-      for (uint32_t p = 0; p < copy.count; ++p) {
-        const uint32_t kk = doc->children[copy.first + 2 * p];
-        const bool match = !found && doc->isScalar(kk) && doc->scalar(kk) == k;
-        const uint32_t vv = match ? child : doc->children[copy.first + 2 * p + 1];
-        doc->children.push_back(kk);
-        doc->children.push_back(vv);
-        found = found || match;
-      }
-      if (!found) {
-        const uint32_t kk = doc->add(YamlItem::Kind::Scalar, YAML::Mark::null_mark());
-        doc->items[kk].first = static_cast<uint32_t>(doc->text.size());
-        doc->items[kk].count = static_cast<uint32_t>(k.size());
-        doc->text += k;
-        doc->children.push_back(kk);
-        doc->children.push_back(child);
-        ++copy.count;
-      }
-      copy.first = first;
-      doc->items.push_back(copy);
-      return static_cast<uint32_t>(doc->items.size() - 1);
-    };
-    auto findChild = [&](uint32_t map, const std::string& k) {
-      const YamlItem& it = doc->items[map];
-      for (uint32_t p = 0; p < it.count; ++p) {
-        const uint32_t kk = doc->children[it.first + 2 * p];
-        if (doc->isScalar(kk) && doc->scalar(kk) == k) return doc->children[it.first + 2 * p + 1];
-      }
-      return kNone;
-    };
-    // the maps along the path, root first
+    // the maps along the path, root first (created where a key is absent or empty)
     if (doc->items[root].kind != YamlItem::Kind::Map)
       throw InputError("--set " + key + ": expected a key inside a map, got the top level (not a map)");
     std::vector<uint32_t> chain{root};
     for (size_t i = 0; i + 1 < parts.size(); ++i) {
-      uint32_t next = findChild(chain.back(), parts[i]);
-      if (next == kNone || doc->items[next].kind == YamlItem::Kind::Null) {
-        next = doc->add(YamlItem::Kind::Map, YAML::Mark::null_mark());
-      }
+      uint32_t next = doc->valueOf(chain.back(), parts[i]);
+      if (next == kNone || doc->items[next].kind == YamlItem::Kind::Null) next = doc->add(YamlItem::Kind::Map);
       if (doc->items[next].kind != YamlItem::Kind::Map)
         throw InputError("--set " + key + ": expected a key inside a map, got '" + parts[i] + "' (not a map)");
       chain.push_back(next);
     }
-    for (size_t i = chain.size(); i-- > 0;) v = setChild(chain[i], parts[i], v);
+    for (size_t i = chain.size(); i-- > 0;) v = withChild(*doc, chain[i], parts[i], v);
     root = v;
   }
   doc->root = root;
@@ -448,11 +467,6 @@ InputNode InputNode::withSettings(const std::vector<std::pair<std::string, std::
 
 std::string InputNode::toYaml() const {
   const YamlDocument& d = *doc_;
-  auto children = [&](uint32_t i) {
-    const YamlItem& it = d.items[i];
-    const uint32_t n = it.kind == YamlItem::Kind::Map ? 2 * it.count : it.kind == YamlItem::Kind::Sequence ? it.count : 0;
-    return std::pair<uint32_t, uint32_t>{it.first, n};
-  };
   // the uses of every item reachable from this node (a shared item's subtree counted once)
   std::unordered_map<uint32_t, uint32_t> uses;
   std::vector<uint32_t> todo{item_};
@@ -460,8 +474,8 @@ std::string InputNode::toYaml() const {
     const uint32_t i = todo.back();
     todo.pop_back();
     if (uses[i]++ > 0) continue;
-    const auto [first, n] = children(i);
-    for (uint32_t k = 0; k < n; ++k) todo.push_back(d.children[first + k]);
+    const YamlItem& it = d.items[i];
+    for (uint32_t k = 0; k < it.childCount(); ++k) todo.push_back(d.children[it.first + k]);
   }
   std::unordered_map<uint32_t, std::string> anchors;  // shared items written so far
   YAML::Emitter em;
@@ -477,7 +491,7 @@ std::string InputNode::toYaml() const {
       em << YAML::Anchor(name);
     }
     const YamlItem& it = d.items[i];
-    const auto [first, n] = children(i);
+    const uint32_t first = it.first, n = it.childCount();
     switch (it.kind) {
       case YamlItem::Kind::Null: em << YAML::Null; break;
       case YamlItem::Kind::Scalar: em << std::string(d.scalar(it)); break;  // quoted where plain would read otherwise
@@ -522,15 +536,7 @@ std::string InputNode::keyOf(uint32_t key) const {
 
 std::string InputNode::childPath(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
 
-uint32_t InputNode::find(const std::string& key) const {
-  const YamlItem& it = doc_->items[item_];
-  if (it.kind != YamlItem::Kind::Map) return kNone;
-  for (uint32_t p = 0; p < it.count; ++p) {
-    const uint32_t k = doc_->children[it.first + 2 * p];
-    if (doc_->isScalar(k) && doc_->scalar(k) == key) return doc_->children[it.first + 2 * p + 1];
-  }
-  return kNone;
-}
+uint32_t InputNode::find(const std::string& key) const { return doc_->valueOf(item_, key); }
 
 std::string InputNode::where() const { return prefix(*doc_, item_) + shown(path_) + ": "; }
 

@@ -53,7 +53,8 @@ class InputNode {
   /// For `--set KEY=VALUE` options: a copy of this tree (a loaded root) with each VALUE (YAML text)
   /// set at its KEY (a dotted path of map keys; maps are created where a key is absent or empty);
   /// messages then name `name` as the file. InputError "--set KEY: ..." for a VALUE that is not
-  /// YAML or a KEY that passes through a non-map.
+  /// YAML or a KEY that passes through a non-map. A KEY through an alias changes that path only
+  /// (copy on write): the anchored node and the alias's other uses keep their values.
   InputNode withSettings(const std::vector<std::pair<std::string, std::string>>& key_values,
                          const std::string& name) const;
 

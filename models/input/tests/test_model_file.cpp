@@ -279,3 +279,29 @@ TEST(YamlInput, ToYamlReadsBackAsTheSameTree) {
   EXPECT_EQ(InputNode::loadString(text, "back.yaml")["l4"].elements()[9].elements()[9].elements()[9].elements()[9].elements()[9].asString(),
             "x");
 }
+
+// A --set override changes the value at its key path only (docs/scenario.md): through an alias it
+// does not reach the anchored node, so the anchor and the alias's other uses keep their values.
+TEST(YamlInput, SettingsUnderAnAliasChangeThatPathOnly) {
+  const InputNode base = InputNode::loadString("a: &m {p: 1, q: {r: 2}}\nb: *m\nc: [*m]\n", "s.yaml");
+  const InputNode s = base.withSettings({{"a.p", "5"}, {"b.q.r", "7"}, {"b.x", "new"}}, "s.yaml with --set");
+  EXPECT_EQ(s["a"]["p"].asDouble(), 5.0);
+  EXPECT_EQ(s["a"]["q"]["r"].asDouble(), 2.0);
+  EXPECT_FALSE(s["a"].has("x"));
+  EXPECT_EQ(s["b"]["p"].asDouble(), 1.0);
+  EXPECT_EQ(s["b"]["q"]["r"].asDouble(), 7.0);
+  EXPECT_EQ(s["b"]["x"].asString(), "new");
+  const InputNode c0 = s["c"].elements()[0];
+  EXPECT_EQ(c0["p"].asDouble(), 1.0);
+  EXPECT_EQ(c0["q"]["r"].asDouble(), 2.0);
+  EXPECT_EQ(c0.keys(), (std::vector<std::string>{"p", "q"}));
+  // the untouched alias still reports at the anchor; the loaded tree itself is not changed
+  EXPECT_EQ(c0["q"]["r"].where(), "s.yaml with --set:1:21: c[0].q.r: ");
+  EXPECT_EQ(base["a"]["p"].asDouble(), 1.0);
+  EXPECT_EQ(base["b"]["q"]["r"].asDouble(), 2.0);
+  // a whole aliased map replaced at one use: the other uses keep the anchored map
+  const InputNode w = base.withSettings({{"b", "{p: 3}"}}, "w");
+  EXPECT_EQ(w["b"].keys(), (std::vector<std::string>{"p"}));
+  EXPECT_EQ(w["a"]["q"]["r"].asDouble(), 2.0);
+  EXPECT_EQ(InputNode::loadString(w.toYaml(), "back")["c"].elements()[0]["q"]["r"].asDouble(), 2.0);
+}
