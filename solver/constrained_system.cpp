@@ -46,8 +46,7 @@ ConstrainedMultibody::ConstrainedMultibody(Model model, std::vector<LoopClosure>
       f_(model_.nv),
       zero_v_(Eigen::VectorXd::Zero(model_.nv)),
       dv_(model_.nv),
-      qtmp_(model_.nq),
-      M_(model_.nv, model_.nv) {
+      qtmp_(model_.nq) {
   for (const auto& f : forces_)
     if (!f) throw std::invalid_argument("ConstrainedMultibody: null force element");
   resize();
@@ -83,9 +82,9 @@ void ConstrainedMultibody::resize() {
 void ConstrainedMultibody::choosePartition() {
   const int nv = model_.nv, nc = set_.nc();
   partitioned_ = false;
-  if (nc > nv) return;
   dep_.clear();
   ind_.clear();
+  if (nc > nv) return;
   std::vector<char> is_dep(static_cast<size_t>(nv), 0);
   if (nc > 0) {
     Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(G_);
@@ -119,7 +118,6 @@ void ConstrainedMultibody::forcesAndMass(double t, const ConstVecRef& q, const C
   for (const auto& fe : forces_) fe->apply(t, model_, data_, q, v, tau_, f_ext_.data());
   biasForcesAndMass(model_, merge_, data_, f_ext_.data());  // from the kinematics in data_
   f_ = tau_ - data_.nle;
-  M_ = data_.M;
 }
 
 void ConstrainedMultibody::evaluate(bool jacobian, bool bias) {
@@ -134,8 +132,9 @@ void ConstrainedMultibody::accelerations(double t, const ConstVecRef& q, const C
   forwardKinematics(model_, data_, q, v, zero_v_);
   evaluate(true, true);
   forcesAndMass(t, q, v);
-  if (partitioned_ && partitionedSolve(v, alpha, beta, qdd, lambda)) return;
-  K_.topLeftCorner(nv, nv) = M_;
+  partitioned_last_ = partitioned_ && partitionedSolve(v, alpha, beta, qdd, lambda);
+  if (partitioned_last_) return;
+  K_.topLeftCorner(nv, nv) = data_.M;
   K_.topRightCorner(nv, nc) = G_.transpose();
   K_.bottomLeftCorner(nc, nv) = G_;
   rhs_.head(nv) = f_;
@@ -254,7 +253,7 @@ bool ConstrainedMultibody::partitionedSolve(const ConstVecRef& v, double alpha, 
   const int nv = model_.nv, nc = set_.nc(), ni = static_cast<int>(ind_.size());
   const int* dep = dep_.data();
   const int* ind = ind_.data();
-  const double* M = M_.data();  // column-major nv x nv, symmetric
+  const double* M = data_.M.data();  // column-major nv x nv, symmetric
   const double* f = f_.data();
   const auto Mcol = [&](int j) { return M + static_cast<ptrdiff_t>(nv) * j; };
   double* X = X_.data();  // nc x ni: G_d^-1 G_i

@@ -111,7 +111,7 @@ class ConstrainedMultibody {
   AssemblyResult assemble(const Eigen::VectorXd& q_guess, const Eigen::VectorXd& v_guess,
                           const AssemblyOptions& options = {});
 
-  /// Mass matrix M and f = tau + J^T f_ext - C(q, v) into M_ and f_ (no allocation).
+  /// Mass matrix M (into data().M) and f = tau + J^T f_ext - C(q, v) (into f_), no allocation.
   void dynamicsTerms(double t, const ConstVecRef& q, const ConstVecRef& v);
   /// Constrained accelerations and multipliers with Baumgarte rates alpha, beta (1/s). Solved by
   /// coordinate partitioning (the same solution as the KKT system [M G^T; G 0]): with G = [G_d G_i]
@@ -119,9 +119,14 @@ class ConstrainedMultibody {
   /// column-pivoted QR of G), qdd = p + N z with G_d p_d = gamma, N = [-G_d^-1 G_i; 1] the
   /// null space of G, (N^T M N) z = N^T (f - M p), and G_d^T lambda = (f - M qdd)_d. Falls back to
   /// the KKT LU when G_d is near singular at the current configuration (pivot ratio below 1e-9)
-  /// or before assembly.
+  /// or before assembly. Throws std::runtime_error if the KKT solution is not finite (singular G).
   void accelerations(double t, const ConstVecRef& q, const ConstVecRef& v, double alpha, double beta, VecRef qdd,
                      VecRef lambda);
+  /// Whether the last accelerations() was solved by partitioning (false: by the KKT LU).
+  bool lastSolvePartitioned() const { return partitioned_last_; }
+  /// The dependent velocity columns of G chosen at assembly (empty before, or if G's rows are
+  /// dependent there; see accelerations).
+  const std::vector<int>& dependentColumns() const { return dep_; }
   /// max |g(q)| over the active rows (m or rad).
   double positionResidual(const ConstVecRef& q);
   /// max |G(q) v| over the active rows (m/s or rad/s).
@@ -129,7 +134,8 @@ class ConstrainedMultibody {
   /// Moves q onto g = 0 (minimum-norm Gauss-Newton steps) and v onto G v = 0. Preallocated.
   void project(VecRef q, VecRef v, double tolerance = 1e-14, int max_iterations = 10);
 
-  const Eigen::MatrixXd& massMatrix() const { return M_; }
+  /// The mass matrix of the last dynamicsTerms / accelerations: data().M (a crba on data() replaces it).
+  const Eigen::MatrixXd& massMatrix() const { return data_.M; }
   const Eigen::VectorXd& forces() const { return f_; }
   /// Active-row constraint quantities of the last evaluation.
   const Eigen::VectorXd& g() const { return g_; }
@@ -146,8 +152,8 @@ class ConstrainedMultibody {
  private:
   void resize();
   /// Applied forces (force elements, passive joints), bias forces and M (biasForcesAndMass, fixed
-  /// joints merged) into f_, M_, with forwardKinematics(q, v) already in data_ (dynamicsTerms
-  /// without it).
+  /// joints merged) into f_ and data_.M, with forwardKinematics(q, v) already in data_
+  /// (dynamicsTerms without it).
   void forcesAndMass(double t, const ConstVecRef& q, const ConstVecRef& v);
   /// Chooses the dependent columns dep_ (independent ind_) from G_ (active rows): column-pivoted QR.
   void choosePartition();
@@ -162,12 +168,13 @@ class ConstrainedMultibody {
   ConstraintData cd_;
   std::vector<Force> f_ext_;
   Eigen::VectorXd tau_, f_, zero_v_, g_, bias_, rhs_, sol_, dv_, qtmp_, nc_tmp_, nc_tmp2_;
-  Eigen::MatrixXd M_, G_, K_, GGt_;
+  Eigen::MatrixXd G_, K_, GGt_;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_proj_;
   // coordinate partitioning (accelerations)
   std::vector<int> dep_, ind_;  ///< dependent (nc) and independent (nv - nc) velocity columns
   bool partitioned_ = false;
+  bool partitioned_last_ = false;  ///< the last accelerations() was solved by partitioning
   /// G_d (then its LU factors), G_d^-1 G_i, M N, N^T M N (then its Cholesky factor)
   Eigen::MatrixXd Gd_, X_, MN_, Mr_;
   std::vector<int> piv_;               ///< row swaps of the LU of G_d

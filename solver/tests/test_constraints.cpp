@@ -505,6 +505,7 @@ TEST(Constraints, ActiveRowsAndPartitionedAccelerationsSolveTheKktSystem) {
       const double alpha = 2.0, beta = 3.0;
       Eigen::VectorXd qdd(nv), lambda(nc);
       sys.accelerations(0.1, q, v, alpha, beta, qdd, lambda);
+      EXPECT_TRUE(sys.lastSolvePartitioned());  // not the KKT LU fallback
       const Eigen::MatrixXd& M = sys.massMatrix();
       const Eigen::MatrixXd& G = sys.G();
       const Eigen::VectorXd res_v = M * qdd + G.transpose() * lambda - sys.forces();
@@ -528,4 +529,65 @@ TEST(Constraints, ActiveRowsAndPartitionedAccelerationsSolveTheKktSystem) {
       EXPECT_EQ(b_act, b_all);
     }
   }
+}
+
+// Where the dependent columns G_d chosen at assembly are singular but G is not (a four-bar
+// configuration with those two columns parallel), the accelerations fall back to the KKT LU and
+// are the KKT solution (checked with an independent full-pivoting LU); close to it the partitioned
+// solve gives the same. With G itself singular (crank, coupler and rocker along one line) the
+// error is reported.
+TEST(Constraints, SingularDependentColumnsFallBackToTheKktSolution) {
+  FourBar fb;
+  ConstrainedMultibody sys(fb.model, fb.closures, {});
+  double th3, th4;
+  fb.angles(0.4, th3, th4);
+  AssemblyOptions opt;
+  opt.held = {0};
+  sys.assemble(Eigen::Vector3d(0.4, th3 - 0.4, th4), Eigen::Vector3d(1.0, 0, 0), opt);
+  const int nv = sys.model().nv, nc = sys.nc();
+  ASSERT_EQ(nc, 2);
+  ASSERT_EQ(sys.dependentColumns().size(), 2u);
+  const int d0 = sys.dependentColumns()[0], d1 = sys.dependentColumns()[1];
+  // q = (crank angle th2, coupler angle relative to the crank phi, rocker angle th4); the closure's
+  // columns are z x (B - O) (crank), z x (B - A) (coupler), -z x (B_r - D) (rocker)
+  const double th2 = 0.4, phi = th3 - 0.4;
+  Eigen::Vector3d q_sing;
+  if ((d0 == 1 && d1 == 2) || (d0 == 2 && d1 == 1)) {
+    q_sing = Eigen::Vector3d(th2, phi, th2 + phi);  // rocker parallel to the coupler
+  } else if ((d0 == 0 && d1 == 2) || (d0 == 2 && d1 == 0)) {
+    const Eigen::Vector2d B = fb.a * Eigen::Vector2d(std::cos(th2), std::sin(th2)) +
+                              fb.b * Eigen::Vector2d(std::cos(th2 + phi), std::sin(th2 + phi));
+    q_sing = Eigen::Vector3d(th2, phi, std::atan2(B.y(), B.x()));  // rocker parallel to O-B
+  } else {
+    q_sing = Eigen::Vector3d(th2, 0.0, th4);  // coupler along the crank: O-B parallel to A-B
+  }
+  const Eigen::Vector3d v(1.0, -0.5, 0.7);
+  const double alpha = 2.0, beta = 3.0;
+  for (const double offset : {0.0, 0.1}) {
+    const Eigen::Vector3d q = q_sing + Eigen::Vector3d(0.0, 0.0, offset);
+    Eigen::VectorXd qdd(nv), lambda(nc);
+    sys.accelerations(0.0, q, v, alpha, beta, qdd, lambda);
+    EXPECT_EQ(sys.lastSolvePartitioned(), offset != 0.0) << "offset " << offset;
+    const Eigen::MatrixXd& G = sys.G();
+    Eigen::MatrixXd K = Eigen::MatrixXd::Zero(nv + nc, nv + nc);
+    K.topLeftCorner(nv, nv) = sys.massMatrix();
+    K.topRightCorner(nv, nc) = G.transpose();
+    K.bottomLeftCorner(nc, nv) = G;
+    Eigen::VectorXd rhs(nv + nc);
+    rhs << sys.forces(), -sys.gdotv() - 2.0 * alpha * (G * v) - beta * beta * sys.g();
+    const Eigen::FullPivLU<Eigen::MatrixXd> lu(K);
+    ASSERT_EQ(lu.rank(), nv + nc) << "offset " << offset;
+    const Eigen::VectorXd x = lu.solve(rhs);
+    EXPECT_LT((qdd - x.head(nv)).cwiseAbs().maxCoeff(), 1e-10 * (1.0 + x.head(nv).cwiseAbs().maxCoeff())) << offset;
+    EXPECT_LT((lambda - x.tail(nc)).cwiseAbs().maxCoeff(), 1e-10 * (1.0 + x.tail(nc).cwiseAbs().maxCoeff())) << offset;
+  }
+  // G of rank 1: every column is z x (the common line), no solution to report
+  Eigen::VectorXd qdd(nv), lambda(nc);
+  try {
+    sys.accelerations(0.0, Eigen::Vector3d(0.0, 0.0, 0.0), v, alpha, beta, qdd, lambda);
+    ADD_FAILURE() << "accepted: qdd = " << qdd.transpose();
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "constrained accelerations are not finite (singular constraint Jacobian or mass matrix?)");
+  }
+  EXPECT_FALSE(sys.lastSolvePartitioned());
 }
