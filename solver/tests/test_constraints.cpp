@@ -44,6 +44,15 @@ struct FourBar {
     model.addBody(0, Joint::revolute(Vec3::UnitZ(), at(d, 0)), rodInertia(1.5, c, Vec3(c / 2, 0, 0)), "rocker");
     closures.push_back({"coupler-rocker", ClosureType::Revolute, 2, at(b, 0), 3, at(c, 0)});
   }
+  /// Assembles `sys` (built from this model and closures) on the open branch at crank angle
+  /// 0.4 rad, crank held, crank rate `crank_rate` (rad/s).
+  AssemblyResult assemble(ConstrainedMultibody& sys, double crank_rate) const {
+    double th3, th4;
+    angles(0.4, th3, th4);
+    AssemblyOptions opt;
+    opt.held = {0};
+    return sys.assemble(Eigen::Vector3d(0.4, th3 - 0.4, th4), Eigen::Vector3d(crank_rate, 0, 0), opt);
+  }
   // open-branch analytic position: coupler and rocker absolute angles for crank angle th2
   void angles(double th2, double& th3, double& th4) const {
     const Eigen::Vector2d A(a * std::cos(th2), a * std::sin(th2)), D(d, 0.0);
@@ -282,11 +291,7 @@ TEST(Constraints, SliderCrankBothClosureTypesMatchAnalyticKinematics) {
 TEST(Constraints, FourBarIdaAndOdeAgreeConserveEnergyAndFollowAnalyticKinematics) {
   FourBar fb;
   ConstrainedMultibody sys(fb.model, fb.closures, {});
-  double th3, th4;
-  fb.angles(0.4, th3, th4);
-  AssemblyOptions opt;
-  opt.held = {0};
-  const AssemblyResult as = sys.assemble(Eigen::Vector3d(0.4, th3 - 0.4, th4), Eigen::Vector3d(3.0, 0, 0), opt);
+  const AssemblyResult as = fb.assemble(sys, 3.0);
   auto energy = [&](const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
     forwardKinematics(sys.model(), sys.data(), q, v);
     return kineticEnergy(sys.model(), sys.data()) + potentialEnergy(sys.model(), sys.data());
@@ -374,11 +379,7 @@ TEST(Constraints, RightHandSideAndResidualDoNotAllocate) {
 TEST(Constraints, CoordinateProjectionRemovesDriftOfTheUnstabilisedOde) {
   FourBar fb;
   ConstrainedMultibody sys(fb.model, fb.closures, {});
-  double th3, th4;
-  fb.angles(0.4, th3, th4);
-  AssemblyOptions opt;
-  opt.held = {0};
-  const AssemblyResult as = sys.assemble(Eigen::Vector3d(0.4, th3 - 0.4, th4), Eigen::Vector3d(3.0, 0, 0), opt);
+  const AssemblyResult as = fb.assemble(sys, 3.0);
   ConstrainedOde ode(sys);  // no Baumgarte: the position constraint drifts
   IntegratorOptions iopt;
   iopt.method = Method::RK4;
@@ -539,11 +540,9 @@ TEST(Constraints, ActiveRowsAndPartitionedAccelerationsSolveTheKktSystem) {
 TEST(Constraints, SingularDependentColumnsFallBackToTheKktSolution) {
   FourBar fb;
   ConstrainedMultibody sys(fb.model, fb.closures, {});
+  fb.assemble(sys, 1.0);
   double th3, th4;
   fb.angles(0.4, th3, th4);
-  AssemblyOptions opt;
-  opt.held = {0};
-  sys.assemble(Eigen::Vector3d(0.4, th3 - 0.4, th4), Eigen::Vector3d(1.0, 0, 0), opt);
   const int nv = sys.model().nv, nc = sys.nc();
   ASSERT_EQ(nc, 2);
   ASSERT_EQ(sys.dependentColumns().size(), 2u);
