@@ -49,7 +49,11 @@ void claimSweepDirectory(const SweepOptions& o) {
   }
 }
 
-std::string caseLabel(const SweepCase& c);
+std::string caseLabel(const SweepCase& c) {
+  std::string label = caseName(c.index);
+  for (const auto& v : c.values) label += " " + v.first + "=" + v.second;
+  return label;
+}
 
 /// The base scenario with the --set values; `name` names it in messages as `run --set` does.
 struct SettledScenario {
@@ -59,23 +63,18 @@ struct SettledScenario {
 
 /// The complete scenario of case `c` (YAML, with a comment header naming the case): the case's
 /// values set in `settled` (the base with the --set values) as `run --set` sets them
-/// (InputNode::withSettings). A value that is not YAML: UsageError naming the case.
+/// (InputNode::withSettings). A value that is not YAML or a path through a non-map: UsageError
+/// naming the case and the --param.
 std::string caseScenario(const SettledScenario& settled, const SweepCase& c) {
   std::string yaml;
   try {
-    yaml = settled.tree.withSettings(c.values, settled.name).toYaml();
+    yaml = settled.tree.withSettings(c.values, settled.name, "--param").toYaml();
   } catch (const InputError& e) {
     throw UsageError("nothing was run or written: " + caseLabel(c) + ": " + e.what());
   }
   std::string header = "# heavesim sweep case " + std::to_string(c.index) + ":";
   for (const auto& v : c.values) header += " " + v.first + "=" + v.second;
   return header + "\n" + yaml;
-}
-
-std::string caseLabel(const SweepCase& c) {
-  std::string label = caseName(c.index);
-  for (const auto& v : c.values) label += " " + v.first + "=" + v.second;
-  return label;
 }
 
 /// The one validation pass over the whole request, before anything is written: swept paths

@@ -161,7 +161,7 @@ TEST(Sweep, CaseScenariosAreSetAsRunSetsThem) {
     runSweep(o, runner);
     ADD_FAILURE() << "accepted";
   } catch (const UsageError& e) {
-    EXPECT_EQ(std::string(e.what()).find("nothing was run or written: case_00001 waves.amplitude=[2: --set waves.amplitude: "
+    EXPECT_EQ(std::string(e.what()).find("nothing was run or written: case_00001 waves.amplitude=[2: --param waves.amplitude: "
                                          "expected a YAML value, got '[2'"),
               0u)
         << e.what();

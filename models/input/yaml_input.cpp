@@ -397,14 +397,14 @@ InputNode InputNode::loadString(const std::string& text, const std::string& name
 namespace {
 
 /// The value of a `--set KEY=VALUE`, parsed apart (its marks are in VALUE) and copied into `doc`.
-uint32_t settingValue(YamlDocument& doc, const std::string& key, const std::string& value) {
+uint32_t settingValue(YamlDocument& doc, const std::string& option, const std::string& key, const std::string& value) {
   try {
     YamlDocument scratch;
     scratch.file = doc.file;
     const uint32_t r = parseInto(scratch, value, key);
     return r == kNone ? doc.add(YamlItem::Kind::Null) : importTree(doc, scratch, r);
   } catch (const YAML::Exception& e) {
-    throw InputError("--set " + key + ": expected a YAML value, got '" + truncateEcho(value) + "' (" + e.msg + ")");
+    throw InputError(option + " " + key + ": expected a YAML value, got '" + truncateEcho(value) + "' (" + e.msg + ")");
   }
 }
 
@@ -434,12 +434,12 @@ uint32_t withChild(YamlDocument& doc, uint32_t map, std::string_view key, uint32
 }  // namespace
 
 InputNode InputNode::withSettings(const std::vector<std::pair<std::string, std::string>>& key_values,
-                                  const std::string& name) const {
+                                  const std::string& name, const std::string& option) const {
   auto doc = std::make_shared<YamlDocument>(*doc_);
   doc->file = name;
   uint32_t root = item_;
   for (const auto& [key, value] : key_values) {
-    uint32_t v = settingValue(*doc, key, value);
+    uint32_t v = settingValue(*doc, option, key, value);
     std::vector<std::string> parts;
     for (size_t b = 0;;) {
       const size_t d = key.find('.', b);
@@ -449,13 +449,13 @@ InputNode InputNode::withSettings(const std::vector<std::pair<std::string, std::
     }
     // the maps along the path, root first (created where a key is absent or empty)
     if (doc->items[root].kind != YamlItem::Kind::Map)
-      throw InputError("--set " + key + ": expected a key inside a map, got the top level (not a map)");
+      throw InputError(option + " " + key + ": expected a key inside a map, got the top level (not a map)");
     std::vector<uint32_t> chain{root};
     for (size_t i = 0; i + 1 < parts.size(); ++i) {
       uint32_t next = doc->valueOf(chain.back(), parts[i]);
       if (next == kNone || doc->items[next].kind == YamlItem::Kind::Null) next = doc->add(YamlItem::Kind::Map);
       if (doc->items[next].kind != YamlItem::Kind::Map)
-        throw InputError("--set " + key + ": expected a key inside a map, got '" + parts[i] + "' (not a map)");
+        throw InputError(option + " " + key + ": expected a key inside a map, got '" + parts[i] + "' (not a map)");
       chain.push_back(next);
     }
     for (size_t i = chain.size(); i-- > 0;) v = withChild(*doc, chain[i], parts[i], v);

@@ -52,11 +52,11 @@ class InputNode {
 
   /// For `--set KEY=VALUE` options: a copy of this tree (a loaded root) with each VALUE (YAML text)
   /// set at its KEY (a dotted path of map keys; maps are created where a key is absent or empty);
-  /// messages then name `name` as the file. InputError "--set KEY: ..." for a VALUE that is not
-  /// YAML or a KEY that passes through a non-map. A KEY through an alias changes that path only
+  /// messages then name `name` as the file. InputError "--set KEY: ..." (`option` KEY) for a VALUE
+  /// that is not YAML or a KEY that passes through a non-map. A KEY through an alias changes that path only
   /// (copy on write): the anchored node and the alias's other uses keep their values.
   InputNode withSettings(const std::vector<std::pair<std::string, std::string>>& key_values,
-                         const std::string& name) const;
+                         const std::string& name, const std::string& option = "--set") const;
 
   /// This node as YAML text (block style) that loadString reads back as the same tree: the same
   /// maps, lists, scalars and empty values in the same order. A node used at several places (an
