@@ -250,3 +250,58 @@ TEST(YamlInput, LongChainsLoadInFileOrder) {
     EXPECT_EQ(model.mass[i], i);
   }
 }
+
+// toYaml (what `heavesim sweep` writes for each case) reads back as the same tree: scalars that
+// plain YAML would read otherwise stay scalars, empty values stay empty, key order is kept, and a
+// shared subtree is written once (anchored), not once per use.
+TEST(YamlInput, ToYamlReadsBackAsTheSameTree) {
+  const InputNode n = InputNode::loadString(
+      "z: 1\na: {s: 'null', e: '', t: \"two\\nlines\", n: ~, k: [1, 'x: y', {p: q}]}\nb: &b {c: 1.5e-3}\nd: *b\n", "t.yaml");
+  const InputNode back = InputNode::loadString(n.toYaml(), "back.yaml");
+  EXPECT_EQ(back.keys(), (std::vector<std::string>{"z", "a", "b", "d"}));
+  EXPECT_EQ(back["a"]["s"].asString(), "null");
+  EXPECT_EQ(back["a"]["e"].asString(), "");
+  EXPECT_EQ(back["a"]["t"].asString(), "two\nlines");
+  EXPECT_FALSE(back["a"]["n"].isScalar() || back["a"]["n"].isMap() || back["a"]["n"].isSequence());
+  EXPECT_EQ(back["a"]["k"].elements()[1].asString(), "x: y");
+  EXPECT_EQ(back["a"]["k"].elements()[2]["p"].asString(), "q");
+  EXPECT_EQ(back["d"]["c"].asString(), "1.5e-3");
+  EXPECT_EQ(back.toYaml(), n.toYaml());
+  // four levels of ten aliases each over a list of ten: 10^5 scalars in the tree, a few lines of text
+  std::string bomb = "l0: &l0 [x, x, x, x, x, x, x, x, x, x]\n";
+  for (int l = 1; l <= 4; ++l) {
+    bomb += "l" + std::to_string(l) + ": &l" + std::to_string(l) + " [";
+    for (int k = 0; k < 10; ++k) bomb += (k ? ", *l" : "*l") + std::to_string(l - 1);
+    bomb += "]\n";
+  }
+  const std::string text = InputNode::loadString(bomb, "bomb.yaml").toYaml();
+  EXPECT_LT(text.size(), 2 * bomb.size()) << text;
+  EXPECT_EQ(InputNode::loadString(text, "back.yaml")["l4"].elements()[9].elements()[9].elements()[9].elements()[9].elements()[9].asString(),
+            "x");
+}
+
+// A --set override changes the value at its key path only (docs/scenario.md): through an alias it
+// does not reach the anchored node, so the anchor and the alias's other uses keep their values.
+TEST(YamlInput, SettingsUnderAnAliasChangeThatPathOnly) {
+  const InputNode base = InputNode::loadString("a: &m {p: 1, q: {r: 2}}\nb: *m\nc: [*m]\n", "s.yaml");
+  const InputNode s = base.withSettings({{"a.p", "5"}, {"b.q.r", "7"}, {"b.x", "new"}}, "s.yaml with --set");
+  EXPECT_EQ(s["a"]["p"].asDouble(), 5.0);
+  EXPECT_EQ(s["a"]["q"]["r"].asDouble(), 2.0);
+  EXPECT_FALSE(s["a"].has("x"));
+  EXPECT_EQ(s["b"]["p"].asDouble(), 1.0);
+  EXPECT_EQ(s["b"]["q"]["r"].asDouble(), 7.0);
+  EXPECT_EQ(s["b"]["x"].asString(), "new");
+  const InputNode c0 = s["c"].elements()[0];
+  EXPECT_EQ(c0["p"].asDouble(), 1.0);
+  EXPECT_EQ(c0["q"]["r"].asDouble(), 2.0);
+  EXPECT_EQ(c0.keys(), (std::vector<std::string>{"p", "q"}));
+  // the untouched alias still reports at the anchor; the loaded tree itself is not changed
+  EXPECT_EQ(c0["q"]["r"].where(), "s.yaml with --set:1:21: c[0].q.r: ");
+  EXPECT_EQ(base["a"]["p"].asDouble(), 1.0);
+  EXPECT_EQ(base["b"]["q"]["r"].asDouble(), 2.0);
+  // a whole aliased map replaced at one use: the other uses keep the anchored map
+  const InputNode w = base.withSettings({{"b", "{p: 3}"}}, "w");
+  EXPECT_EQ(w["b"].keys(), (std::vector<std::string>{"p"}));
+  EXPECT_EQ(w["a"]["q"]["r"].asDouble(), 2.0);
+  EXPECT_EQ(InputNode::loadString(w.toYaml(), "back")["c"].elements()[0]["q"]["r"].asDouble(), 2.0);
+}
