@@ -113,7 +113,8 @@ int cmdSweep(int argc, char** argv) {
   o.jobs = vm["jobs"].as<int>();
   o.max_cases = vm["max-cases"].as<long>();
   if (o.max_cases < 1) throw UsageError("--max-cases: expected at least 1");
-  if (!o.scenario_text.empty()) loadScenarioString(o.scenario_text, o.scenario.string());
+  if (!o.scenario_text.empty())  // its relative paths are relative to its directory, as for run
+    parseScenario(InputNode::loadString(o.scenario_text, o.scenario.string()), o.scenario.parent_path().string());
   o.validate_case = [](const std::string& yaml, const std::string& label) {
     try {
       loadScenarioString(yaml, label);

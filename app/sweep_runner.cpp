@@ -59,16 +59,19 @@ std::string caseLabel(const SweepCase& c) {
 struct SettledScenario {
   InputNode tree;
   std::string name;
+  std::string base_dir;  ///< the scenario file's directory (empty: the working directory), for its relative paths
 };
 
 /// The complete scenario of case `c` (YAML, with a comment header naming the case): the case's
 /// values set in `settled` (the base with the --set values) as `run --set` sets them
-/// (InputNode::withSettings). A value that is not YAML or a path through a non-map: UsageError
-/// naming the case and the --param.
+/// (InputNode::withSettings), its relative file paths made absolute (the case file lives in its
+/// case directory). A value that is not YAML or a path through a non-map: UsageError naming the
+/// case and the --param.
 std::string caseScenario(const SettledScenario& settled, const SweepCase& c) {
   std::string yaml;
   try {
-    yaml = settled.tree.withSettings(c.values, settled.name, "--param").toYaml();
+    yaml = withAbsoluteFilePaths(settled.tree.withSettings(c.values, settled.name, "--param"), settled.base_dir, settled.name)
+               .toYaml();
   } catch (const InputError& e) {
     throw UsageError("nothing was run or written: " + caseLabel(c) + ": " + e.what());
   }
@@ -139,7 +142,7 @@ SweepOutcome runSweep(const SweepOptions& o, const CaseRunner& runner) {
   const std::string file = built_in ? std::string("<built-in default>") : o.scenario.string();
   const std::string name = file + " with --set";
   const InputNode base = InputNode::loadString(built_in ? scenarioYaml(Scenario{}) : o.scenario_text, built_in ? name : file);
-  const SettledScenario settled{base.withSettings(o.sets, name), name};
+  const SettledScenario settled{base.withSettings(o.sets, name), name, built_in ? std::string() : o.scenario.parent_path().string()};
   validateRequest(o, settled);
   SweepOutcome outcome;
   if (sweepInterrupted()) {

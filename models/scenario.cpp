@@ -79,10 +79,9 @@ void parseElasticString(const InputNode& n, ElasticStringParams& e) {
   node.failMessage(rest + " (default or derived value): " + e.message);
 }
 
-/// A file path from the scenario, relative to base_dir; the file must exist.
+/// A file path from the scenario (resolvePath: relative to base_dir, made absolute); the file must exist.
 std::string existingPath(const InputNode& n, const std::string& base_dir) {
-  const std::filesystem::path p(n.asString());
-  const std::string full = p.is_relative() && !base_dir.empty() ? (std::filesystem::path(base_dir) / p).string() : p.string();
+  const std::string full = resolvePath(n.asString(), base_dir);
   if (!std::filesystem::is_regular_file(full)) n.failMessage("expected an existing file, got '" + full + "' (not found)");
   return full;
 }
@@ -138,7 +137,7 @@ std::string fmt(double v) { return shortest(v); }
 /// heading; its path made absolute (the effective scenario is written elsewhere).
 void loadRaoFile(const InputNode& root, const InputNode& n, const std::string& base_dir, RigParams& r) {
   if (n.isScalar() && n.asString() == "none") return;
-  const std::string path = std::filesystem::absolute(existingPath(n, base_dir)).lexically_normal().string();
+  const std::string path = existingPath(n, base_dir);
   std::shared_ptr<RaoFile> table;
   try {
     table = std::make_shared<RaoFile>(readRaoFile(path));
@@ -588,7 +587,28 @@ Scenario parseScenario(const InputNode& root, const std::string& base_dir) {
 
 namespace {
 std::string directoryOf(const std::string& path) { return std::filesystem::path(path).parent_path().string(); }
+
+/// `text` as a YAML single-quoted scalar.
+std::string yamlQuoted(const std::string& text) {
+  std::string q = "'";
+  for (char c : text) q += c == '\'' ? std::string("''") : std::string(1, c);
+  return q + "'";
+}
 }  // namespace
+
+InputNode withAbsoluteFilePaths(const InputNode& root, const std::string& base_dir, const std::string& name) {
+  if (!root.isMap()) return root;
+  std::vector<std::pair<std::string, std::string>> settings;
+  for (const auto& [section, key] : kScenarioFileKeys) {
+    const auto s = root.optional(section);
+    const auto v = s && s->isMap() ? s->optional(key) : std::nullopt;
+    if (!v || !v->isScalar()) continue;
+    const std::string value = v->asString();
+    if (value.empty() || value == "bundled" || value == "none" || std::filesystem::path(value).is_absolute()) continue;
+    settings.emplace_back(std::string(section) + "." + key, yamlQuoted(resolvePath(value, base_dir)));
+  }
+  return settings.empty() ? root : root.withSettings(settings, name);
+}
 
 Scenario loadScenarioFile(const std::string& path) {
   Scenario s = parseScenario(InputNode::loadFile(path), directoryOf(path));

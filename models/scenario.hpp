@@ -10,6 +10,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "models/input/waves_input.hpp"
@@ -44,11 +45,21 @@ struct Scenario {
 };
 
 /// Parses and validates (InputError with file:line:column on any problem). Relative paths in
-/// the scenario (platform.database, platform.mesh) are taken relative to `base_dir` (the
-/// scenario file's directory; empty: the working directory).
+/// the scenario (kScenarioFileKeys) are taken relative to `base_dir` (the scenario file's
+/// directory; empty: the working directory).
 Scenario parseScenario(const InputNode& root, const std::string& base_dir = "");
 Scenario loadScenarioFile(const std::string& path);
 Scenario loadScenarioString(const std::string& text, const std::string& name);
+
+/// The scenario keys that name files (section, key).
+inline constexpr std::pair<const char*, const char*> kScenarioFileKeys[] = {
+    {"platform", "rao_file"}, {"platform", "database"}, {"platform", "mesh"}, {"waves", "elevation_file"}};
+
+/// `root` with its relative file paths (kScenarioFileKeys; not "bundled" or "none") made absolute
+/// against `base_dir` as parseScenario reads them, so that the scenario, written elsewhere (a sweep
+/// case's scenario.yaml in its case directory), names the same files. `name` names the result in
+/// messages (InputNode::withSettings).
+InputNode withAbsoluteFilePaths(const InputNode& root, const std::string& base_dir, const std::string& name);
 
 /// `--set key.path=value` overrides applied to the YAML text before parsing: the value (YAML
 /// syntax) replaces or adds the key. Errors in the value are reported as `--set key.path: ...`.

@@ -3,10 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <csignal>
 #include <fstream>
 #include <map>
+#include <numbers>
 #include <sstream>
 #include <thread>
 
@@ -205,6 +207,33 @@ TEST(CliSweep, SetAndParamValuesAreSetAsRunSetsThem) {
   const std::string expected = effective(dir / "run" / "scenario.yaml");
   EXPECT_NE(expected.find("heavy_weight_pipe: {length: 1200,"), std::string::npos) << expected;
   EXPECT_EQ(effective(dir / "sweep" / "cases" / "case_00000" / "scenario.yaml"), expected);
+  fs::remove_all(dir);
+}
+
+// A scenario's relative file paths are relative to its file, in a sweep as in run: each case's
+// scenario.yaml (in its case directory) names them absolute, and the cases run.
+TEST(CliSweep, RelativeFilePathsAreRelativeToTheScenarioFile) {
+  const auto dir = tempDir("sweep_paths");
+  fs::create_directories(dir / "study");
+  {
+    std::ofstream eta(dir / "study" / "eta.csv");
+    eta << "t_s,elevation_m\n";
+    for (int i = 0; i <= 40; ++i) eta << 0.1 * i << "," << std::sin(0.2 * std::numbers::pi * 0.1 * i) << "\n";
+  }
+  std::ofstream(dir / "study" / "s.yaml") << "waves: {type: elevation_file, elevation_file: eta.csv}\n"
+                                             "simulation: {duration: 3, analysis_start: 1}\nplatform: {ramp_duration: 0.5}\n";
+  const std::string scenario = (dir / "study" / "s.yaml").string();
+  ASSERT_EQ(run("run " + scenario + " --no-plots --quiet --out " + (dir / "run").string()).code, 0);
+  const auto r = run("sweep " + scenario + " --param dsc.apv_factor=1,1.2 --quiet --out " + (dir / "sweep").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const std::string absolute = fs::absolute(dir / "study" / "eta.csv").lexically_normal().string();
+  for (const char* c : {"case_00000", "case_00001"}) {
+    const fs::path case_dir = dir / "sweep" / "cases" / c;
+    EXPECT_TRUE(fs::exists(case_dir / "summary.json")) << c;
+    EXPECT_NE(heavesim::testcli::readText(case_dir / "scenario.yaml").find("elevation_file: " + absolute), std::string::npos) << c;
+  }
+  // the effective scenario run writes names the file absolute too (it reads back from anywhere)
+  EXPECT_NE(heavesim::testcli::readText(dir / "run" / "scenario.yaml").find(absolute), std::string::npos);
   fs::remove_all(dir);
 }
 

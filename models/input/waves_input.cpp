@@ -57,8 +57,7 @@ void parseSeaKeys(const InputNode& n, SeaSpec& s, const std::string& base_dir) {
     n["omega_max"].failMessage("expected omega_max above omega_min (" + fmt(s.omega_min) + " rad/s), got " +
                                fmt(s.omega_max) + " rad/s");
   if (auto c = n.optional("elevation_file"); c && !word(*c, "none")) {
-    const std::filesystem::path p(c->asString());
-    s.elevation_file = p.is_relative() && !base_dir.empty() ? (std::filesystem::path(base_dir) / p).string() : p.string();
+    s.elevation_file = resolvePath(c->asString(), base_dir);
     if (s.type == SeaType::ElevationFile && !std::filesystem::is_regular_file(s.elevation_file))
       c->failMessage("expected an existing file, got '" + s.elevation_file + "' (not found)");
   }

@@ -14,6 +14,12 @@
 
 namespace heavesim {
 
+std::string resolvePath(const std::string& value, const std::string& base_dir) {
+  const std::filesystem::path p(value);
+  const std::filesystem::path full = p.is_relative() && !base_dir.empty() ? std::filesystem::path(base_dir) / p : p;
+  return std::filesystem::absolute(full).lexically_normal().string();
+}
+
 namespace detail {
 
 /// One node of a parsed document. Containers list their children in YamlDocument::children:

@@ -31,6 +31,11 @@ inline constexpr size_t kMaxEchoChars = 80;
 /// `text` cut to kMaxEchoChars characters (with its length) for an error message.
 std::string truncateEcho(const std::string& text);
 
+/// A file path given in an input file: a relative one is relative to `base_dir` (the input file's
+/// directory; empty: the working directory). Returned absolute and lexically normal, so a scenario
+/// written back (results' scenario.yaml, a sweep case's) reads the same file from anywhere.
+std::string resolvePath(const std::string& value, const std::string& base_dir);
+
 namespace detail {
 struct YamlDocument;  ///< the parsed tree (yaml_input.cpp)
 }

@@ -407,11 +407,13 @@ TEST(Scenario, PlatformBodyKeyErrorsNameFileLineColumn) {
               "platform.quadratic_damping: expected quadratic damping >= 0");
   expectError("platform:\n  stiffness: [1, 1, x, 0, 0, 0]\n", "platform.stiffness");
   expectError("water_density: 0\n", "s.yaml:1:16: water_density: expected a positive number");
+  // relative to the working directory (a string has no file), echoed absolute
   expectError("platform:\n  database: nowhere/hull.1\n",
-              "s.yaml:2:13: platform.database: expected an existing file, got 'nowhere/hull.1' (not found)");
+              "s.yaml:2:13: platform.database: expected an existing file, got '" +
+                  std::filesystem::absolute("nowhere/hull.1").lexically_normal().string() + "' (not found)");
   expectError("platform:\n  mesh: nowhere.gdf\n", "platform.mesh: expected an existing file");
   // a .1 without its .3 and .hst
-  const std::string dir = scratchDir();
+  const std::string dir = std::filesystem::path(scratchDir()).lexically_normal().string();
   std::filesystem::remove(dir + "/lonely.3");
   std::ofstream(dir + "/lonely.1") << "-1 1 1 1\n";
   expectError("platform:\n  database: " + dir + "/lonely.1\n",
@@ -430,7 +432,9 @@ TEST(Scenario, RelativeDatabasePathsAreRelativeToTheScenarioFile) {
   std::system(("mkdir -p " + dir + "/case/db && cp " + data + "/IEA-15-240-RWT-UMaineSemi.* " + dir + "/case/db/").c_str());
   std::ofstream(dir + "/case/s.yaml") << "platform:\n  database: db/IEA-15-240-RWT-UMaineSemi.1\n";
   const Scenario s = loadScenarioFile(dir + "/case/s.yaml");
-  EXPECT_EQ(s.rig.hydrodynamic.database, dir + "/case/db/IEA-15-240-RWT-UMaineSemi.1");
+  // absolute (the effective scenario written back names the same file from anywhere)
+  EXPECT_EQ(s.rig.hydrodynamic.database,
+            std::filesystem::path(dir + "/case/db/IEA-15-240-RWT-UMaineSemi.1").lexically_normal().string());
 }
 
 TEST(Scenario, PretensionAndInitialDisplacement) {
