@@ -9,7 +9,10 @@ add_library(heavesim_solver STATIC
   format.cpp
   statistics.cpp
   spectral.cpp
+  sundials_vector_ops.cpp
 )
+# bitwise the same element-wise arithmetic as SUNDIALS' serial vectors: no fused multiply-adds
+set_source_files_properties(sundials_vector_ops.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 target_include_directories(heavesim_solver PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(heavesim_solver PUBLIC Eigen3::Eigen heavesim_sundials)
 

@@ -309,6 +309,10 @@ IntegratorStats integrateCvode(OdeSystem& sys, const Eigen::VectorXd& x0, const 
   sundials::Context ctx;
   sundials::Vector y(n, ctx.get()), ewt(n, ctx.get());
   Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(y.get()), n) = x0;
+  // CVODE's own vector work (Nordsieck prediction and update, norms, interpolated outputs) with
+  // the machine's vector instructions; its work vectors are cloned from y and inherit the ops
+  sundials::useFastSerialOps(y.get());
+  sundials::useFastSerialOps(ewt.get());
   sundials::CvodeMem mem(CVodeCreate(bdf ? CV_BDF : CV_ADAMS, ctx.get()));
   if (!mem.get()) throw std::runtime_error("CVodeCreate failed");
   CvodeUser user;
@@ -384,6 +388,7 @@ IntegratorStats integrateCvode(OdeSystem& sys, const Eigen::VectorXd& x0, const 
 
   Eigen::VectorXd x = x0, xdot(obs.derivative ? n : 0);
   sundials::Vector dky(obs.derivative ? n : 1, ctx.get());
+  sundials::useFastSerialOps(dky.get());
   if (obs.plain) {
     (*obs.plain)(times[0], x);
   } else {

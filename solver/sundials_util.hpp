@@ -16,6 +16,13 @@
 
 namespace heavesim::sundials {
 
+/// Replaces the operations of serial vector `v` (and of every vector later cloned from it: CVODE
+/// clones its work vectors from the state vector at CVodeInit) by solver/sundials_vector_ops.cpp's,
+/// compiled for this machine: element-wise results bitwise equal to SUNDIALS' own, the fused
+/// linear combinations in one pass; N_VWrmsNorm's sum of squares in a fixed order of 16 partial
+/// sums (equal to the library's to rounding). Throws std::invalid_argument for a non-serial vector.
+void useFastSerialOps(N_Vector v);
+
 class Context {
  public:
   Context() {

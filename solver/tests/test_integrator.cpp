@@ -1,9 +1,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <limits>
+#include <memory>
 #include <random>
 
 #include "solver/multibody_system.hpp"
+#include "solver/sundials_util.hpp"
 #include "solver/tests/random_models.hpp"
 
 using namespace heavesim;
@@ -302,4 +306,103 @@ TEST(Energy, Rk4EnergyErrorOfAConservativeChainConvergesAtOrderFour) {
       EXPECT_NEAR(std::log2(err[i - 1] / err[i]), 4.0, 0.3)
           << (sys == &aba_sys ? "aba" : "crba+rnea") << " dt halving " << i << ": " << err[i - 1] << " -> " << err[i];
   }
+}
+
+// solver/sundials_vector_ops.cpp against SUNDIALS' own serial operations: element-wise results
+// bitwise equal (every special case of N_VLinearSum, in place and not; the fused linear
+// combinations), the WRMS norm to rounding, and CVODE's clones inheriting the operations.
+TEST(SundialsVectorOps, EqualTheLibrarysSerialOperations) {
+  heavesim::sundials::Context ctx;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> U(-2.0, 2.0);
+  auto same = [](N_Vector a, N_Vector b) {
+    return std::memcmp(N_VGetArrayPointer(a), N_VGetArrayPointer(b), sizeof(double) * static_cast<size_t>(N_VGetLength(a))) == 0;
+  };
+  for (const long n : {1L, 7L, 16L, 33L, 131L}) {
+    constexpr int kVec = 6;
+    std::vector<std::unique_ptr<heavesim::sundials::Vector>> lib, fast;  // equal data, library / fast ops
+    for (int k = 0; k < kVec; ++k) {
+      lib.push_back(std::make_unique<heavesim::sundials::Vector>(n, ctx.get()));
+      fast.push_back(std::make_unique<heavesim::sundials::Vector>(n, ctx.get()));
+      heavesim::sundials::useFastSerialOps(fast.back()->get());
+    }
+    auto reset = [&]() {
+      for (int k = 0; k < kVec; ++k)
+        for (long i = 0; i < n; ++i) lib[k]->data()[i] = fast[k]->data()[i] = U(rng) * std::pow(10.0, U(rng));
+    };
+    auto L = [&](int k) { return lib[static_cast<size_t>(k)]->get(); };
+    auto F = [&](int k) { return fast[static_cast<size_t>(k)]->get(); };
+    const double special[] = {1.0, -1.0, 0.0, 0.37, -0.37, 2.5};
+    for (double a : special)
+      for (double b : special)
+        for (int alias = 0; alias < 3; ++alias) {  // z distinct, z = x, z = y
+          reset();
+          const int z = alias == 0 ? 2 : alias == 1 ? 0 : 1;
+          N_VLinearSum_Serial(a, L(0), b, L(1), L(z));
+          N_VLinearSum(a, F(0), b, F(1), F(z));
+          EXPECT_TRUE(same(L(z), F(z))) << "linear sum a " << a << " b " << b << " alias " << alias << " n " << n;
+        }
+    reset();
+    for (double c : special) {
+      N_VScale_Serial(c, L(0), L(2));
+      N_VScale(c, F(0), F(2));
+      EXPECT_TRUE(same(L(2), F(2))) << "scale " << c;
+      N_VScale_Serial(c, L(3), L(3));
+      N_VScale(c, F(3), F(3));
+      EXPECT_TRUE(same(L(3), F(3))) << "scale in place " << c;
+      N_VAddConst_Serial(L(0), c, L(4));
+      N_VAddConst(F(0), c, F(4));
+      EXPECT_TRUE(same(L(4), F(4))) << "add const " << c;
+      N_VConst_Serial(c, L(5));
+      N_VConst(c, F(5));
+      EXPECT_TRUE(same(L(5), F(5))) << "const " << c;
+    }
+    reset();
+    N_VProd_Serial(L(0), L(1), L(2)), N_VProd(F(0), F(1), F(2));
+    EXPECT_TRUE(same(L(2), F(2))) << "prod";
+    N_VDiv_Serial(L(0), L(1), L(3)), N_VDiv(F(0), F(1), F(3));
+    EXPECT_TRUE(same(L(3), F(3))) << "div";
+    N_VAbs_Serial(L(0), L(4)), N_VAbs(F(0), F(4));
+    EXPECT_TRUE(same(L(4), F(4))) << "abs";
+    N_VInv_Serial(L(1), L(5)), N_VInv(F(1), F(5));
+    EXPECT_TRUE(same(L(5), F(5))) << "inv";
+    EXPECT_EQ(N_VMaxNorm_Serial(L(0)), N_VMaxNorm(F(0)));
+    const double lib_norm = N_VWrmsNorm_Serial(L(0), L(1)), fast_norm = N_VWrmsNorm(F(0), F(1));
+    EXPECT_LE(std::abs(fast_norm - lib_norm), 8.0 * std::numeric_limits<double>::epsilon() * lib_norm) << n;
+    EXPECT_LE(std::abs(N_VWSqrSumLocal(F(0), F(1)) - N_VWSqrSumLocal_Serial(L(0), L(1))),
+              16.0 * std::numeric_limits<double>::epsilon() * N_VWSqrSumLocal_Serial(L(0), L(1)));
+    // fused: z = sum c_k X_k with X[0] = z (c0 = 1 or not) and z distinct, 1..5 vectors
+    double c[kVec] = {1.0, -0.37, 2.5, -1.0, 0.61, 1.7};
+    for (int nvec = 1; nvec <= 5; ++nvec)
+      for (int mode = 0; mode < 3; ++mode) {
+        reset();
+        c[0] = mode == 1 ? 1.0 : 0.83;
+        N_Vector XL[kVec], XF[kVec];
+        for (int k = 0; k < nvec; ++k) XL[k] = L(k), XF[k] = F(k);
+        const int z = mode == 2 ? 5 : 0;
+        N_VLinearCombination_Serial(nvec, c, XL, L(z));
+        N_VLinearCombination(nvec, c, XF, F(z));
+        EXPECT_TRUE(same(L(z), F(z))) << "linear combination nvec " << nvec << " mode " << mode;
+      }
+    for (int nvec = 1; nvec <= 4; ++nvec)
+      for (int in_place = 0; in_place < 2; ++in_place) {
+        reset();
+        N_Vector YL[kVec], YF[kVec], ZL[kVec], ZF[kVec];
+        for (int k = 0; k < nvec; ++k) {
+          YL[k] = L(1 + k), YF[k] = F(1 + k);
+          ZL[k] = in_place ? YL[k] : L(5), ZF[k] = in_place ? YF[k] : F(5);
+        }
+        if (!in_place && nvec > 1) continue;  // one distinct output vector only
+        N_VScaleAddMulti_Serial(nvec, c, L(0), YL, ZL);
+        N_VScaleAddMulti(nvec, c, F(0), YF, ZF);
+        for (int k = 0; k < nvec; ++k) EXPECT_TRUE(same(ZL[k], ZF[k])) << "scale add multi nvec " << nvec;
+      }
+  }
+  heavesim::sundials::Vector v(5, ctx.get());
+  heavesim::sundials::useFastSerialOps(v.get());
+  N_Vector clone = N_VClone(v.get());
+  EXPECT_EQ(clone->ops->nvwrmsnorm, v.get()->ops->nvwrmsnorm);
+  EXPECT_EQ(clone->ops->nvlinearcombination, v.get()->ops->nvlinearcombination);
+  EXPECT_NE(clone->ops->nvlinearsum, N_VLinearSum_Serial);
+  N_VDestroy(clone);
 }
