@@ -193,7 +193,23 @@ int linearCombination(int nvec, double* c, N_Vector* X, N_Vector z) {
   if (nvec <= kMax && !aliased) {
     const double* xs[kMax];
     for (int k = 1; k < nvec; ++k) xs[k] = data(X[k]);
-    for (long j = 0; j < n; ++j) {
+    // chunks of kChunk elements, the vectors in the inner loop (one vector register per chunk)
+    constexpr long kChunk = 8;
+    long j0 = 0;
+    for (; j0 + kChunk <= n; j0 += kChunk) {
+      double acc[kChunk];
+      if (keep)
+        for (long l = 0; l < kChunk; ++l) acc[l] = zd[j0 + l];
+      else
+        for (long l = 0; l < kChunk; ++l) acc[l] = c[0] * x0[j0 + l];
+      for (int k = 1; k < nvec; ++k) {
+        const double ck = c[k];
+        const double* xk = xs[k] + j0;
+        for (long l = 0; l < kChunk; ++l) acc[l] += ck * xk[l];
+      }
+      for (long l = 0; l < kChunk; ++l) zd[j0 + l] = acc[l];
+    }
+    for (long j = j0; j < n; ++j) {
       double acc = keep ? zd[j] : c[0] * x0[j];
       for (int k = 1; k < nvec; ++k) acc += c[k] * xs[k][j];
       zd[j] = acc;
