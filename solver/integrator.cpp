@@ -330,6 +330,8 @@ IntegratorStats integrateCvode(OdeSystem& sys, const Eigen::VectorXd& x0, const 
   check(CVodeSetMaxNumSteps(mem.get(), opt.max_steps), "CVodeSetMaxNumSteps");
   if (opt.max_step > 0.0) check(CVodeSetMaxStep(mem.get(), opt.max_step), "CVodeSetMaxStep");
   if (opt.max_order < 0) throw std::invalid_argument("max_order must be >= 0");
+  if (opt.structured_jacobian_frequency < 0 || opt.structured_setup_frequency < 0)
+    throw std::invalid_argument("structured_jacobian_frequency and structured_setup_frequency must be >= 0 (0: CVODE's defaults)");
   if (opt.max_order > 0) check(CVodeSetMaxOrd(mem.get(), opt.max_order), "CVodeSetMaxOrd");
   if (opt.stability_limit_detection) {
     if (!bdf) throw std::invalid_argument("stability_limit_detection applies to CVODE BDF only");
@@ -372,12 +374,14 @@ IntegratorStats integrateCvode(OdeSystem& sys, const Eigen::VectorXd& x0, const 
         // A structured Jacobian (the rig on the floating platform) holds its linear blocks exactly
         // and varies slowly in the rest: re-evaluating it every 51 steps and refactoring every 20
         // (CVODE's defaults) cost 154 Jacobians and 472 setups in the default 600 s run, with 1.05
-        // Newton iterations per step. With at most 1000 / 200 steps between them, setups follow
-        // CVODE's own triggers (step-size and order changes through dgmax, convergence failures):
-        // 10 Jacobians, 57 setups, 9,307 Newton iterations for 9,247 steps, the time series within
-        // 2e-8 m (bench/README.md, issue 15 item 2).
-        check(CVodeSetJacEvalFrequency(mem.get(), 1000), "CVodeSetJacEvalFrequency");
-        check(CVodeSetLSetupFrequency(mem.get(), 200), "CVodeSetLSetupFrequency");
+        // Newton iterations per step. With at most 1000 / 200 steps between them (the options'
+        // defaults), setups follow CVODE's own triggers (step-size and order changes through dgmax,
+        // convergence failures): 10 Jacobians, 57 setups, 9,307 Newton iterations for 9,247 steps,
+        // the time series within 2e-8 m (bench/README.md, issue 15 item 2).
+        if (opt.structured_jacobian_frequency > 0)
+          check(CVodeSetJacEvalFrequency(mem.get(), opt.structured_jacobian_frequency), "CVodeSetJacEvalFrequency");
+        if (opt.structured_setup_frequency > 0)
+          check(CVodeSetLSetupFrequency(mem.get(), opt.structured_setup_frequency), "CVodeSetLSetupFrequency");
       }
     }
   } else {

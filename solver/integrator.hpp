@@ -62,6 +62,15 @@ struct IntegratorOptions {
   /// CVODE BDF stability limit detection: lowers the order when BDF 3-5 go unstable on weakly
   /// damped oscillatory modes (eigenvalues near the imaginary axis).
   bool stability_limit_detection = false;
+  /// CVODE with a structured Jacobian (OdeSystem::structuredJacobian, JacobianSource::Structured):
+  /// at most this many steps between Jacobian evaluations (CVodeSetJacEvalFrequency) and between
+  /// Newton-matrix setups (CVodeSetLSetupFrequency); CVODE's own triggers (step-size and order
+  /// changes beyond dgmax, convergence failures) still force them earlier. 0 = CVODE's defaults
+  /// (51 and 20). The defaults suit a Jacobian whose large blocks are exact and constant (the rig on
+  /// the floating platform: 10 Jacobians and 57 setups in the default 600 s run instead of 154 and
+  /// 472; bench/README.md). Other Jacobian sources keep CVODE's defaults.
+  long structured_jacobian_frequency = 1000;
+  long structured_setup_frequency = 200;
   /// RK4: estimate the spectral radius at the initial state by this many power iterations
   /// (2 RHS evaluations each, counted in rhs_evaluations) and report the stable step; 0 = off.
   int rk4_stability_iterations = 0;

@@ -204,6 +204,51 @@ TEST(SparseCvode, StructuredJacobianIsChosenByAutoWritesCscOrderAndIsCounted) {
   }
 }
 
+TEST(SparseCvode, StructuredJacobianAndSetupFrequenciesAreObeyed) {
+  // IntegratorOptions::structured_jacobian_frequency / structured_setup_frequency against CVODE's
+  // own counters: with a setup at every step (frequency 1) there are at least as many setups as
+  // steps, and the Jacobian is re-evaluated every k steps (at least steps / k, at most that plus
+  // one per convergence failure and the first); 0 gives CVODE's defaults (every 51 / 20 steps)
+  struct HeatStructured : Heat {
+    Eigen::VectorXd vals;
+    CscPattern csc;
+    explicit HeatStructured(int n_) : Heat(n_, 1.0, 1.0, false), vals(3 * n_), csc(compressPattern(n_, jacobianPattern())) {}
+    bool hasStructuredJacobian() const override { return true; }
+    int structuredJacobian(double t, const double* x, const double* f, const double*, double* out) override {
+      Heat::jacobian(t, x, f, vals.data());
+      std::fill(out, out + csc.nnz(), 0.0);
+      for (size_t k = 0; k < csc.position.size(); ++k) out[csc.position[k]] += vals[static_cast<Eigen::Index>(k)];
+      return 0;
+    }
+  };
+  auto run = [](long jac_every, long setup_every) {
+    HeatStructured s(40);
+    IntegratorOptions o;
+    o.rtol = 1e-8;
+    o.atol = 1e-10;
+    o.linear_solver = LinearSolver::Klu;
+    o.structured_jacobian_frequency = jac_every;
+    o.structured_setup_frequency = setup_every;
+    return integrate(s, modes(s, 0.0), outputTimes(0.0, 0.2, 0.01), o, [](double, const Eigen::VectorXd&) {});
+  };
+  for (long k : {3L, 7L}) {
+    const IntegratorStats st = run(k, 1);
+    ASSERT_GT(st.steps, 10 * k);
+    EXPECT_GE(st.linear_solver_setups, st.steps) << k;
+    EXPECT_GE(st.jacobian_evaluations, st.steps / k) << k;
+    EXPECT_LE(st.jacobian_evaluations, st.steps / k + 1 + st.nonlinear_failures) << k;
+  }
+  const IntegratorStats rare = run(1000, 200), cvode_defaults = run(0, 0);
+  EXPECT_LT(rare.steps, 200);
+  EXPECT_LE(rare.jacobian_evaluations, 1 + rare.nonlinear_failures);
+  EXPECT_GE(cvode_defaults.jacobian_evaluations, cvode_defaults.steps / 51);
+  EXPECT_GT(cvode_defaults.linear_solver_setups, rare.linear_solver_setups);
+  IntegratorOptions bad;
+  bad.structured_setup_frequency = -1;
+  Heat plain(5, 1.0);
+  EXPECT_THROW(integrate(plain, Eigen::VectorXd::Ones(5), {0.0, 1.0}, bad, [](double, const Eigen::VectorXd&) {}), std::invalid_argument);
+}
+
 TEST(SparseCvode, KluMatchesTheClosedFormHeatSolutionWithEveryJacobianSource) {
   Heat s(200, 1.0);  // stiff: lambda_max / lambda_1 ~ 1.6e4
   const double T = 0.05;
