@@ -1,5 +1,7 @@
 #include "hydro/harmonic_series.hpp"
 
+#include "hydro/block_rotation.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -12,12 +14,18 @@ constexpr double kPi = std::numbers::pi;
 constexpr int kStride = 18;             ///< doubles per table node: y, yd, ydd (6 each)
 constexpr int kMaxNodes = 500000;       ///< 72 MB; beyond, the sum is evaluated directly
 constexpr double kNodesPerPeriod = 32;  ///< of the highest component
-constexpr int kReanchor = 64;           ///< exact rotation every kReanchor nodes (no drift of the recurrence)
 }  // namespace
 
 HarmonicSeries::HarmonicSeries(std::vector<double> omega, std::vector<Vec6c> amplitude, double table_end)
     : w_(std::move(omega)), A_(std::move(amplitude)) {
   if (w_.size() != A_.size()) throw std::logic_error("HarmonicSeries: sizes differ");
+  // channels that some component drives (head seas: no sway, roll, yaw; a heave RAO: heave only);
+  // the others are exactly zero in the table and in the direct sum
+  for (int i = 0; i < 6; ++i) {
+    bool used = false;
+    for (const Vec6c& A : A_) used = used || A(i) != Complex(0.0, 0.0);
+    if (used) channel_[nch_++] = i;
+  }
   if (!(table_end > 0.0) || w_.size() < 2) return;
   const double w_max = *std::max_element(w_.begin(), w_.end());
   if (!(w_max > 0.0)) return;
@@ -25,47 +33,37 @@ HarmonicSeries::HarmonicSeries(std::vector<double> omega, std::vector<Vec6c> amp
   const double want = std::ceil(table_end / h_) + 2.0;
   nodes_ = static_cast<int>(std::min<double>(want, kMaxNodes));
   table_.assign(static_cast<std::size_t>(nodes_) * kStride, 0.0);
-  // channels that some component drives (head seas: no sway, roll, yaw; a heave RAO: heave only);
-  // the others stay zero in the table
-  int channel[6], nch = 0;
-  for (int i = 0; i < 6; ++i) {
-    bool used = false;
-    for (const Vec6c& A : A_) used = used || A(i) != Complex(0.0, 0.0);
-    if (used) channel[nch++] = i;
-  }
   std::vector<Complex> step(w_.size());
   for (std::size_t k = 0; k < w_.size(); ++k) step[k] = std::polar(1.0, w_[k] * h_);
-  // block by block of kReanchor nodes (9 KB, in the L1 cache), every component into the block:
-  // the same sums in the same order as component by component over the whole table, which
+  // block by block of kRotationBlock nodes (9 KB, in the L1 cache), every component into the
+  // block: the same sums in the same order as component by component over the whole table, which
   // streamed the table (1.4 MB for 600 s at 3.14 rad/s) through memory once per component
-  for (int n0 = 0; n0 < nodes_; n0 += kReanchor) {
-    const int n1 = std::min(nodes_, n0 + kReanchor);
-    double* const block = &table_[static_cast<std::size_t>(n0) * kStride];
+  forEachRotationBlock(static_cast<std::size_t>(nodes_), [&](std::size_t n0, std::size_t n1) {
+    double* const block = &table_[n0 * kStride];
     for (std::size_t k = 0; k < w_.size(); ++k) {
       const double w = w_[k];
-      Complex rot = std::polar(1.0, w * h_ * n0);
       const Vec6c& A = A_[k];
-      for (int n = n0; n < n1; ++n) {
-        double* p = block + static_cast<std::size_t>(n - n0) * kStride;
-        for (int c = 0; c < nch; ++c) {
-          const int i = channel[c];
+      rotateBlock(std::polar(1.0, w * h_ * static_cast<double>(n0)), step[k], n1 - n0, [&](std::size_t m, Complex rot) {
+        double* p = block + m * kStride;
+        for (int c = 0; c < nch_; ++c) {
+          const int i = channel_[c];
           const double re = A(i).real() * rot.real() - A(i).imag() * rot.imag();
           const double im = A(i).real() * rot.imag() + A(i).imag() * rot.real();
           p[i] += re;
           p[6 + i] -= w * im;
           p[12 + i] -= w * w * re;
         }
-        rot *= step[k];
-      }
+      });
     }
-  }
+  });
 }
 
 void HarmonicSeries::evaluateDirect(double t, Vec6* y, Vec6* yd, Vec6* ydd) const {
   Vec6 s = Vec6::Zero(), sd = Vec6::Zero(), sdd = Vec6::Zero();
   for (std::size_t k = 0; k < w_.size(); ++k) {
     const double c = std::cos(w_[k] * t), sn = std::sin(w_[k] * t);
-    for (int i = 0; i < 6; ++i) {
+    for (int ch = 0; ch < nch_; ++ch) {  // the driven channels, as the table
+      const int i = channel_[ch];
       const double re = A_[k](i).real() * c - A_[k](i).imag() * sn;
       const double im = A_[k](i).real() * sn + A_[k](i).imag() * c;
       s(i) += re;

@@ -33,14 +33,20 @@ class HarmonicSeries {
     evaluate(t, &y, nullptr, nullptr);
     return y;
   }
-  /// The direct sum (for tests and beyond the table).
+  /// The direct sum (for tests and beyond the table), over the same driven channels as the table
+  /// (the others exactly zero).
   void evaluateDirect(double t, Vec6* y, Vec6* yd, Vec6* ydd) const;
+  /// Number of channels some component drives (a nonzero amplitude), and the i-th of them.
+  int drivenChannels() const { return nch_; }
+  int drivenChannel(int i) const { return channel_[i]; }
 
  private:
   std::vector<double> w_;
   std::vector<Vec6c> A_;
   double h_ = 0.0;
   int nodes_ = 0;
+  int channel_[6] = {};  ///< the driven channels, ascending
+  int nch_ = 0;
   std::vector<double> table_;  ///< per node: y[6], yd[6], ydd[6]
 };
 

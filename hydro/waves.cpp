@@ -1,5 +1,7 @@
 #include "hydro/waves.hpp"
 
+#include "hydro/block_rotation.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -49,7 +51,6 @@ double WaveField::elevation(double t, double x, double y) const {
 }
 
 std::vector<double> WaveField::elevations(const std::vector<double>& t, double x, double y) const {
-  constexpr std::size_t kRestart = 64;  // samples per exact restart of the rotation
   const std::size_t n = t.size();
   std::vector<double> eta(n, 0.0);
   std::vector<double> phase0(components.size());
@@ -57,9 +58,8 @@ std::vector<double> WaveField::elevations(const std::vector<double>& t, double x
     const WaveComponent& c = components[k];
     phase0[k] = c.phase - c.k * (x * std::cos(c.heading) + y * std::sin(c.heading));
   }
-  // block by block of kRestart samples, every component into the block
-  for (std::size_t m0 = 0; m0 < n; m0 += kRestart) {
-    const std::size_t m1 = std::min(n, m0 + kRestart);
+  // block by block of kRotationBlock samples, every component into the block
+  forEachRotationBlock(n, [&](std::size_t m0, std::size_t m1) {
     // evenly spaced within a few ulps (t[m] = t0 + m dt rounded)? then rotate, else cosines
     const double dt = m1 - m0 > 1 ? (t[m1 - 1] - t[m0]) / static_cast<double>(m1 - 1 - m0) : 0.0;
     bool even = true;
@@ -72,14 +72,10 @@ std::vector<double> WaveField::elevations(const std::vector<double>& t, double x
         for (std::size_t m = m0; m < m1; ++m) eta[m] += c.amplitude * std::cos(c.omega * t[m] + phase0[k]);
         continue;
       }
-      Complex rot = std::polar(c.amplitude, c.omega * t[m0] + phase0[k]);
-      const Complex step = std::polar(1.0, c.omega * dt);
-      for (std::size_t m = m0; m < m1; ++m) {
-        eta[m] += rot.real();
-        rot *= step;
-      }
+      rotateBlock(std::polar(c.amplitude, c.omega * t[m0] + phase0[k]), std::polar(1.0, c.omega * dt), m1 - m0,
+                  [&](std::size_t m, Complex rot) { eta[m0 + m] += rot.real(); });
     }
-  }
+  });
   for (std::size_t m = 0; m < n; ++m) eta[m] *= ramp(t[m]);
   return eta;
 }

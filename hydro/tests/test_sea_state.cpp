@@ -136,6 +136,43 @@ TEST(SeaState, TabulatedSumMatchesTheDirectSumWithinItsStatedError) {
   EXPECT_EQ(y, y0);
 }
 
+TEST(SeaState, DirectAndTabulatedSumsDriveTheSameChannels) {
+  // heave and pitch driven only (a head-sea vessel without surge): both paths hold the other four
+  // channels at exactly +0, and the direct sum equals an independent cosine sum in the driven ones
+  const std::vector<double> w = {0.4, 0.9, 1.7};
+  std::vector<Vec6c> A(3, Vec6c::Zero());
+  for (int k = 0; k < 3; ++k) {
+    A[static_cast<size_t>(k)](2) = std::polar(0.5 + k, 0.3 * k);
+    A[static_cast<size_t>(k)](4) = std::polar(0.01 * (k + 1), -0.7 * k);
+  }
+  const HarmonicSeries tab(w, A, 200.0), direct(w, A, 0.0);
+  ASSERT_TRUE(tab.tabulated());
+  ASSERT_FALSE(direct.tabulated());
+  for (const HarmonicSeries* s : {&tab, &direct}) {
+    ASSERT_EQ(s->drivenChannels(), 2);
+    EXPECT_EQ(s->drivenChannel(0), 2);
+    EXPECT_EQ(s->drivenChannel(1), 4);
+  }
+  for (double t : {0.0, 3.3, 57.1, 199.0, 250.0}) {
+    Vec6 y[2], yd[2], ydd[2];
+    tab.evaluate(t, &y[0], &yd[0], &ydd[0]);
+    direct.evaluate(t, &y[1], &yd[1], &ydd[1]);
+    for (int p = 0; p < 2; ++p)
+      for (int i : {0, 1, 3, 5}) {
+        EXPECT_EQ(y[p](i), 0.0);
+        EXPECT_FALSE(std::signbit(y[p](i)));
+        EXPECT_EQ(yd[p](i), 0.0);
+        EXPECT_EQ(ydd[p](i), 0.0);
+      }
+    for (int i : {2, 4}) {
+      double ref = 0.0;
+      for (int k = 0; k < 3; ++k) ref += std::abs(A[static_cast<size_t>(k)](i)) * std::cos(w[static_cast<size_t>(k)] * t + std::arg(A[static_cast<size_t>(k)](i)));
+      EXPECT_NEAR(y[1](i), ref, 1e-13) << t;
+      EXPECT_NEAR(y[0](i), ref, 1e-8) << t;
+    }
+  }
+}
+
 TEST(SeaState, RaisedCosineRampAndComponentMotion) {
   EXPECT_EQ(raisedCosineRamp(-1.0, 20.0).r, 0.0);
   EXPECT_EQ(raisedCosineRamp(25.0, 20.0).r, 1.0);
