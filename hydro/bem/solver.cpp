@@ -113,14 +113,18 @@ int quadPoints(const Panel& p, Vec3* x, double* w) {
 
 enum class Kind { Wave, Zero, Infinite };
 
-/// int_P G(x, xi) dS, its gradient in x and (if asked for) int_P grad_xi G dS, the gradient in the
-/// source point (the potential formulation's dipoles: D = n_P . gxi). Every Rankine-type term is a
-/// function of (evaluation point - xi), so its gxi is minus the gradient at the evaluation point;
-/// terms in z + zeta (the images in z = 0, the wave part) keep their z-derivative.
+/// int_P G(x, xi) dS, its gradient in x and (if asked for) the z-component of int_P grad_xi G dS, the
+/// gradient in the source point (the potential formulation's dipoles: D = n_P . grad_xi). Every term
+/// of G is a function of the horizontal offset x - xi, so the horizontal components of grad_xi are
+/// exactly minus those of grad (not stored: dipole() forms them); the vertical ones differ: a
+/// function of z - zeta has d/dzeta = -d/dz, one of z + zeta (the images in z = 0, the wave part, the
+/// bed's images of xi') d/dzeta = +d/dz, and the finite-depth correction its own dC/dzeta.
 struct Influence {
   cdouble s;
   Eigen::Matrix<cdouble, 3, 1> grad;
-  Eigen::Matrix<cdouble, 3, 1> gxi = Eigen::Matrix<cdouble, 3, 1>::Zero();
+  cdouble gzeta = 0.0;  ///< int_P dG/dzeta dS
+  /// int_P dG/dn_xi dS for the panel normal n (the dipole of Green's theorem)
+  cdouble dipole(const Vec3& n) const { return -grad.x() * n.x() - grad.y() * n.y() + gzeta * n.z(); }
 };
 
 /// The sea bed in the limits (finite depth h): the images m != 0 of the layer -h < z < 0, added to out.
@@ -142,7 +146,7 @@ void addBedImages(const Panel& p, const Vec3& x, bool infinite, double h, Influe
     const RankineIntegral b = rankine(p, Vec3(x.x(), x.y(), 2.0 * m * h - x.z()));
     out.s += sa * a.phi + sb * b.phi - (infinite ? 0.0 : p.area / (h * std::abs(m)));
     out.grad += (sa * a.grad + sb * Vec3(b.grad.x(), b.grad.y(), -b.grad.z())).cast<cdouble>();
-    if (xi) out.gxi -= (sa * a.grad + sb * b.grad).cast<cdouble>();
+    if (xi) out.gzeta -= sa * a.grad.z() + sb * b.grad.z();
   }
   // tails |m| >= M from the centroid: the vertical offsets d = z - zeta (images of xi) and z + zeta
   // (of xi'), the images at 2mh - d for m >= M and at -(2mh + d) for m <= -M
@@ -179,13 +183,9 @@ void addBedImages(const Panel& p, const Vec3& x, bool infinite, double h, Influe
   if (R > 0.0) {
     out.grad.x() += p.area * sR * dx / R;
     out.grad.y() += p.area * sR * dy / R;
-    if (xi) {
-      out.gxi.x() -= p.area * sR * dx / R;
-      out.gxi.y() -= p.area * sR * dy / R;
-    }
   }
   out.grad.z() += p.area * sz;
-  if (xi) out.gxi.z() += p.area * szeta;
+  if (xi) out.gzeta += p.area * szeta;
 }
 
 Influence influence(const Panel& p, const Vec3& x, Kind kind, double K, const FiniteDepthGreen* fd,
@@ -198,7 +198,7 @@ Influence influence(const Panel& p, const Vec3& x, Kind kind, double K, const Fi
   const Vec3 g2(r2.grad.x(), r2.grad.y(), -r2.grad.z());
   out.s = r1.phi + si * r2.phi;
   out.grad = (r1.grad + si * g2).cast<cdouble>();
-  if (xi) out.gxi = -(r1.grad + si * r2.grad).cast<cdouble>();
+  if (xi) out.gzeta = -(r1.grad.z() + si * r2.grad.z());
   if (kind != Kind::Wave) {
     if (std::isfinite(depth)) addBedImages(p, x, kind == Kind::Infinite, depth, out, xi);
     return out;
@@ -224,13 +224,9 @@ Influence influence(const Panel& p, const Vec3& x, Kind kind, double K, const Fi
       const cdouble gr = K2 * qw[q] * w.g_x / R;
       out.grad.x() += gr * dx;
       out.grad.y() += gr * dy;
-      if (xi) {
-        out.gxi.x() -= gr * dx;
-        out.gxi.y() -= gr * dy;
-      }
     }
     out.grad.z() += K2 * qw[q] * w.g;  // dGw/dY = Gw + 2/rho: the 2/rho part below, exactly
-    if (xi) out.gxi.z() += K2 * qw[q] * w.g;  // a function of z + zeta
+    if (xi) out.gzeta += K2 * qw[q] * w.g;  // a function of z + zeta
     if (fd) {  // finite depth: G = G_inf + C, C regular
       const FiniteDepthCorrection c = fd->eval(R, x.z(), qx[q].z());
       out.s += qw[q] * c.c;
@@ -240,18 +236,11 @@ Influence influence(const Panel& p, const Vec3& x, Kind kind, double K, const Fi
         out.grad.y() += gr * dy;
       }
       out.grad.z() += qw[q] * c.c_z;
-      if (xi) {  // C is symmetric in (z, zeta): dC/dzeta (R, z, zeta) = dC/dz (R, zeta, z)
-        if (R > 0.0) {
-          const cdouble gr = qw[q] * c.c_R / R;
-          out.gxi.x() -= gr * dx;
-          out.gxi.y() -= gr * dy;
-        }
-        out.gxi.z() += qw[q] * c.c_zeta;
-      }
+      if (xi) out.gzeta += qw[q] * c.c_zeta;  // C is symmetric in (z, zeta): dC/dzeta (R, z, zeta) = dC/dz (R, zeta, z)
     }
   }
   out.grad.z() += 2.0 * K * r2.phi;  // K^2 (2 / (K r')) integrated exactly
-  if (xi) out.gxi.z() += 2.0 * K * r2.phi;
+  if (xi) out.gzeta += 2.0 * K * r2.phi;
   return out;
 }
 
@@ -298,7 +287,7 @@ struct System {
           const Panel& pj = img[m][j];
           const Influence f = influence(pj, pi.centroid, kind, K, fd, depth, potential);
           s[m] = f.s;
-          d[m] = potential ? f.gxi.x() * pj.normal.x() + f.gxi.y() * pj.normal.y() + f.gxi.z() * pj.normal.z()
+          d[m] = potential ? f.dipole(pj.normal)
                            : f.grad.x() * pi.normal.x() + f.grad.y() * pi.normal.y() + f.grad.z() * pi.normal.z();
         }
         for (int c = 0; c < nc; ++c) {
@@ -449,6 +438,25 @@ Eigen::Matrix<cdouble, 6, 6> radiationIntegrals(const System& sys, const std::ve
   return F;
 }
 
+/// The incident wave's potential at x (exp(-i w t), unit amplitude, heading (cos beta, sin beta) = (cb, sb),
+/// wavenumber k, depth opts.depth): -i g / w cosh k(z + h) / cosh kh e^{i k (x cb + y sb)} (deep water
+/// e^{kz}), and, if dn is given, its derivative along the normal n.
+cdouble incidentWave(const Vec3& x, double omega, double k, const BemOptions& opts, double cb, double sb,
+                     cdouble* dn = nullptr, const Vec3* n = nullptr) {
+  const cdouble I(0.0, 1.0);
+  // cosh k(z + h) / cosh kh and its z-derivative / k, overflow-free (deep water: e^{kz})
+  double ch = std::exp(k * x.z()), sh = ch;
+  if (std::isfinite(opts.depth)) {
+    const double eb = std::exp(-k * (x.z() + 2.0 * opts.depth)), e2 = 1.0 + std::exp(-2.0 * k * opts.depth);
+    ch = (ch + eb) / e2;
+    sh = (sh - eb) / e2;
+  }
+  const cdouble e = std::exp(I * k * (x.x() * cb + x.y() * sb));
+  const cdouble ph = -I * opts.g / omega * ch * e;
+  if (dn) *dn = ph * (I * k * cb * n->x() + I * k * sb * n->y()) + (-I * opts.g / omega * sh * e) * k * n->z();
+  return ph;
+}
+
 }  // namespace
 
 BemFrequencyResult solveFrequency(const PanelMesh& mesh, double omega, const std::vector<double>& headings,
@@ -495,27 +503,14 @@ BemFrequencyResult solveFrequency(const PanelMesh& mesh, double omega, const std
     for (int m = 0; m < ni; ++m)
       for (int i = 0; i < sys.nb; ++i) {
         const Panel& p = sys.img[m][i];
-        const Vec3& x = p.centroid;
-        // cosh k(z + h) / cosh kh and its z-derivative / k, overflow-free (deep water: e^{kz})
-        double ch = std::exp(k * x.z()), sh = ch;
-        if (finite) {
-          const double eb = std::exp(-k * (x.z() + 2.0 * opts.depth)), e2 = 1.0 + std::exp(-2.0 * k * opts.depth);
-          ch = (ch + eb) / e2;
-          sh = (sh - eb) / e2;
-        }
-        const cdouble ph = -I * opts.g / omega * ch * std::exp(I * k * (x.x() * cb + x.y() * sb));
-        pI[m](i) = ph;
-        dI[m](i) = ph * (I * k * cb * p.normal.x() + I * k * sb * p.normal.y()) +
-                   (-I * opts.g / omega * sh * std::exp(I * k * (x.x() * cb + x.y() * sb))) * k * p.normal.z();
+        pI[m](i) = incidentWave(p.centroid, omega, k, opts, cb, sb, &dI[m](i), &p.normal);
       }
-    // potential formulation with lid: the incident potential at the lid centroids too (z = 0: no depth factor)
+    // potential formulation with lid: the incident potential at the lid centroids too (z = 0: the depth
+    // factor is 1)
     std::vector<CVec> pL(ni, CVec(n - sys.nb));
     if (sys.potential)
       for (int m = 0; m < ni; ++m)
-        for (int i = sys.nb; i < n; ++i) {
-          const Vec3& x = sys.img[m][i].centroid;
-          pL[m](i - sys.nb) = -I * opts.g / omega * std::exp(I * k * (x.x() * cb + x.y() * sb));
-        }
+        for (int i = sys.nb; i < n; ++i) pL[m](i - sys.nb) = incidentWave(sys.img[m][i].centroid, omega, k, opts, cb, sb);
     std::vector<CVec> phiD(ni, CVec::Zero(sys.nb));  // the diffraction potential (potential formulation: total, below)
     for (int c = 0; c < nc; ++c) {
       CMat rhs = CMat::Zero(n, 1);
