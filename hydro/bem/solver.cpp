@@ -1,6 +1,7 @@
 // Panel solver: assembly of the influence matrices per symmetry class, LU, forces (solver.hpp).
 #include "hydro/bem/solver.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <ctime>
@@ -78,10 +79,6 @@ Vec6 modeNormal(const Panel& p, const Vec3& ref) {
   n.tail<3>() = (p.centroid - ref).cross(p.normal);
   return n;
 }
-
-/// Parity of mode k under x -> -x (px) and y -> -y (py).
-constexpr int kPx[6] = {-1, 1, 1, 1, -1, -1};
-constexpr int kPy[6] = {1, -1, 1, -1, 1, -1};
 
 /// Quadrature points of a panel: centroid, or 4 (quad: 2x2 Gauss on the bilinear map) / 3 (triangle).
 int quadPoints(const Panel& p, Vec3* x, double* w) {
@@ -244,6 +241,19 @@ Influence influence(const Panel& p, const Vec3& x, Kind kind, double K, const Fi
   return out;
 }
 
+/// The potential formulation's lid rows are stored times this factor (System::assemble).
+constexpr double kLidRowScale = -0.5;
+
+/// Matrices reused from one problem to the next on one thread (solveFrequencies): a dense system of
+/// VolturnUS-S is 122 MB per class, and a fresh allocation per frequency costs its page faults again.
+struct Workspace {
+  std::vector<CMat> S, M;  // per class
+};
+
+/// Parity of mode k under x -> -x (px) and y -> -y (py).
+constexpr int kPx[6] = {-1, 1, 1, 1, -1, -1};
+constexpr int kPy[6] = {1, -1, 1, -1, 1, -1};
+
 /// The assembled and factorised system of one problem (frequency or limit).
 struct System {
   const PanelMesh& mesh;
@@ -251,16 +261,22 @@ struct System {
   std::vector<std::vector<Panel>> img;  // [image][panel]
   std::vector<int> rows;                // panels used (body, plus lid if used)
   int nb = 0;                           // body panels among rows (first)
-  std::vector<CMat> S, M;               // per class
+  std::vector<CMat>& S;                 // per class: int G dS (sources only: the potential formulation
+                                        // needs S only times the normal velocities, radT below)
+  std::vector<CMat>& M;                 // per class: the system matrix
+  std::vector<std::vector<int>> modes;  // per class: the radiation modes of the class
+  std::vector<CMat> radT;               // potential: per class -(S V_n)^T, (modes x rows), in assemble
   std::vector<Eigen::PartialPivLU<CMat>> lu;  // per class, factorised on first solve
   std::vector<bool> factored;
   int rhs_per_class = 6;  // right-hand sides expected per class: LU pays off beyond ~n / 120
   BemOptions::LinearSolver linear_solver = BemOptions::LinearSolver::Auto;
   bool potential = false;  // Green's theorem (M = 2 pi I - D, unknown phi) instead of sources
   double depth = std::numeric_limits<double>::infinity();  // the limits' sea bed (the wave kind: in fd)
+  Vec3 ref = Vec3::Zero();  // reference point of the rotational modes
   double t_assembly = 0.0, t_solve = 0.0, c_assembly = 0.0, c_solve = 0.0;  // wall, thread CPU
+  int gmres_iterations = 0;  // matrix-vector products of GMRES (all right-hand sides)
 
-  System(const PanelMesh& m, bool lid) : mesh(m), sym(m) {
+  System(const PanelMesh& m, bool lid, const Vec3& ref_point, Workspace& ws) : mesh(m), sym(m), S(ws.S), M(ws.M), ref(ref_point) {
     for (int i = 0; i < m.size(); ++i)
       if (!m.panels[i].lid) rows.push_back(i);
     nb = static_cast<int>(rows.size());
@@ -270,15 +286,37 @@ struct System {
     img.resize(sym.n());
     for (int k = 0; k < sym.n(); ++k)
       for (int i : rows) img[k].push_back(mirrored(m.panels[i], sym.images[k][0], sym.images[k][1]));
+    modes.resize(sym.classes.size());
+    for (size_t c = 0; c < sym.classes.size(); ++c)
+      for (int k = 0; k < 6; ++k)
+        if ((!m.isx || kPx[k] == sym.classes[c][0]) && (!m.isy || kPy[k] == sym.classes[c][1])) modes[c].push_back(k);
   }
 
   void assemble(Kind kind, double K, const FiniteDepthGreen* fd = nullptr) {
     const double t0 = now(), c0 = cpuNow();
     const int n = static_cast<int>(rows.size()), nc = static_cast<int>(sym.classes.size());
-    S.assign(nc, CMat(n, n));
-    M.assign(nc, CMat(n, n));
+    S.resize(nc);
+    M.resize(nc);
+    for (int c = 0; c < nc; ++c) {  // resize keeps the storage of an equal size (no copy, no new pages)
+      M[c].resize(n, n);
+      if (!potential) S[c].resize(n, n);
+    }
     lu.assign(nc, Eigen::PartialPivLU<CMat>());
     factored.assign(nc, false);
+    // potential formulation: the radiation right-hand sides -sum_j S_ij V_n,j summed here, column by
+    // column, instead of storing S (vnT: the body panels' mode normals of each class, modes x nb)
+    std::vector<Eigen::MatrixXd> vnT(nc);
+    radT.assign(nc, CMat());
+    if (potential)
+      for (int c = 0; c < nc; ++c) {
+        const int nm = static_cast<int>(modes[c].size());
+        vnT[c].resize(nm, nb);
+        for (int j = 0; j < nb; ++j) {
+          const Vec6 nn = modeNormal(img[0][j], ref);
+          for (int q = 0; q < nm; ++q) vnT[c](q, j) = nn(modes[c][q]);
+        }
+        radT[c] = CMat::Zero(nm, n);
+      }
     for (int j = 0; j < n; ++j)  // column-major fill
       for (int i = 0; i < n; ++i) {
         const Panel& pi = img[0][i];
@@ -296,13 +334,23 @@ struct System {
             sc += sym.eps[c][m] * s[m];
             dc += sym.eps[c][m] * d[m];
           }
-          S[c](i, j) = sc;
           if (potential) {  // body rows: 2 pi phi_i - sum_j D_ij phi_j (D_ii: the flat panel's own solid
             // angle is 0); lid rows (extended equation, Lee, Newman & Zhu 1996): -4 pi phi'_i - sum_j D_ij phi_j,
             // phi' the dipole density on the lid (normal +z), whose D_ij = K S_ij (G_zeta = K G on zeta = 0)
-            M[c](i, j) = (i == j ? (i < nb ? 2.0 * kPi : -4.0 * kPi) : 0.0) - dc;
+            // The lid rows are stored times -1/2 (kLidRowScale; their right-hand sides too), so that every
+            // row has 2 pi on the diagonal: GMRES then sees one cluster of eigenvalues instead of two.
+            const double rs = i < nb ? 1.0 : kLidRowScale;
+            M[c](i, j) = rs * ((i == j ? (i < nb ? 2.0 * kPi : -4.0 * kPi) : 0.0) - dc);
+            if (j < nb) {
+              const int nm = static_cast<int>(vnT[c].rows());
+              cdouble* r = radT[c].data() + static_cast<size_t>(i) * nm;
+              const double* v = vnT[c].data() + static_cast<size_t>(j) * nm;
+              const cdouble ssc = rs * sc;
+              for (int q = 0; q < nm; ++q) r[q] -= ssc * v[q];
+            }
             continue;
           }
+          S[c](i, j) = sc;
           // body rows: the fluid-side limit (-2 pi sigma); lid rows: dphi/dz = 0 approached from
           // inside the body, where the source sheet and its image on z = 0 give +4 pi sigma
           M[c](i, j) = dc + (i == j ? (i < nb ? -2.0 * kPi : 4.0 * kPi) : 0.0);
@@ -315,76 +363,150 @@ struct System {
   /// Solves for every right-hand side of class c (columns of rhs); returns phi on the body rows
   /// (potential formulation: the solution itself; sources: S sigma).
   /// Restarted GMRES on the dense matrix (second-kind equations: a few tens of iterations) when
-  /// the right-hand sides are few, as radiation plus a few headings; dense LU (factorised once)
-  /// when many, or when GMRES does not converge.
+  /// the right-hand sides are few, as radiation plus a few headings, all right-hand sides at once
+  /// (one pass over the matrix per iteration serves all: the product is memory-bound); dense LU
+  /// (factorised once) when many, or for the right-hand sides where GMRES does not converge.
   CMat solve(int c, const CMat& rhs) {
     const double t0 = now(), c0 = cpuNow();
     const int n = static_cast<int>(rhs.rows());
-    CMat sigma(n, rhs.cols());
-    for (int q = 0; q < rhs.cols(); ++q) {
-      const bool iterative =
-          !factored[c] && (linear_solver == BemOptions::LinearSolver::GMRES ||
-                           (linear_solver == BemOptions::LinearSolver::Auto && 40.0 * 8.0 * rhs_per_class < 8.0 / 3.0 * n));
-      if (!(iterative && gmres(M[c], rhs.col(q), sigma.col(q)))) {
+    CMat sigma = CMat::Zero(n, rhs.cols());
+    const bool iterative =
+        !factored[c] && (linear_solver == BemOptions::LinearSolver::GMRES ||
+                         (linear_solver == BemOptions::LinearSolver::Auto && 40.0 * 8.0 * rhs_per_class < 8.0 / 3.0 * n));
+    std::vector<bool> done(rhs.cols(), false);
+    if (iterative) done = gmres(M[c], rhs, sigma, gmres_iterations);
+    for (int q = 0; q < rhs.cols(); ++q)
+      if (!done[q]) {
         if (!factored[c]) {
           lu[c].compute(M[c]);
           factored[c] = true;
         }
         sigma.col(q) = lu[c].solve(rhs.col(q));
       }
-    }
     CMat phi = potential ? CMat(sigma.topRows(nb)) : CMat(S[c].topRows(nb) * sigma);
     t_solve += now() - t0;
     c_solve += cpuNow() - c0;
     return phi;
   }
 
-  /// GMRES(m) with Givens rotations, zero initial guess; true if |r| <= tol |b|.
-  static bool gmres(const CMat& A, const CVec& b, Eigen::Ref<CVec> x, double tol = 1e-10, int m = 60, int restarts = 4) {
-    const int n = static_cast<int>(b.size());
-    const double bn = b.norm();
-    x.setZero();
-    if (bn == 0.0) return true;
-    CMat V(n, m + 1);
-    CMat H = CMat::Zero(m + 1, m);
-    CVec g(m + 1), cs(m), sn(m);
-    for (int r = 0; r < restarts; ++r) {
-      const CVec res = b - A * x;
-      double beta = res.norm();
-      if (beta <= tol * bn) return true;
-      V.col(0) = res / beta;
-      g.setZero();
-      g(0) = beta;
-      int k = 0;
-      for (; k < m; ++k) {
-        CVec w = A * V.col(k);
-        for (int i = 0; i <= k; ++i) {  // modified Gram-Schmidt
-          H(i, k) = V.col(i).dot(w);
-          w -= H(i, k) * V.col(i);
-        }
-        H(k + 1, k) = w.norm();
-        if (std::abs(H(k + 1, k)) > 0.0) V.col(k + 1) = w / H(k + 1, k);
-        for (int i = 0; i < k; ++i) {  // apply the previous rotations
-          const cdouble t = std::conj(cs(i)) * H(i, k) + std::conj(sn(i)) * H(i + 1, k);
-          H(i + 1, k) = -sn(i) * H(i, k) + cs(i) * H(i + 1, k);
-          H(i, k) = t;
-        }
-        const double den = std::sqrt(std::norm(H(k, k)) + std::norm(H(k + 1, k)));
-        cs(k) = H(k, k) / den;
-        sn(k) = H(k + 1, k) / den;
-        H(k, k) = den;
-        H(k + 1, k) = 0.0;
-        g(k + 1) = -sn(k) * g(k);
-        g(k) = std::conj(cs(k)) * g(k);
-        if (std::abs(g(k + 1)) <= tol * bn) {
-          ++k;
-          break;
-        }
-      }
-      const CVec y = H.topLeftCorner(k, k).triangularView<Eigen::Upper>().solve(g.head(k));
-      x += V.leftCols(k) * y;
+  /// W = A V for a few columns V: one pass over A (by blocks of rows, the block of W in cache), where
+  /// a product per column reads A once per column; Eigen's general product packs A anew per call.
+  static void multiply(const CMat& A, const CMat& V, CMat& W) {
+    const int n = static_cast<int>(A.rows()), p = static_cast<int>(V.cols());
+    if (p == 1) {
+      W.col(0).noalias() = A * V.col(0);
+      return;
     }
-    return (b - A * x).norm() <= tol * bn;
+    W.setZero(n, p);
+    constexpr int kBlock = 256;
+    for (int r0 = 0; r0 < n; r0 += kBlock) {
+      const int len = std::min(kBlock, n - r0);
+      for (int j = 0; j < static_cast<int>(A.cols()); ++j) {
+        const auto a = A.col(j).segment(r0, len);
+        for (int t = 0; t < p; ++t) W.col(t).segment(r0, len).noalias() += V(j, t) * a;
+      }
+    }
+  }
+
+  /// GMRES(m) with Givens rotations, zero initial guess, for every column of B at once (independent
+  /// Krylov spaces; the products with A batched over the columns still iterating); done[q] if
+  /// |r_q| <= tol |b_q|. `products` counts the matrix-vector products.
+  static std::vector<bool> gmres(const CMat& A, const CMat& B, CMat& X, int& products, double tol = 1e-10, int m = 60,
+                                 int restarts = 4) {
+    const int n = static_cast<int>(B.rows()), p = static_cast<int>(B.cols());
+    X.setZero(n, p);
+    std::vector<bool> done(p, false);
+    std::vector<double> bn(p);
+    std::vector<int> active;  // columns not known to have converged
+    for (int q = 0; q < p; ++q) {
+      bn[q] = B.col(q).norm();
+      if (bn[q] == 0.0) done[q] = true;
+      else active.push_back(q);
+    }
+    std::vector<CMat> V(p), H(p);
+    std::vector<CVec> g(p), cs(p), sn(p);
+    std::vector<int> kq(p, 0);
+    // the explicit residuals B - A X of the given columns (X = 0 on the first cycle: B itself)
+    auto residuals = [&](const std::vector<int>& cols, bool zero) {
+      CMat R(n, cols.size());
+      if (zero) {
+        for (size_t t = 0; t < cols.size(); ++t) R.col(t) = B.col(cols[t]);
+        return R;
+      }
+      CMat Xa(n, cols.size());
+      for (size_t t = 0; t < cols.size(); ++t) Xa.col(t) = X.col(cols[t]);
+      multiply(A, Xa, R);
+      products += static_cast<int>(cols.size());
+      for (size_t t = 0; t < cols.size(); ++t) R.col(t) = B.col(cols[t]) - R.col(t);
+      return R;
+    };
+    for (int r = 0; r < restarts && !active.empty(); ++r) {
+      const CMat R = residuals(active, r == 0);
+      std::vector<int> cyc;  // columns in this cycle's Arnoldi process
+      for (size_t t = 0; t < active.size(); ++t) {
+        const int q = active[t];
+        const double beta = R.col(t).norm();
+        if (beta <= tol * bn[q]) {
+          done[q] = true;
+          continue;
+        }
+        V[q].resize(n, m + 1);
+        H[q] = CMat::Zero(m + 1, m);
+        g[q] = CVec::Zero(m + 1);
+        cs[q].resize(m);
+        sn[q].resize(m);
+        V[q].col(0) = R.col(t) / beta;
+        g[q](0) = beta;
+        kq[q] = 0;
+        cyc.push_back(q);
+      }
+      std::vector<int> ran = cyc;  // to update after the cycle
+      active.clear();
+      for (int q : cyc) active.push_back(q);
+      for (int k = 0; k < m && !cyc.empty(); ++k) {
+        CMat Vb(n, cyc.size()), W(n, cyc.size());
+        for (size_t t = 0; t < cyc.size(); ++t) Vb.col(t) = V[cyc[t]].col(k);
+        multiply(A, Vb, W);
+        products += static_cast<int>(cyc.size());
+        std::vector<int> next;
+        for (size_t t = 0; t < cyc.size(); ++t) {
+          const int q = cyc[t];
+          CMat& Hq = H[q];
+          CVec w = W.col(t);
+          for (int i = 0; i <= k; ++i) {  // modified Gram-Schmidt
+            Hq(i, k) = V[q].col(i).dot(w);
+            w -= Hq(i, k) * V[q].col(i);
+          }
+          Hq(k + 1, k) = w.norm();
+          if (std::abs(Hq(k + 1, k)) > 0.0) V[q].col(k + 1) = w / Hq(k + 1, k);
+          for (int i = 0; i < k; ++i) {  // apply the previous rotations
+            const cdouble tt = std::conj(cs[q](i)) * Hq(i, k) + std::conj(sn[q](i)) * Hq(i + 1, k);
+            Hq(i + 1, k) = -sn[q](i) * Hq(i, k) + cs[q](i) * Hq(i + 1, k);
+            Hq(i, k) = tt;
+          }
+          const double den = std::sqrt(std::norm(Hq(k, k)) + std::norm(Hq(k + 1, k)));
+          cs[q](k) = Hq(k, k) / den;
+          sn[q](k) = Hq(k + 1, k) / den;
+          Hq(k, k) = den;
+          Hq(k + 1, k) = 0.0;
+          g[q](k + 1) = -sn[q](k) * g[q](k);
+          g[q](k) = std::conj(cs[q](k)) * g[q](k);
+          kq[q] = k + 1;
+          if (!(std::abs(g[q](k + 1)) <= tol * bn[q])) next.push_back(q);
+        }
+        cyc = next;
+      }
+      for (int q : ran) {
+        const int k = kq[q];
+        const CVec y = H[q].topLeftCorner(k, k).triangularView<Eigen::Upper>().solve(g[q].head(k));
+        X.col(q) += V[q].leftCols(k) * y;
+      }
+    }
+    if (!active.empty()) {  // after the last cycle: the explicit residuals
+      const CMat R = residuals(active, false);
+      for (size_t t = 0; t < active.size(); ++t) done[active[t]] = R.col(t).norm() <= tol * bn[active[t]];
+    }
+    return done;
   }
 };
 
@@ -399,26 +521,32 @@ void checkRef(const PanelMesh& mesh, const BemOptions& o) {
           throw std::invalid_argument("bem: the mesh reaches the sea bed (z <= -depth)");
 }
 
-/// Radiation: phi_k on every image of every body panel, [image][k](panel).
-std::vector<std::array<CVec, 6>> radiation(System& sys, const Vec3& ref) {
+/// Radiation: phi_k on every image of every body panel, [image][k](panel). With `extra` (per class,
+/// further right-hand sides: the diffraction problems), those are solved in the same call (one GMRES
+/// pass over the matrix serves all), their solutions on the body rows in (*extra_phi)[class].
+std::vector<std::array<CVec, 6>> radiation(System& sys, const std::vector<CMat>* extra = nullptr,
+                                           std::vector<CMat>* extra_phi = nullptr) {
   const int nc = static_cast<int>(sys.sym.classes.size()), n = static_cast<int>(sys.rows.size());
   std::vector<std::array<CVec, 6>> phi(sys.sym.n());
+  if (extra_phi) extra_phi->assign(nc, CMat());
   for (int c = 0; c < nc; ++c) {
-    std::vector<int> modes;
-    for (int k = 0; k < 6; ++k) {
-      const bool ok = (!sys.mesh.isx || kPx[k] == sys.sym.classes[c][0]) && (!sys.mesh.isy || kPy[k] == sys.sym.classes[c][1]);
-      if (ok) modes.push_back(k);
+    const std::vector<int>& modes = sys.modes[c];
+    const int nm = static_cast<int>(modes.size()), ne = extra ? static_cast<int>((*extra)[c].cols()) : 0;
+    if (nm + ne == 0) continue;
+    CMat rhs = CMat::Zero(n, nm + ne);
+    if (sys.potential) {
+      rhs.leftCols(nm) = sys.radT[c].transpose();  // -sum_j S_ij (dphi/dn)_j, summed in assemble
+    } else {
+      for (int i = 0; i < sys.nb; ++i) {
+        const Vec6 nn = modeNormal(sys.img[0][i], sys.ref);
+        for (int q = 0; q < nm; ++q) rhs(i, q) = nn(modes[q]);
+      }
     }
-    if (modes.empty()) continue;
-    CMat rhs = CMat::Zero(n, static_cast<int>(modes.size()));
-    for (int i = 0; i < sys.nb; ++i) {
-      const Vec6 nn = modeNormal(sys.img[0][i], ref);
-      for (size_t q = 0; q < modes.size(); ++q) rhs(i, q) = nn(modes[q]);
-    }
-    if (sys.potential) rhs = -(sys.S[c] * rhs).eval();  // -sum_j S_ij (dphi/dn)_j
+    if (ne > 0) rhs.rightCols(ne) = (*extra)[c];
     const CMat p = sys.solve(c, rhs);
     for (int m = 0; m < sys.sym.n(); ++m)
-      for (size_t q = 0; q < modes.size(); ++q) phi[m][modes[q]] = sys.sym.eps[c][m] * p.col(q);
+      for (int q = 0; q < nm; ++q) phi[m][modes[q]] = sys.sym.eps[c][m] * p.col(q);
+    if (extra_phi) (*extra_phi)[c] = p.rightCols(ne);
   }
   return phi;
 }
@@ -457,14 +585,13 @@ cdouble incidentWave(const Vec3& x, double omega, double k, const BemOptions& op
   return ph;
 }
 
-}  // namespace
-
-BemFrequencyResult solveFrequency(const PanelMesh& mesh, double omega, const std::vector<double>& headings,
-                                  const BemOptions& opts) {
+/// solveFrequency with the matrices of ws (reused between frequencies on one thread).
+BemFrequencyResult solveFrequencyIn(Workspace& ws, const PanelMesh& mesh, double omega, const std::vector<double>& headings,
+                                    const BemOptions& opts) {
   checkRef(mesh, opts);
   if (!(omega > 0.0)) throw std::invalid_argument("bem: omega must be > 0");
   const double K = omega * omega / opts.g;
-  System sys(mesh, opts.use_lid);
+  System sys(mesh, opts.use_lid, opts.ref, ws);
   sys.potential = opts.formulation == BemOptions::Formulation::Potential;
   sys.rhs_per_class = 3 + static_cast<int>(headings.size());
   sys.linear_solver = opts.linear_solver;
@@ -487,23 +614,20 @@ BemFrequencyResult solveFrequency(const PanelMesh& mesh, double omega, const std
   sys.assemble(Kind::Wave, K, fd.get());
   BemFrequencyResult res;
   res.omega = omega;
-  const auto phi = radiation(sys, opts.ref);
-  const auto F = radiationIntegrals(sys, phi, opts.ref);
-  // F = -i w rho int phi_j n_k = i w A - B (exp(-i w t)): A = -rho Re, B = -w rho Im
-  res.A = -opts.rho * F.real();
-  res.B = -omega * opts.rho * F.imag();
 
-  // diffraction and Haskind, per heading
+  // the diffraction problems' right-hand sides, per heading and class, solved with the radiation
   const int nc = static_cast<int>(sys.sym.classes.size()), n = static_cast<int>(sys.rows.size()), ni = sys.sym.n();
+  const int nh = static_cast<int>(headings.size());
   const cdouble I(0.0, 1.0);
-  for (double beta : headings) {
-    const double cb = std::cos(beta), sb = std::sin(beta);
-    // incident potential and its normal derivative on every image of every body panel
-    std::vector<CVec> pI(ni, CVec(sys.nb)), dI(ni, CVec(sys.nb));
+  // incident potential and its normal derivative on every image of every body panel, [heading][image]
+  std::vector<std::vector<CVec>> pI(nh, std::vector<CVec>(ni, CVec(sys.nb))), dI = pI;
+  std::vector<CMat> diffRhs(nc, CMat::Zero(n, nh));
+  for (int h = 0; h < nh; ++h) {
+    const double cb = std::cos(headings[h]), sb = std::sin(headings[h]);
     for (int m = 0; m < ni; ++m)
       for (int i = 0; i < sys.nb; ++i) {
         const Panel& p = sys.img[m][i];
-        pI[m](i) = incidentWave(p.centroid, omega, k, opts, cb, sb, &dI[m](i), &p.normal);
+        pI[h][m](i) = incidentWave(p.centroid, omega, k, opts, cb, sb, &dI[h][m](i), &p.normal);
       }
     // potential formulation with lid: the incident potential at the lid centroids too (z = 0: the depth
     // factor is 1)
@@ -511,33 +635,42 @@ BemFrequencyResult solveFrequency(const PanelMesh& mesh, double omega, const std
     if (sys.potential)
       for (int m = 0; m < ni; ++m)
         for (int i = sys.nb; i < n; ++i) pL[m](i - sys.nb) = incidentWave(sys.img[m][i].centroid, omega, k, opts, cb, sb);
-    std::vector<CVec> phiD(ni, CVec::Zero(sys.nb));  // the diffraction potential (potential formulation: total, below)
     for (int c = 0; c < nc; ++c) {
-      CMat rhs = CMat::Zero(n, 1);
       for (int i = 0; i < sys.nb; ++i) {
         cdouble v = 0.0;  // sources: the normal velocity -dphi_I/dn; potential: 4 pi phi_I (total potential)
-        for (int m = 0; m < ni; ++m) v += sys.sym.eps[c][m] * (sys.potential ? 4.0 * kPi * pI[m](i) : -dI[m](i));
-        rhs(i, 0) = v / static_cast<double>(ni);
+        for (int m = 0; m < ni; ++m) v += sys.sym.eps[c][m] * (sys.potential ? 4.0 * kPi * pI[h][m](i) : -dI[h][m](i));
+        diffRhs[c](i, h) = v / static_cast<double>(ni);
       }
       if (sys.potential)  // lid rows: the interior representation -4 pi phi_I, negated as the rows (assemble)
         for (int i = sys.nb; i < n; ++i) {
           cdouble v = 0.0;
           for (int m = 0; m < ni; ++m) v += sys.sym.eps[c][m] * 4.0 * kPi * pL[m](i - sys.nb);
-          rhs(i, 0) = v / static_cast<double>(ni);
+          diffRhs[c](i, h) = kLidRowScale * v / static_cast<double>(ni);
         }
-      const CMat p = sys.solve(c, rhs);
-      for (int m = 0; m < ni; ++m) phiD[m] += sys.sym.eps[c][m] * p.col(0);
     }
+  }
+  std::vector<CMat> diffPhi;
+  const auto phi = radiation(sys, &diffRhs, &diffPhi);
+  const auto F = radiationIntegrals(sys, phi, opts.ref);
+  // F = -i w rho int phi_j n_k = i w A - B (exp(-i w t)): A = -rho Re, B = -w rho Im
+  res.A = -opts.rho * F.real();
+  res.B = -omega * opts.rho * F.imag();
+
+  // excitation from diffraction and by Haskind, per heading
+  for (int h = 0; h < nh; ++h) {
+    std::vector<CVec> phiD(ni, CVec::Zero(sys.nb));  // the diffraction potential (potential formulation: total, below)
+    for (int c = 0; c < nc; ++c)
+      for (int m = 0; m < ni; ++m) phiD[m] += sys.sym.eps[c][m] * diffPhi[c].col(h);
     if (sys.potential)
-      for (int m = 0; m < ni; ++m) phiD[m] -= pI[m];
+      for (int m = 0; m < ni; ++m) phiD[m] -= pI[h][m];
     CVec6 X = CVec6::Zero(), XH = CVec6::Zero();
     for (int m = 0; m < ni; ++m)
       for (int i = 0; i < sys.nb; ++i) {
         const Panel& p = sys.img[m][i];
         const Vec6 nn = modeNormal(p, opts.ref);
-        for (int k = 0; k < 6; ++k) {
-          X(k) += (pI[m](i) + phiD[m](i)) * nn(k) * p.area;
-          XH(k) += (pI[m](i) * nn(k) - phi[m][k](i) * dI[m](i)) * p.area;
+        for (int q = 0; q < 6; ++q) {
+          X(q) += (pI[h][m](i) + phiD[m](i)) * nn(q) * p.area;
+          XH(q) += (pI[h][m](i) * nn(q) - phi[m][q](i) * dI[h][m](i)) * p.area;
         }
       }
     // exp(-i w t): F = -i w rho int phi n; WAMIT's exp(+i w t) amplitude is the conjugate
@@ -548,16 +681,26 @@ BemFrequencyResult solveFrequency(const PanelMesh& mesh, double omega, const std
   res.seconds_solve = sys.t_solve;
   res.cpu_seconds_assembly = sys.c_assembly;
   res.cpu_seconds_solve = sys.c_solve;
+  res.gmres_products = sys.gmres_iterations;
   return res;
+}
+
+}  // namespace
+
+BemFrequencyResult solveFrequency(const PanelMesh& mesh, double omega, const std::vector<double>& headings,
+                                  const BemOptions& opts) {
+  Workspace ws;
+  return solveFrequencyIn(ws, mesh, omega, headings, opts);
 }
 
 Mat6 limitAddedMass(const PanelMesh& mesh, bool infinite, const BemOptions& opts) {
   checkRef(mesh, opts);
-  System sys(mesh, false);
+  Workspace ws;
+  System sys(mesh, false, opts.ref, ws);
   sys.potential = opts.formulation == BemOptions::Formulation::Potential;
   sys.depth = opts.depth;
   sys.assemble(infinite ? Kind::Infinite : Kind::Zero, 0.0);
-  const auto phi = radiation(sys, opts.ref);
+  const auto phi = radiation(sys);
   // with exp(-i w t) and a real potential: F = i w A  => A = -rho int phi n
   return -opts.rho * radiationIntegrals(sys, phi, opts.ref).real();
 }
@@ -570,11 +713,12 @@ std::vector<BemFrequencyResult> solveFrequencies(const PanelMesh& mesh, const st
   std::mutex mu;
   std::exception_ptr error;
   auto work = [&] {
+    Workspace ws;  // this thread's matrices, reused from one frequency to the next
     for (;;) {
       const size_t k = next++;
       if (k >= omegas.size()) return;
       try {
-        BemFrequencyResult r = solveFrequency(mesh, omegas[k], headings, opts);
+        BemFrequencyResult r = solveFrequencyIn(ws, mesh, omegas[k], headings, opts);
         std::lock_guard<std::mutex> lock(mu);
         out[k] = std::move(r);
         if (progress) progress(static_cast<int>(k), out[k]);

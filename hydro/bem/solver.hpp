@@ -81,6 +81,7 @@ struct BemFrequencyResult {
   double seconds_solve = 0.0;          ///< wall time of the LU factorisations and solves
   double cpu_seconds_assembly = 0.0;   ///< CPU time of the assembly (its thread; finite depth: with the tables)
   double cpu_seconds_solve = 0.0;      ///< CPU time of the solves (its thread)
+  int gmres_products = 0;              ///< matrix-vector products of GMRES (all classes and right-hand sides)
 };
 
 /// Radiation (six modes) and diffraction (headings in rad, from +x towards +y, direction of
