@@ -48,8 +48,8 @@ V2 thetaIntegrals(double X, double Y, const V2& struve) {
   return {2.0 / kPi * r[0] - 2.0 * eY * struve[0], 2.0 / kPi * r[1] - 2.0 * eY * struve[1]};
 }
 
-WaveGreen assemble(double X, double Y, double F0, double F0x, double J0, double J1) {
-  const double rho = std::hypot(X, Y);
+// rho = sqrt(X^2 + Y^2) (X, Y of order 1-100: no overflow; glibc's hypot cost 12 % of an assembly)
+WaveGreen assemble(double X, double Y, double rho, double F0, double F0x, double J0, double J1) {
   const double eY = std::exp(Y);
   WaveGreen w;
   w.g = cdouble(2.0 * F0, 2.0 * kPi * eY * J0);
@@ -61,8 +61,9 @@ WaveGreen assemble(double X, double Y, double F0, double F0x, double J0, double 
 // ---- the table ----
 struct Axis {  // piecewise uniform: [0, b1] step h1, then (b1, b2] step h2; coordinate s >= 0
   double b1, h1, b2, h2;
+  double r1, r2;  // 1 / h1, 1 / h2
   int n1, n;  // nodes of the first segment (incl. 0) - 1 == intervals; total nodes
-  Axis(double b1_, double h1_, double b2_, double h2_) : b1(b1_), h1(h1_), b2(b2_), h2(h2_) {
+  Axis(double b1_, double h1_, double b2_, double h2_) : b1(b1_), h1(h1_), b2(b2_), h2(h2_), r1(1.0 / h1_), r2(1.0 / h2_) {
     n1 = static_cast<int>(std::lround(b1 / h1));
     n = n1 + static_cast<int>(std::lround((b2 - b1) / h2)) + 1;
   }
@@ -72,8 +73,7 @@ struct Axis {  // piecewise uniform: [0, b1] step h1, then (b1, b2] step h2; coo
     int i = s < b1 ? static_cast<int>(s / h1) : n1 + static_cast<int>((s - b1) / h2);
     i = std::clamp(i - 1, 0, n - 4);
     if (i + 3 <= n1 || i >= n1) {  // the 4 nodes in one uniform segment: the cubic weights in closed form
-      const double h = i >= n1 ? h2 : h1;
-      const double u = (s - node(i + 1)) / h;  // nodes at -1, 0, 1, 2
+      const double u = (s - node(i + 1)) * (i >= n1 ? r2 : r1);  // nodes at -1, 0, 1, 2
       w[0] = -u * (u - 1.0) * (u - 2.0) / 6.0;
       w[1] = (u + 1.0) * (u - 1.0) * (u - 2.0) / 2.0;
       w[2] = -(u + 1.0) * u * (u - 2.0) / 2.0;
@@ -100,7 +100,7 @@ struct Table {
   Axis ax{4.0, 0.05, kGreenTableXMax, 0.25};
   Axis ay{2.0, 0.05, -kGreenTableYMin, 0.3};  // s = -Y
   int nbx, nby;
-  std::vector<double> f1, f2;  // [iy * nx + ix]
+  std::vector<V2> f;           // [iy * nx + ix]: the regular parts of F0 and dF0/dX side by side (one cache line per stencil row)
   std::vector<double> j0, j1;  // [ix]
   std::vector<V2> struve;      // [ix]
   std::unique_ptr<std::once_flag[]> built;
@@ -109,8 +109,7 @@ struct Table {
     nbx = (nx + kBx - 1) / kBx;
     nby = (ny + kBy - 1) / kBy;
     built.reset(new std::once_flag[static_cast<size_t>(nbx) * nby]);
-    f1.resize(static_cast<size_t>(nx) * ny);
-    f2.resize(f1.size());
+    f.resize(static_cast<size_t>(nx) * ny);
     j0.resize(nx);
     j1.resize(nx);
     struve.resize(nx);
@@ -129,8 +128,7 @@ struct Table {
         if (X == 0.0 && Y == 0.0) X = 1e-7;  // the regular parts' limits at the origin
         const double rho = std::sqrt(X * X + Y * Y);
         const V2 r = thetaIntegrals(X, Y, struve[ix]);
-        f1[static_cast<size_t>(iy) * nx + ix] = r[0] + std::log(rho - Y);
-        f2[static_cast<size_t>(iy) * nx + ix] = r[1] + X / (rho * (rho - Y));
+        f[static_cast<size_t>(iy) * nx + ix] = {r[0] + std::log(rho - Y), r[1] + X / (rho * (rho - Y))};
       }
     }
   }
@@ -149,7 +147,9 @@ Table& table() {
 }  // namespace
 
 cdouble expE1(cdouble z) {
-  const double az = std::abs(z);
+  // moduli by sqrt(norm) (no overflow for the arguments here; glibc's hypot behind std::abs was a tenth of
+  // the table's build time); compared squared where only a comparison is needed
+  const double az = std::sqrt(std::norm(z));
   if (az == 0.0) return {HUGE_VAL, 0.0};
   if (az <= 2.0 || (az + z.real() < 8.0 && az < 40.0)) {
     // E1 = -gamma - ln z - sum_{n>=1} (-z)^n / (n n!)
@@ -158,7 +158,7 @@ cdouble expE1(cdouble z) {
       term *= -z / static_cast<double>(n);
       const cdouble add = term / static_cast<double>(n);
       sum += add;
-      if (std::abs(add) < 1e-17 * std::abs(sum)) break;
+      if (std::norm(add) < 1e-34 * std::norm(sum)) break;
     }
     const cdouble logz = std::log(z.imag() == 0.0 ? cdouble(z.real(), +0.0) : z);
     return std::exp(z) * (-kEuler - logz - sum);
@@ -174,7 +174,7 @@ cdouble expE1(cdouble z) {
       c = b + an / c;
       const cdouble del = c * d;
       h *= del;
-      if (std::abs(del - 1.0) < 1e-15) break;
+      if (std::norm(del - 1.0) < 1e-30) break;
     }
     return h;
   }
@@ -182,17 +182,17 @@ cdouble expE1(cdouble z) {
   cdouble term = 1.0 / z, sum = term;
   for (int k = 1; k < 60; ++k) {
     const cdouble next = term * (-static_cast<double>(k)) / z;
-    if (std::abs(next) > std::abs(term)) break;
+    if (std::norm(next) > std::norm(term)) break;
     term = next;
     sum += term;
-    if (std::abs(term) < 1e-17 * std::abs(sum)) break;
+    if (std::norm(term) < 1e-34 * std::norm(sum)) break;
   }
   return sum;
 }
 
 WaveGreen waveGreenDirect(double X, double Y) {
   const V2 r = thetaIntegrals(X, Y, struveParts(X));
-  return assemble(X, Y, r[0], r[1], std::cyl_bessel_j(0.0, X), std::cyl_bessel_j(1.0, X));
+  return assemble(X, Y, std::sqrt(X * X + Y * Y), r[0], r[1], std::cyl_bessel_j(0.0, X), std::cyl_bessel_j(1.0, X));
 }
 
 WaveGreen waveGreen(double X, double Y) {
@@ -204,12 +204,11 @@ WaveGreen waveGreen(double X, double Y) {
   const int nx = t.ax.n;
   double f1 = 0.0, f2 = 0.0, j0 = 0.0, j1 = 0.0;
   for (int b = 0; b < 4; ++b) {
-    const double* r1 = &t.f1[static_cast<size_t>(iy + b) * nx + ix];
-    const double* r2 = &t.f2[static_cast<size_t>(iy + b) * nx + ix];
+    const V2* r = &t.f[static_cast<size_t>(iy + b) * nx + ix];
     double s1 = 0.0, s2 = 0.0;
     for (int a = 0; a < 4; ++a) {
-      s1 += wx[a] * r1[a];
-      s2 += wx[a] * r2[a];
+      s1 += wx[a] * r[a][0];
+      s2 += wx[a] * r[a][1];
     }
     f1 += wy[b] * s1;
     f2 += wy[b] * s2;
@@ -221,7 +220,7 @@ WaveGreen waveGreen(double X, double Y) {
   const double rho = std::sqrt(X * X + Y * Y);
   const double F0 = f1 - std::log(rho - Y);
   const double F0x = f2 - X / (rho * (rho - Y));
-  return assemble(X, Y, F0, F0x, j0, j1);
+  return assemble(X, Y, rho, F0, F0x, j0, j1);
 }
 
 namespace {
