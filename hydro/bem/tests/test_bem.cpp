@@ -5,7 +5,9 @@
 
 #include <cmath>
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
+#include <limits>
 
 #include "hydro/bem/green.hpp"
 #include "hydro/bem/green_finite.hpp"
@@ -439,4 +441,39 @@ TEST(BemPotential, FiniteDepthBedImagesAndCorrection) {
   const BemFrequencyResult s = solveFrequency(m, ws, {0.0}, o);
   for (int d : {0, 2}) EXPECT_NEAR(std::abs(s.X[0](d) - s.X_haskind[0](d)), 0.0, 1e-2 * std::abs(s.X[0](d))) << d;
   EXPECT_NEAR(s.A(0, 4), s.A(4, 0), 3e-3 * s.A(0, 0));
+}
+
+TEST(BemPotential, LidUnderSymmetryAndInFiniteDepth) {
+  // The lid rows under ISX = ISY = 1: the quarter 6 x 6 with its lid (18 lid panels, 4 images) is the same
+  // discrete problem as the whole 6 x 24 hemisphere with the whole lid (72 lid panels, no symmetry): A, B,
+  // both headings' excitation to 1e-8, at the heave irregular frequency (K a = 2.5, where the lid acts) in
+  // deep water and in h = 3 a (the finite-depth correction and incident wave on the lid rows).
+  BemOptions o = hemiOptions();
+  o.formulation = BemOptions::Formulation::Potential;
+  const PanelMesh quarter = hemisphereMesh(1.0, 6, 6, true, true), whole = hemisphereMesh(1.0, 6, 24, false, true);
+  const PanelMesh bare = hemisphereMesh(1.0, 6, 6, true, false);
+  const double w = std::sqrt(2.5 * o.g);
+  for (double h : {std::numeric_limits<double>::infinity(), 3.0}) {
+    o.depth = h;
+    const BemFrequencyResult q = solveFrequency(quarter, w, {0.0, 0.7}, o), f = solveFrequency(whole, w, {0.0, 0.7}, o);
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j) {
+        EXPECT_NEAR(q.A(i, j), f.A(i, j), 1e-8 * f.A(0, 0)) << h << " " << i << " " << j;
+        EXPECT_NEAR(q.B(i, j), f.B(i, j), 1e-8 * f.B(0, 0)) << h << " " << i << " " << j;
+      }
+    for (int b = 0; b < 2; ++b)
+      for (int m = 0; m < 6; ++m)
+        EXPECT_NEAR(std::abs(q.X[b](m) - f.X[b](m)), 0.0, 1e-8 * std::abs(f.X[b](2))) << h << " " << b << " " << m;
+    if (std::isinf(h)) continue;
+    // in h = 3 a the lid still removes the irregular frequency: the heave Haskind relation against the
+    // diffraction (the lid rows' right-hand side with the depth) with and without the lid; in deep water on
+    // 8 x 8 (LidRemovesIrregularFrequencyWithoutLowFrequencyBias) 1.4 % with, 21 % without: the lid's error
+    // is the discretisation's, an order of magnitude below the irregular frequency's
+    const BemFrequencyResult nb = solveFrequency(bare, w, {0.0}, o);
+    const double el = std::abs(q.X[0](2) - q.X_haskind[0](2)) / std::abs(q.X[0](2)),
+                 en = std::abs(nb.X[0](2) - nb.X_haskind[0](2)) / std::abs(nb.X[0](2));
+    std::printf("h = 3 a, K a = 2.5, 6 x 6: heave Haskind against diffraction %.4f with the lid, %.4f without\n", el, en);
+    EXPECT_LT(el, 0.25 * en);
+    EXPECT_GT(en, 0.1);
+  }
 }
