@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <future>
 #include <iostream>
 #include <limits>
 #include <numbers>
@@ -80,7 +81,7 @@ int hydroBem(int argc, char** argv) {
        "irregular-frequency lid: auto (the mesh's, else built) or none")
       ("formulation", po::value<std::string>()->default_value("potential"),
        "source (source distribution) or potential (Green's theorem for the potential, as WAMIT's low-order method; the lid by the extended equation, as its IRR = 1)")
-      ("jobs", po::value<int>()->default_value(1), "frequencies solved at once (threads)");
+      ("jobs", po::value<int>()->default_value(1), "frequencies solved at once (threads; with 2 or more, the zero- and infinite-frequency limits at once too)");
   po::variables_map vm;
   if (!parseCommandLine(argc, argv, opts, "mesh", 1, vm)) return kOk;
   if (!vm.count("mesh")) throw UsageError("missing MESH (a WAMIT low-order .gdf file)");
@@ -176,7 +177,16 @@ int hydroBem(int argc, char** argv) {
   const bool bar = isatty(2) != 0;
   const auto t0 = std::chrono::steady_clock::now();
   int done = 0;
-  const Mat6 A0 = bem::limitAddedMass(mesh, false, o), Ainf = bem::limitAddedMass(mesh, true, o);
+  // the two limits (one system each, no lid) at once when two or more jobs are allowed
+  Mat6 A0, Ainf;
+  if (jobs >= 2) {
+    auto inf = std::async(std::launch::async, [&] { return bem::limitAddedMass(mesh, true, o); });
+    A0 = bem::limitAddedMass(mesh, false, o);
+    Ainf = inf.get();
+  } else {
+    A0 = bem::limitAddedMass(mesh, false, o);
+    Ainf = bem::limitAddedMass(mesh, true, o);
+  }
   const auto res = bem::solveFrequencies(mesh, omegas, headings, o, [&](int, const bem::BemFrequencyResult& r) {
     ++done;
     double hask = 0.0;

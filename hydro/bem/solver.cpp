@@ -709,14 +709,20 @@ std::vector<BemFrequencyResult> solveFrequencies(const PanelMesh& mesh, const st
                                                  const std::vector<double>& headings, const BemOptions& opts,
                                                  const BemProgress& progress) {
   std::vector<BemFrequencyResult> out(omegas.size());
+  // the highest frequencies first: they cost the most (4-point wave quadrature on more pairs, more GMRES
+  // iterations), so the last frequency a thread picks up is a cheap one (less idle time at the end)
+  std::vector<size_t> order(omegas.size());
+  for (size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return omegas[a] > omegas[b]; });
   std::atomic<size_t> next{0};
   std::mutex mu;
   std::exception_ptr error;
   auto work = [&] {
     Workspace ws;  // this thread's matrices, reused from one frequency to the next
     for (;;) {
-      const size_t k = next++;
-      if (k >= omegas.size()) return;
+      const size_t q = next++;
+      if (q >= omegas.size()) return;
+      const size_t k = order[q];
       try {
         BemFrequencyResult r = solveFrequencyIn(ws, mesh, omegas[k], headings, opts);
         std::lock_guard<std::mutex> lock(mu);

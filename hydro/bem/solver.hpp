@@ -104,8 +104,9 @@ Mat6 limitAddedMass(const PanelMesh& mesh, bool infinite, const BemOptions& opts
 /// Progress of solveFrequencies: index of the frequency done, results so far are valid for it.
 using BemProgress = std::function<void(int index, const BemFrequencyResult&)>;
 
-/// solveFrequency over omegas, opts.jobs threads (one frequency per thread at a time); the
-/// callback is called (serialised) as each frequency finishes. Results in the order of omegas.
+/// solveFrequency over omegas, opts.jobs threads (one frequency per thread at a time, the highest
+/// frequencies first: the costliest, so the threads finish together); the callback is called
+/// (serialised) as each frequency finishes. Results in the order of omegas.
 std::vector<BemFrequencyResult> solveFrequencies(const PanelMesh& mesh, const std::vector<double>& omegas,
                                                  const std::vector<double>& headings, const BemOptions& opts,
                                                  const BemProgress& progress = {});
