@@ -224,9 +224,10 @@ void FiniteDepthGreen::build(Table& t, const std::vector<Term>& ts, double r_max
 
 namespace {
 int stencil(double s, double h, int n, double w[4]) {
-  int i = static_cast<int>(std::floor(s / h)) - 1;
+  const double t = s / h;  // one division (s >= -1e-9 h here: floor and truncation give the same clamped i)
+  int i = static_cast<int>(t) - 1;
   i = std::clamp(i, 0, n - 4);
-  const double u = s / h - (i + 1);  // nodes at -1, 0, 1, 2
+  const double u = t - (i + 1);  // nodes at -1, 0, 1, 2
   w[0] = -u * (u - 1.0) * (u - 2.0) / 6.0;
   w[1] = (u + 1.0) * (u - 1.0) * (u - 2.0) / 2.0;
   w[2] = -(u + 1.0) * u * (u - 2.0) / 2.0;
