@@ -389,8 +389,10 @@ struct System {
     return phi;
   }
 
-  /// W = A V for a few columns V: one pass over A (by blocks of rows, the block of W in cache), where
-  /// a product per column reads A once per column; Eigen's general product packs A anew per call.
+  /// W = A V for a few columns V: one sequential pass over A (column by column, W's columns in cache) per
+  /// group of up to 8 columns of V, where a product per column reads A once per column. Eigen's general
+  /// product packs A anew per call; row blocks of 256 (4 KB pieces of each column, a page apart) ran 1.7x
+  /// slower than this streaming order (VolturnUS-S: 1.1 -> 0.63 s of solve per frequency).
   static void multiply(const CMat& A, const CMat& V, CMat& W) {
     const int n = static_cast<int>(A.rows()), p = static_cast<int>(V.cols());
     if (p == 1) {
@@ -398,12 +400,12 @@ struct System {
       return;
     }
     W.setZero(n, p);
-    constexpr int kBlock = 256;
-    for (int r0 = 0; r0 < n; r0 += kBlock) {
-      const int len = std::min(kBlock, n - r0);
+    constexpr int kGroup = 8;  // 8 columns of W: 354 KB for n = 2766, in L2
+    for (int t0 = 0; t0 < p; t0 += kGroup) {
+      const int t1 = std::min(p, t0 + kGroup);
       for (int j = 0; j < static_cast<int>(A.cols()); ++j) {
-        const auto a = A.col(j).segment(r0, len);
-        for (int t = 0; t < p; ++t) W.col(t).segment(r0, len).noalias() += V(j, t) * a;
+        const auto a = A.col(j);
+        for (int t = t0; t < t1; ++t) W.col(t).noalias() += V(j, t) * a;
       }
     }
   }
