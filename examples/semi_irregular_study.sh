@@ -18,11 +18,8 @@ out="${1:?usage: examples/semi_irregular_study.sh OUT [SEEDS] [JOBS]}"
 seeds="${2:-20}"
 jobs="${3:-2}"
 mkdir -p "$out"
-# the sweep resolves the scenario's relative file paths against the working directory and its cases
-# against their own directory: a copy of the scenario with the database's absolute path
-sed "s|^\(  database: *\)\.\./|\1$here/|" "$here/examples/rig_semi.yaml" > "$out/rig_semi.yaml"
 start=$(date +%s)
-"$heavesim" sweep "$out/rig_semi.yaml" --param waves.hs=4,6,8 --param waves.tp=10,12,14 \
+"$heavesim" sweep "$here/examples/rig_semi.yaml" --param waves.hs=4,6,8 --param waves.tp=10,12,14 \
   --param "waves.seed=1:$seeds:1" --set waves.type=irregular --set simulation.duration=900 \
   --set ahc.enabled=true --set friction.enabled=true --no-plots --quiet --out "$out" --jobs "$jobs"
 wall=$(($(date +%s) - start))
