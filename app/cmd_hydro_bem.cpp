@@ -193,9 +193,9 @@ int hydroBem(int argc, char** argv) {
     for (size_t b = 0; b < r.X.size(); ++b)
       hask = std::max(hask, (r.X[b] - r.X_haskind[b]).cwiseAbs().maxCoeff() / std::max(1e-300, r.X[b].cwiseAbs().maxCoeff()));
     std::snprintf(buf, sizeof buf,
-                  "omega %.4f rad/s: assembly %.2f s, solve %.2f s wall (CPU %.2f s, %.2f s; %d GMRES products); asymmetry A %.2e B %.2e; "
+                  "omega %.4f rad/s: assembly %.2f s, solve %.2f s wall (CPU %.2f s, %.2f s; %d GMRES products, %d LU solves); asymmetry A %.2e B %.2e; "
                   "Haskind vs diffraction %.2e\n",
-                  r.omega, r.seconds_assembly, r.seconds_solve, r.cpu_seconds_assembly, r.cpu_seconds_solve, r.gmres_products, maxAsymmetry(r.A),
+                  r.omega, r.seconds_assembly, r.seconds_solve, r.cpu_seconds_assembly, r.cpu_seconds_solve, r.gmres_products, r.lu_columns, maxAsymmetry(r.A),
                   maxAsymmetry(r.B), hask);
     log << buf;
     if (bar) {

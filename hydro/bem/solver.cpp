@@ -11,6 +11,7 @@
 #include <cmath>
 #include <mutex>
 #include <stdexcept>
+#include <string>
 #include <thread>
 
 #include "hydro/bem/green.hpp"
@@ -270,11 +271,13 @@ struct System {
   std::vector<bool> factored;
   int rhs_per_class = 6;  // right-hand sides expected per class: LU pays off beyond ~n / 120
   BemOptions::LinearSolver linear_solver = BemOptions::LinearSolver::Auto;
+  int gmres_restart = 60, gmres_cycles = 4;  // BemOptions
   bool potential = false;  // Green's theorem (M = 2 pi I - D, unknown phi) instead of sources
   double depth = std::numeric_limits<double>::infinity();  // the limits' sea bed (the wave kind: in fd)
   Vec3 ref = Vec3::Zero();  // reference point of the rotational modes
   double t_assembly = 0.0, t_solve = 0.0, c_assembly = 0.0, c_solve = 0.0;  // wall, thread CPU
   int gmres_iterations = 0;  // matrix-vector products of GMRES (all right-hand sides)
+  int lu_columns = 0;        // right-hand sides solved by the dense LU (GMRES not used or not converged)
 
   System(const PanelMesh& m, bool lid, const Vec3& ref_point, Workspace& ws) : mesh(m), sym(m), S(ws.S), M(ws.M), ref(ref_point) {
     for (int i = 0; i < m.size(); ++i)
@@ -374,7 +377,7 @@ struct System {
         !factored[c] && (linear_solver == BemOptions::LinearSolver::GMRES ||
                          (linear_solver == BemOptions::LinearSolver::Auto && 40.0 * 8.0 * rhs_per_class < 8.0 / 3.0 * n));
     std::vector<bool> done(rhs.cols(), false);
-    if (iterative) done = gmres(M[c], rhs, sigma, gmres_iterations);
+    if (iterative) done = gmres(M[c], rhs, sigma, gmres_iterations, 1e-10, gmres_restart, gmres_cycles);
     for (int q = 0; q < rhs.cols(); ++q)
       if (!done[q]) {
         if (!factored[c]) {
@@ -382,7 +385,12 @@ struct System {
           factored[c] = true;
         }
         sigma.col(q) = lu[c].solve(rhs.col(q));
+        ++lu_columns;
       }
+    // a singular or non-finite influence matrix: no silent NaN in A, B, X
+    if (!sigma.allFinite())
+      throw std::runtime_error("bem: the panel equations have no finite solution (symmetry class " + std::to_string(c) +
+                               "; a singular or non-finite influence matrix: check the mesh)");
     CMat phi = potential ? CMat(sigma.topRows(nb)) : CMat(S[c].topRows(nb) * sigma);
     t_solve += now() - t0;
     c_solve += cpuNow() - c0;
@@ -597,6 +605,8 @@ BemFrequencyResult solveFrequencyIn(Workspace& ws, const PanelMesh& mesh, double
   sys.potential = opts.formulation == BemOptions::Formulation::Potential;
   sys.rhs_per_class = 3 + static_cast<int>(headings.size());
   sys.linear_solver = opts.linear_solver;
+  sys.gmres_restart = opts.gmres_restart;
+  sys.gmres_cycles = opts.gmres_cycles;
   const bool finite = std::isfinite(opts.depth);
   const double k = finite ? waveNumber(K, opts.depth) : K;  // wavenumber of the incident wave, 1/m
   std::unique_ptr<FiniteDepthGreen> fd;
@@ -684,6 +694,7 @@ BemFrequencyResult solveFrequencyIn(Workspace& ws, const PanelMesh& mesh, double
   res.cpu_seconds_assembly = sys.c_assembly;
   res.cpu_seconds_solve = sys.c_solve;
   res.gmres_products = sys.gmres_iterations;
+  res.lu_columns = sys.lu_columns;
   return res;
 }
 

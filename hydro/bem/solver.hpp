@@ -53,6 +53,10 @@ struct BemOptions {
   /// Linear solver per symmetry class: Auto = GMRES when the right-hand sides are few (6 modes and
   /// fewer than ~n/120 - 3 headings, n the system size), dense LU otherwise; or forced.
   enum class LinearSolver { Auto, LU, GMRES } linear_solver = LinearSolver::Auto;
+  /// GMRES: Krylov dimension per cycle and cycles (relative residual 1e-10); a right-hand side not
+  /// converged within them is solved by dense LU (counted in BemFrequencyResult::lu_columns).
+  int gmres_restart = 60;
+  int gmres_cycles = 4;
   /// Green's theorem for the potential (direct, the default: hydro/bem/README.md, "Default") or source
   /// distribution (indirect); both use the mesh's lid panels (if use_lid) for the irregular
   /// frequencies, each by its own extended equation.
@@ -82,6 +86,7 @@ struct BemFrequencyResult {
   double cpu_seconds_assembly = 0.0;   ///< CPU time of the assembly (its thread; finite depth: with the tables)
   double cpu_seconds_solve = 0.0;      ///< CPU time of the solves (its thread)
   int gmres_products = 0;              ///< matrix-vector products of GMRES (all classes and right-hand sides)
+  int lu_columns = 0;                  ///< right-hand sides solved by dense LU (GMRES not chosen, or not converged)
 };
 
 /// Radiation (six modes) and diffraction (headings in rad, from +x towards +y, direction of

@@ -205,6 +205,18 @@ TEST(BemSolver, GmresEqualsDenseLu) {
   EXPECT_LT((lu.A - it.A).cwiseAbs().maxCoeff(), 1e-8 * lu.A.cwiseAbs().maxCoeff());
   EXPECT_LT((lu.B - it.B).cwiseAbs().maxCoeff(), 1e-8 * lu.B.cwiseAbs().maxCoeff());
   EXPECT_LT((lu.X[0] - it.X[0]).cwiseAbs().maxCoeff(), 1e-8 * lu.X[0].cwiseAbs().maxCoeff());
+  EXPECT_EQ(it.lu_columns, 0);
+  EXPECT_GT(it.gmres_products, 0);
+  EXPECT_GT(lu.lu_columns, 0);
+  EXPECT_EQ(lu.gmres_products, 0);
+  // GMRES cut short (2 products per cycle, 1 cycle): every right-hand side it leaves goes to the LU, same result
+  o.gmres_restart = 2;
+  o.gmres_cycles = 1;
+  const BemFrequencyResult cut = solveFrequency(m, w, {0.3}, o);
+  EXPECT_GT(cut.lu_columns, 0);
+  EXPECT_LT((lu.A - cut.A).cwiseAbs().maxCoeff(), 1e-8 * lu.A.cwiseAbs().maxCoeff());
+  EXPECT_LT((lu.B - cut.B).cwiseAbs().maxCoeff(), 1e-8 * lu.B.cwiseAbs().maxCoeff());
+  EXPECT_LT((lu.X[0] - cut.X[0]).cwiseAbs().maxCoeff(), 1e-8 * lu.X[0].cwiseAbs().maxCoeff());
 }
 
 TEST(BemFiniteDepth, LimitsAgainstSphereBetweenWalls) {
