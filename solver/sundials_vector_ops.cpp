@@ -6,7 +6,9 @@
 // (solver/CMakeLists.txt) so that no multiply-add is fused. What changes is speed: the library is
 // built for the baseline x86-64 (scalar SSE2 code here), these loops are vectorised for the build
 // machine, and the fused operations (linear combination, scale-add-multi) make one pass over
-// memory instead of one per vector. The one reduction, the weighted sum of squares behind
+// memory instead of one per vector; the linear combination does, element by element, what the
+// library's generic N_VLinearCombination did (the serial vector's fused operations are off by
+// default: z = c0 x0, then z += ci xi in order), also for two vectors. The one reduction, the weighted sum of squares behind
 // N_VWrmsNorm, is summed in 16 interleaved partial sums (a fixed order, independent of alignment)
 // instead of one serial chain: equal to the library's to rounding (a few ulps), not bitwise.
 #include <algorithm>
@@ -175,10 +177,6 @@ int linearCombination(int nvec, double* c, N_Vector* X, N_Vector z) {
   if (nvec < 1) return -1;
   if (nvec == 1) {
     scale(c[0], X[0], z);
-    return 0;
-  }
-  if (nvec == 2) {
-    linearSum(c[0], X[0], c[1], X[1], z);
     return 0;
   }
   const long n = length(z);

@@ -371,16 +371,20 @@ TEST(SundialsVectorOps, EqualTheLibrarysSerialOperations) {
     EXPECT_LE(std::abs(fast_norm - lib_norm), 8.0 * std::numeric_limits<double>::epsilon() * lib_norm) << n;
     EXPECT_LE(std::abs(N_VWSqrSumLocal(F(0), F(1)) - N_VWSqrSumLocal_Serial(L(0), L(1))),
               16.0 * std::numeric_limits<double>::epsilon() * N_VWSqrSumLocal_Serial(L(0), L(1)));
-    // fused: z = sum c_k X_k with X[0] = z (c0 = 1 or not) and z distinct, 1..5 vectors
+    // fused: z = sum c_k X_k with X[0] = z (c0 = 1 or not) and z distinct, 1..5 vectors, also
+    // c1 = +-c0 (where N_VLinearSum's special cases would round differently), against the library's
+    // path that CVODE took before (a serial vector's fused operations are off: the generic
+    // N_VLinearCombination, a scale and then one linear sum per vector)
     double c[kVec] = {1.0, -0.37, 2.5, -1.0, 0.61, 1.7};
     for (int nvec = 1; nvec <= 5; ++nvec)
-      for (int mode = 0; mode < 3; ++mode) {
+      for (int mode = 0; mode < 5; ++mode) {
         reset();
         c[0] = mode == 1 ? 1.0 : 0.83;
+        c[1] = mode == 3 ? c[0] : mode == 4 ? -c[0] : -0.37;
         N_Vector XL[kVec], XF[kVec];
         for (int k = 0; k < nvec; ++k) XL[k] = L(k), XF[k] = F(k);
-        const int z = mode == 2 ? 5 : 0;
-        N_VLinearCombination_Serial(nvec, c, XL, L(z));
+        const int z = mode == 2 || mode == 4 ? 5 : 0;
+        N_VLinearCombination(nvec, c, XL, L(z));
         N_VLinearCombination(nvec, c, XF, F(z));
         EXPECT_TRUE(same(L(z), F(z))) << "linear combination nvec " << nvec << " mode " << mode;
       }
