@@ -587,13 +587,6 @@ Scenario parseScenario(const InputNode& root, const std::string& base_dir) {
 
 namespace {
 std::string directoryOf(const std::string& path) { return std::filesystem::path(path).parent_path().string(); }
-
-/// `text` as a YAML single-quoted scalar.
-std::string yamlQuoted(const std::string& text) {
-  std::string q = "'";
-  for (char c : text) q += c == '\'' ? std::string("''") : std::string(1, c);
-  return q + "'";
-}
 }  // namespace
 
 InputNode withAbsoluteFilePaths(const InputNode& root, const std::string& base_dir, const std::string& name) {
@@ -662,7 +655,7 @@ std::string scenarioYaml(const Scenario& s) {
        "  mode: " << s.platform_mode << "            # prescribed: heave = RAO x wave | hydrodynamic: floating platform body\n"
        "  heave_rao: " << fmt(r.platform.heave_rao) << "          # platform heave amplitude / wave amplitude, m/m (prescribed)\n"
        "  rao_period: " << fmt(r.platform.rao_period) << "            # wave period heave_rao was given for, s (warning at another period)\n"
-       "  rao_file: " << (r.platform.rao_file.empty() ? std::string("none") : r.platform.rao_file)
+       "  rao_file: " << (r.platform.rao_file.empty() ? std::string("none") : yamlQuoted(r.platform.rao_file))
     << "           # prescribed: 6-DOF RAO table (CSV of heavesim hydro rao; path relative to this file) | none: heave_rao\n"
        "  phase: " << fmt(r.platform.phase) << "                 # rad (heave_rao: of the heave; rao_file, hydrodynamic: of the wave)\n"
        "  ramp_duration: " << fmt(r.platform.ramp_duration) << "        # smooth start of the motion (hydrodynamic: of the wave), s\n"
@@ -675,9 +668,9 @@ std::string scenarioYaml(const Scenario& s) {
     << "  # free DOFs, the others held (heavesim platform, hydro rao; the rig: all six)\n"
        "  hydrostatics: " << (r.hydrodynamic.hydrostatics == HydrostaticsModel::Linear ? "linear" : "nonlinear")
     << "       # hydrodynamic: linear | nonlinear (hull mesh)\n"
-       "  database: " << (r.hydrodynamic.database.empty() ? "bundled" : r.hydrodynamic.database)
+       "  database: " << (r.hydrodynamic.database.empty() ? std::string("bundled") : yamlQuoted(r.hydrodynamic.database))
     << "        # hydrodynamic: WAMIT .1 (.3, .hst beside it) | bundled (VolturnUS-S)\n"
-       "  mesh: " << (r.hydrodynamic.hull_mesh.empty() ? "bundled" : r.hydrodynamic.hull_mesh)
+       "  mesh: " << (r.hydrodynamic.hull_mesh.empty() ? std::string("bundled") : yamlQuoted(r.hydrodynamic.hull_mesh))
     << "            # hydrodynamic, nonlinear hydrostatics: hull .gdf | bundled\n"
     << platformBodyYaml(r.hydrodynamic) <<
        "waves:\n"

@@ -34,7 +34,7 @@ TEST(CliRaoFile, HydroRaoTableDrivesTheRigAndThePlatform) {
   ASSERT_EQ(r.code, 0) << r.output;
   const auto s = readJson(dir / "run" / "summary.json");
   EXPECT_GT(s["platform_heave_amplitude_m"].get<double>(), 0.1);
-  EXPECT_NE(readText(dir / "run" / "scenario.yaml").find("rao_file: " + table), std::string::npos);
+  EXPECT_NE(readText(dir / "run" / "scenario.yaml").find("rao_file: '" + table + "'"), std::string::npos);
   // the platform alone: the table's motion (no integration), its first harmonic the table's at 10 s
   r = run("platform --set platform.rao_file=" + table + kShort + " --out " + (dir / "platform").string());
   ASSERT_EQ(r.code, 0) << r.output;

@@ -164,7 +164,7 @@ std::string seaYaml(const SeaSpec& s) {
     << "             # irregular: lowest frequency, rad/s (auto: 0.5 x peak, within the database's range)\n"
        "  omega_max: " << (s.omega_max > 0.0 ? fmt(s.omega_max) : std::string("auto"))
     << "             # irregular, elevation_file: highest frequency, rad/s (auto: 5 x peak / all bins, within the database's range)\n"
-       "  elevation_file: " << (s.elevation_file.empty() ? std::string("none") : s.elevation_file)
+       "  elevation_file: " << (s.elevation_file.empty() ? std::string("none") : yamlQuoted(s.elevation_file))
     << "        # elevation_file: CSV of t (s), elevation at the origin (m)\n";
   return o.str();
 }

@@ -14,7 +14,14 @@
 
 namespace heavesim {
 
+std::string yamlQuoted(const std::string& text) {
+  std::string q = "'";
+  for (char c : text) q += c == '\'' ? std::string("''") : std::string(1, c);
+  return q + "'";
+}
+
 std::string resolvePath(const std::string& value, const std::string& base_dir) {
+  if (value.empty()) return value;
   const std::filesystem::path p(value);
   const std::filesystem::path full = p.is_relative() && !base_dir.empty() ? std::filesystem::path(base_dir) / p : p;
   return std::filesystem::absolute(full).lexically_normal().string();
@@ -450,6 +457,8 @@ InputNode InputNode::withSettings(const std::vector<std::pair<std::string, std::
     for (size_t b = 0;;) {
       const size_t d = key.find('.', b);
       parts.push_back(key.substr(b, d == std::string::npos ? std::string::npos : d - b));
+      if (parts.back().empty())
+        throw InputError(option + " " + key + ": expected dot-separated non-empty keys (e.g. waves.amplitude)");
       if (d == std::string::npos) break;
       b = d + 1;
     }

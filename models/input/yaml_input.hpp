@@ -36,6 +36,9 @@ std::string truncateEcho(const std::string& text);
 /// written back (results' scenario.yaml, a sweep case's) reads the same file from anywhere.
 std::string resolvePath(const std::string& value, const std::string& base_dir);
 
+/// `text` as a YAML single-quoted scalar (reads back as `text` whatever it holds: ' #', ': ', ...).
+std::string yamlQuoted(const std::string& text);
+
 namespace detail {
 struct YamlDocument;  ///< the parsed tree (yaml_input.cpp)
 }

@@ -58,7 +58,7 @@ TEST(ScenarioRaoFile, LoadsRelativeToTheScenarioAndRoundTrips) {
   EXPECT_NEAR(std::abs(s.rig.platform.rao_table->at(2 * 3.14159265358979 / 10.0, 0.0)(2)), 0.1491, 1e-12);
   // the effective scenario names the absolute path and reads back anywhere
   const std::string yaml = scenarioYaml(s);
-  EXPECT_NE(yaml.find("rao_file: " + (dir() / "heave.csv").string()), std::string::npos);
+  EXPECT_NE(yaml.find("rao_file: '" + (dir() / "heave.csv").string() + "'"), std::string::npos);
   EXPECT_EQ(scenarioYaml(loadScenarioString(yaml, "effective.yaml")), yaml);
   EXPECT_NE(scenarioYaml(Scenario{}).find("rao_file: none"), std::string::npos);
 }

@@ -305,3 +305,16 @@ TEST(YamlInput, SettingsUnderAnAliasChangeThatPathOnly) {
   EXPECT_EQ(w["a"]["q"]["r"].asDouble(), 2.0);
   EXPECT_EQ(InputNode::loadString(w.toYaml(), "back")["c"].elements()[0]["q"]["r"].asDouble(), 2.0);
 }
+
+// An override's key path has no empty part (`--set .x`, `--param a..b`): refused naming the option.
+TEST(YamlInput, SettingsWithAnEmptyKeyPartAreRefused) {
+  const InputNode base = InputNode::loadString("a: {p: 1}\n", "s.yaml");
+  for (const char* key : {".p", "a..p", "a.", ""}) {
+    try {
+      (void)base.withSettings({{key, "2"}}, "s.yaml with --set", "--param");
+      ADD_FAILURE() << "accepted '" << key << "'";
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()), std::string("--param ") + key + ": expected dot-separated non-empty keys (e.g. waves.amplitude)");
+    }
+  }
+}
