@@ -113,11 +113,11 @@ int cmdSweep(int argc, char** argv) {
   o.jobs = vm["jobs"].as<int>();
   o.max_cases = vm["max-cases"].as<long>();
   if (o.max_cases < 1) throw UsageError("--max-cases: expected at least 1");
-  if (!o.scenario_text.empty())  // its relative paths are relative to its directory, as for run
-    parseScenario(InputNode::loadString(o.scenario_text, o.scenario.string()), o.scenario.parent_path().string());
-  o.validate_case = [](const std::string& yaml, const std::string& label) {
+  // each case as run would take it (the file with the --set and the case's --param values): the
+  // base alone is not checked (a --set or --param may mend it, as --set does for run)
+  o.validate_case = [](const InputNode& scenario, const std::string& label) {
     try {
-      loadScenarioString(yaml, label);
+      parseScenario(scenario);
     } catch (const InputError& e) {
       throw UsageError(std::string("nothing was run or written: ") + e.what());
     }

@@ -67,14 +67,16 @@ struct SettledScenario {
 /// (InputNode::withSettings), its relative file paths made absolute (the case file lives in its
 /// case directory). A value that is not YAML or a path through a non-map: UsageError naming the
 /// case and the --param.
-std::string caseScenario(const SettledScenario& settled, const SweepCase& c) {
-  std::string yaml;
+InputNode caseTree(const SettledScenario& settled, const SweepCase& c) {
   try {
-    yaml = withAbsoluteFilePaths(settled.tree.withSettings(c.values, settled.name, "--param"), settled.base_dir, settled.name)
-               .toYaml();
+    return withAbsoluteFilePaths(settled.tree.withSettings(c.values, settled.name, "--param"), settled.base_dir, settled.name);
   } catch (const InputError& e) {
     throw UsageError("nothing was run or written: " + caseLabel(c) + ": " + e.what());
   }
+}
+
+std::string caseScenario(const SettledScenario& settled, const SweepCase& c) {
+  const std::string yaml = caseTree(settled, c).toYaml();
   std::string header = "# heavesim sweep case " + std::to_string(c.index) + ":";
   for (const auto& v : c.values) header += " " + v.first + "=" + v.second;
   return header + "\n" + yaml;
@@ -87,8 +89,10 @@ void validateRequest(const SweepOptions& o, const SettledScenario& settled) {
     for (size_t b = 0; b < a; ++b)
       if (o.params[a].path == o.params[b].path)
         throw UsageError("--param " + o.params[a].path + ": the same path is swept twice (give all its values in one --param)");
+    // the same key, or one inside the other (--param waves={...} would drop --set waves.amplitude)
+    auto within = [](const std::string& inner, const std::string& outer) { return inner.rfind(outer + ".", 0) == 0; };
     for (const auto& s : o.sets)
-      if (s.first == o.params[a].path)
+      if (s.first == o.params[a].path || within(s.first, o.params[a].path) || within(o.params[a].path, s.first))
         throw UsageError("--param " + o.params[a].path + ": also fixed by --set " + s.first + " (choose one)");
   }
   double cases = 1.0;
@@ -101,8 +105,8 @@ void validateRequest(const SweepOptions& o, const SettledScenario& settled) {
   for (const SweepCase& c : sweepGrid(o.params)) {
     if (sweepInterrupted()) return;
     if (c.index % o.shards != o.shard - 1) continue;
-    const std::string yaml = caseScenario(settled, c);
-    if (o.validate_case) o.validate_case(yaml, caseLabel(c));
+    const InputNode tree = caseTree(settled, c);
+    if (o.validate_case) o.validate_case(tree, caseLabel(c));
   }
 }
 

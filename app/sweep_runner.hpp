@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/sweep_grid.hpp"
+#include "models/input/yaml_input.hpp"
 
 namespace heavesim::app {
 
@@ -42,9 +43,11 @@ struct SweepOptions {
   bool progress_bar = false;       ///< terminal progress bar; plain lines otherwise
   bool quiet = false;
   bool verbose = false;            ///< also a line per case started and finished, above the progress bar
-  /// Checks one case's complete scenario (YAML text; `label` names the case): throws the input
-  /// error. Called for every case of the shard before anything is written (null: no check).
-  std::function<void(const std::string& yaml, const std::string& label)> validate_case;
+  /// Checks one case's complete scenario (the tree its scenario.yaml is written from, its
+  /// positions in the scenario file or the --set / --param text; relative paths already absolute;
+  /// `label` names the case): throws the input error. Called for every case of the shard before
+  /// anything is written (null: no check).
+  std::function<void(const InputNode& scenario, const std::string& label)> validate_case;
 };
 
 

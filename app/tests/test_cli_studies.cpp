@@ -211,9 +211,10 @@ TEST(CliSweep, SetAndParamValuesAreSetAsRunSetsThem) {
 }
 
 // A scenario's relative file paths are relative to its file, in a sweep as in run: each case's
-// scenario.yaml (in its case directory) names them absolute, and the cases run.
+// scenario.yaml (in its case directory) names them absolute, and the cases run; so does the
+// effective scenario a run writes, quoted (a directory named with ' #' reads back).
 TEST(CliSweep, RelativeFilePathsAreRelativeToTheScenarioFile) {
-  const auto dir = tempDir("sweep_paths");
+  const auto dir = tempDir("sweep_paths") / "study #1";
   fs::create_directories(dir / "study");
   {
     std::ofstream eta(dir / "study" / "eta.csv");
@@ -222,19 +223,29 @@ TEST(CliSweep, RelativeFilePathsAreRelativeToTheScenarioFile) {
   }
   std::ofstream(dir / "study" / "s.yaml") << "waves: {type: elevation_file, elevation_file: eta.csv}\n"
                                              "simulation: {duration: 3, analysis_start: 1}\nplatform: {ramp_duration: 0.5}\n";
-  const std::string scenario = (dir / "study" / "s.yaml").string();
-  ASSERT_EQ(run("run " + scenario + " --no-plots --quiet --out " + (dir / "run").string()).code, 0);
-  const auto r = run("sweep " + scenario + " --param dsc.apv_factor=1,1.2 --quiet --out " + (dir / "sweep").string());
+  auto quoted = [](const fs::path& p) { return "'" + p.string() + "'"; };
+  const std::string scenario = quoted(dir / "study" / "s.yaml");
+  ASSERT_EQ(run("run " + scenario + " --no-plots --quiet --out " + quoted(dir / "run")).code, 0);
+  const auto r = run("sweep " + scenario + " --param dsc.apv_factor=1,1.2 --quiet --out " + quoted(dir / "sweep"));
   ASSERT_EQ(r.code, 0) << r.output;
   const std::string absolute = fs::absolute(dir / "study" / "eta.csv").lexically_normal().string();
   for (const char* c : {"case_00000", "case_00001"}) {
     const fs::path case_dir = dir / "sweep" / "cases" / c;
     EXPECT_TRUE(fs::exists(case_dir / "summary.json")) << c;
-    EXPECT_NE(heavesim::testcli::readText(case_dir / "scenario.yaml").find("elevation_file: " + absolute), std::string::npos) << c;
+    EXPECT_NE(heavesim::testcli::readText(case_dir / "scenario.yaml").find("elevation_file: '" + absolute + "'"), std::string::npos) << c;
   }
-  // the effective scenario run writes names the file absolute too (it reads back from anywhere)
-  EXPECT_NE(heavesim::testcli::readText(dir / "run" / "scenario.yaml").find(absolute), std::string::npos);
-  fs::remove_all(dir);
+  // the effective scenario run writes names the file absolute too, and runs again from elsewhere
+  EXPECT_NE(heavesim::testcli::readText(dir / "run" / "scenario.yaml").find("elevation_file: '" + absolute + "'"), std::string::npos);
+  fs::copy_file(dir / "run" / "scenario.yaml", dir / "again.yaml");
+  const auto again = run("run " + quoted(dir / "again.yaml") + " --no-plots --quiet --out " + quoted(dir / "again"));
+  EXPECT_EQ(again.code, 0) << again.output;
+  // the base is taken with the --set values, as run takes it: a value they replace is not checked
+  std::ofstream(dir / "bad.yaml") << "waves: {amplitude: -1}\nsimulation: {duration: 3, analysis_start: 1}\nplatform: {ramp_duration: 0.5}\n";
+  const std::string mended = quoted(dir / "bad.yaml") + " --set waves.amplitude=2 --no-plots --quiet --out ";
+  EXPECT_EQ(run("run " + mended + quoted(dir / "bad_run")).code, 0);
+  const auto swept = run("sweep " + mended + quoted(dir / "bad_sweep") + " --param dsc.apv_factor=1");
+  EXPECT_EQ(swept.code, 0) << swept.output;
+  fs::remove_all(dir.parent_path());
 }
 
 TEST(CliRun, PlotsAndVtkAnimation) {

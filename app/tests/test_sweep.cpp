@@ -258,6 +258,9 @@ TEST(Sweep, BadRequestsAreRefusedBeforeAnythingIsWritten) {
   o.sets.push_back({"waves.amplitude", "3"});
   refused(o, "--param waves.amplitude: also fixed by --set waves.amplitude");
   o = options(dir);
+  o.sets.push_back({"waves", "{period: 9}"});  // a --set of the whole section the --param is in
+  refused(o, "--param waves.amplitude: also fixed by --set waves");
+  o = options(dir);
   o.max_cases = 8;
   refused(o, "the grid has 9 cases, more than the limit of 8 (--max-cases N raises it)");
   o = options(dir);
@@ -266,9 +269,9 @@ TEST(Sweep, BadRequestsAreRefusedBeforeAnythingIsWritten) {
   // a case whose scenario is invalid: the whole sweep is refused, no case ran, nothing written
   o = options(dir);
   int checked = 0;
-  o.validate_case = [&](const std::string& yaml, const std::string& label) {
+  o.validate_case = [&](const heavesim::InputNode& scenario, const std::string& label) {
     ++checked;
-    if (YAML::Load(yaml)["waves"]["amplitude"].as<double>() == 8.0) throw UsageError(label + ": bad amplitude");
+    if (scenario["waves"]["amplitude"].asDouble() == 8.0) throw UsageError(label + ": bad amplitude");
   };
   refused(o, "case_00002 dsc.apv_volume_factor=1 waves.amplitude=8: bad amplitude");
   EXPECT_EQ(checked, 3);
