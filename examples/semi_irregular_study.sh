@@ -32,7 +32,8 @@ awk -F, -v OFS=, '
             print "hs_m,tp_s,cases,cases_not_ok,mean_crown_block_heave_significant_m,p90_crown_block_heave_significant_m,mean_platform_heave_significant_m,p90_platform_heave_significant_m,mean_efficiency,p10_efficiency,mean_end_stop_hits,p90_end_stop_hits"
             next }
   { line = ""; for (k = 1; k <= n; ++k) line = line (k > 1 ? OFS : "") $(c[want[k]]); print line }
-' "$out/sweep_summary.csv" > "$out/semi_irregular_study.csv"
+' "$out/sweep_summary.csv" > "$out/semi_irregular_study.csv.tmp"
+mv "$out/semi_irregular_study.csv.tmp" "$out/semi_irregular_study.csv"  # no half-written table
 
 echo "| Hs (m) | Tp (s) | cases (not ok) | crown-block heave, significant: mean / p90 (m) | platform heave, significant: mean / p90 (m) | efficiency: mean / p10 | end-stop hits: mean / p90 |"
 echo "| ---: | ---: | ---: | ---: | ---: | ---: | ---: |"
