@@ -4,6 +4,7 @@
 // the surge added mass). The full table over K a = 0.05 .. 5 is bem_hemisphere's (README.md).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 
@@ -50,6 +51,23 @@ BemOptions steppedCylinderOptions(BemOptions::Formulation formulation) {
   return o;
 }
 constexpr double kSteppedA33 = 1600.79, kSteppedB33 = 3222.35;
+
+/// The stepped cylinder's heave {A33 (kg), B33 (N s/m)} at m0 h = 1 on panels of 0.1 m (8 per
+/// quarter ring) and 0.05 m (16), by `formulation`, with or without the lid; printed per mesh.
+std::array<std::array<double, 2>, 2> steppedCylinderHeave(BemOptions::Formulation formulation, bool lid) {
+  const BemOptions o = steppedCylinderOptions(formulation);
+  const double w = std::sqrt(o.g * 1.0 * std::tanh(1.0 * o.depth));
+  std::array<std::array<double, 2>, 2> f{};
+  for (int m = 0; m < 2; ++m) {
+    const PanelMesh mesh = steppedCylinderMesh(0.5, 0.5, 1.0, 0.25, m == 0 ? 8 : 16, m == 0 ? 0.1 : 0.05, lid);
+    const BemFrequencyResult r = solveFrequency(mesh, w, {0.0}, o);
+    f[m] = {r.A(2, 2), r.B(2, 2)};
+    std::printf("%s, stepped cylinder, %d body panels per quarter: A33 %.2f kg (%+.2f %% of MEEM), B33 %.2f N s/m (%+.2f %%)\n",
+                formulationName(formulation), mesh.bodyCount(), f[m][0], 100 * (f[m][0] / kSteppedA33 - 1), f[m][1],
+                100 * (f[m][1] / kSteppedB33 - 1));
+  }
+  return f;
+}
 }  // namespace
 
 TEST(BemFiniteDepth, SteppedCylinderHeaveAgainstEigenfunctionExpansion) {
@@ -62,18 +80,8 @@ TEST(BemFiniteDepth, SteppedCylinderHeaveAgainstEigenfunctionExpansion) {
   // panel size (sharp edges): on panels of 0.1 m and 0.05 m the error must fall by half, and the
   // first-order (Richardson) extrapolation 2 f(0.05) - f(0.1) lie within 1 % of MEEM (the two
   // independent methods of the source agree to ~1 %). Lid on (irregular-frequency removal).
-  const BemOptions o = steppedCylinderOptions(BemOptions::Formulation::Source);
-  const double w = std::sqrt(o.g * 1.0 * std::tanh(1.0 * o.depth));
   const double ref[2] = {kSteppedA33, kSteppedB33};
-  double f[2][2];
-  for (int m = 0; m < 2; ++m) {
-    const PanelMesh mesh = steppedCylinderMesh(0.5, 0.5, 1.0, 0.25, m == 0 ? 8 : 16, m == 0 ? 0.1 : 0.05, true);
-    const BemFrequencyResult r = solveFrequency(mesh, w, {0.0}, o);
-    f[m][0] = r.A(2, 2);
-    f[m][1] = r.B(2, 2);
-    std::printf("stepped cylinder, %d body panels per quarter: A33 %.2f kg (MEEM 1600.79), B33 %.2f N s/m (MEEM 3222.35)\n",
-                mesh.bodyCount(), r.A(2, 2), r.B(2, 2));
-  }
+  const auto f = steppedCylinderHeave(BemOptions::Formulation::Source, true);
   for (int q = 0; q < 2; ++q) {
     EXPECT_LT(std::abs(f[1][q] - ref[q]), 0.6 * std::abs(f[0][q] - ref[q])) << q;
     const double extrapolated = 2.0 * f[1][q] - f[0][q];
@@ -86,18 +94,11 @@ TEST(BemFiniteDepth, SteppedCylinderPotentialFormulation) {
   // The same stepped cylinder and MEEM reference as above, by the potential formulation (Green's
   // theorem, no lid: m0 h = 1 lies far below the first irregular frequency). Sharp edges in finite
   // depth: the error must fall with the panel size and stay within 1.5 % on the 0.05 m panels.
-  const BemOptions o = steppedCylinderOptions(BemOptions::Formulation::Potential);
-  const double w = std::sqrt(o.g * 1.0 * std::tanh(1.0 * o.depth));
   const double ref[2] = {kSteppedA33, kSteppedB33};
+  const auto f = steppedCylinderHeave(BemOptions::Formulation::Potential, false);
   double e[2][2];
-  for (int m = 0; m < 2; ++m) {
-    const PanelMesh mesh = steppedCylinderMesh(0.5, 0.5, 1.0, 0.25, m == 0 ? 8 : 16, m == 0 ? 0.1 : 0.05, false);
-    const BemFrequencyResult r = solveFrequency(mesh, w, {0.0}, o);
-    e[m][0] = r.A(2, 2) / ref[0] - 1.0;
-    e[m][1] = r.B(2, 2) / ref[1] - 1.0;
-    std::printf("potential, stepped cylinder, %d body panels per quarter: A33 %.2f kg (%+.2f %%), B33 %.2f N s/m (%+.2f %%)\n",
-                mesh.bodyCount(), r.A(2, 2), 100 * e[m][0], r.B(2, 2), 100 * e[m][1]);
-  }
+  for (int m = 0; m < 2; ++m)
+    for (int q = 0; q < 2; ++q) e[m][q] = f[m][q] / ref[q] - 1.0;
   for (int q = 0; q < 2; ++q) {
     EXPECT_LT(std::abs(e[1][q]), std::abs(e[0][q])) << q;
     EXPECT_LT(std::abs(e[1][q]), 0.015) << q;
