@@ -178,15 +178,9 @@ int hydroBem(int argc, char** argv) {
   const auto t0 = std::chrono::steady_clock::now();
   int done = 0;
   // the two limits (one system each, no lid) at once when two or more jobs are allowed
-  Mat6 A0, Ainf;
-  if (jobs >= 2) {
-    auto inf = std::async(std::launch::async, [&] { return bem::limitAddedMass(mesh, true, o); });
-    A0 = bem::limitAddedMass(mesh, false, o);
-    Ainf = inf.get();
-  } else {
-    A0 = bem::limitAddedMass(mesh, false, o);
-    Ainf = bem::limitAddedMass(mesh, true, o);
-  }
+  auto inf = std::async(jobs >= 2 ? std::launch::async : std::launch::deferred, [&] { return bem::limitAddedMass(mesh, true, o); });
+  const Mat6 A0 = bem::limitAddedMass(mesh, false, o);
+  const Mat6 Ainf = inf.get();
   const auto res = bem::solveFrequencies(mesh, omegas, headings, o, [&](int, const bem::BemFrequencyResult& r) {
     ++done;
     double hask = 0.0;

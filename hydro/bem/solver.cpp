@@ -271,12 +271,12 @@ struct System {
   std::vector<bool> factored;
   int rhs_per_class = 6;  // right-hand sides expected per class: LU pays off beyond ~n / 120
   BemOptions::LinearSolver linear_solver = BemOptions::LinearSolver::Auto;
-  int gmres_restart = 60, gmres_cycles = 4;  // BemOptions
+  int gmres_restart = BemOptions{}.gmres_restart, gmres_cycles = BemOptions{}.gmres_cycles;
   bool potential = false;  // Green's theorem (M = 2 pi I - D, unknown phi) instead of sources
   double depth = std::numeric_limits<double>::infinity();  // the limits' sea bed (the wave kind: in fd)
   Vec3 ref = Vec3::Zero();  // reference point of the rotational modes
   double t_assembly = 0.0, t_solve = 0.0, c_assembly = 0.0, c_solve = 0.0;  // wall, thread CPU
-  int gmres_iterations = 0;  // matrix-vector products of GMRES (all right-hand sides)
+  int gmres_products = 0;  // matrix-vector products of GMRES (all right-hand sides)
   int lu_columns = 0;        // right-hand sides solved by the dense LU (GMRES not used or not converged)
 
   System(const PanelMesh& m, bool lid, const Vec3& ref_point, Workspace& ws) : mesh(m), sym(m), S(ws.S), M(ws.M), ref(ref_point) {
@@ -377,7 +377,7 @@ struct System {
         !factored[c] && (linear_solver == BemOptions::LinearSolver::GMRES ||
                          (linear_solver == BemOptions::LinearSolver::Auto && 40.0 * 8.0 * rhs_per_class < 8.0 / 3.0 * n));
     std::vector<bool> done(rhs.cols(), false);
-    if (iterative) done = gmres(M[c], rhs, sigma, gmres_iterations, 1e-10, gmres_restart, gmres_cycles);
+    if (iterative) done = gmres(M[c], rhs, sigma, gmres_products, 1e-10, gmres_restart, gmres_cycles);
     for (int q = 0; q < rhs.cols(); ++q)
       if (!done[q]) {
         if (!factored[c]) {
@@ -421,8 +421,7 @@ struct System {
   /// GMRES(m) with Givens rotations, zero initial guess, for every column of B at once (independent
   /// Krylov spaces; the products with A batched over the columns still iterating); done[q] if
   /// |r_q| <= tol |b_q|. `products` counts the matrix-vector products.
-  static std::vector<bool> gmres(const CMat& A, const CMat& B, CMat& X, int& products, double tol = 1e-10, int m = 60,
-                                 int restarts = 4) {
+  static std::vector<bool> gmres(const CMat& A, const CMat& B, CMat& X, int& products, double tol, int m, int restarts) {
     const int n = static_cast<int>(B.rows()), p = static_cast<int>(B.cols());
     X.setZero(n, p);
     std::vector<bool> done(p, false);
@@ -470,9 +469,7 @@ struct System {
         kq[q] = 0;
         cyc.push_back(q);
       }
-      std::vector<int> ran = cyc;  // to update after the cycle
-      active.clear();
-      for (int q : cyc) active.push_back(q);
+      active = cyc;  // the columns this cycle runs (cyc shrinks as they converge); updated after it
       for (int k = 0; k < m && !cyc.empty(); ++k) {
         CMat Vb(n, cyc.size()), W(n, cyc.size());
         for (size_t t = 0; t < cyc.size(); ++t) Vb.col(t) = V[cyc[t]].col(k);
@@ -506,7 +503,7 @@ struct System {
         }
         cyc = next;
       }
-      for (int q : ran) {
+      for (int q : active) {
         const int k = kq[q];
         const CVec y = H[q].topLeftCorner(k, k).triangularView<Eigen::Upper>().solve(g[q].head(k));
         X.col(q) += V[q].leftCols(k) * y;
@@ -693,7 +690,7 @@ BemFrequencyResult solveFrequencyIn(Workspace& ws, const PanelMesh& mesh, double
   res.seconds_solve = sys.t_solve;
   res.cpu_seconds_assembly = sys.c_assembly;
   res.cpu_seconds_solve = sys.c_solve;
-  res.gmres_products = sys.gmres_iterations;
+  res.gmres_products = sys.gmres_products;
   res.lu_columns = sys.lu_columns;
   return res;
 }

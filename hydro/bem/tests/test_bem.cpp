@@ -195,28 +195,34 @@ TEST(BemHemisphere, LidRemovesIrregularFrequency) {
 }
 
 TEST(BemSolver, GmresEqualsDenseLu) {
-  BemOptions o = hemiOptions();
-  const PanelMesh m = hemisphereMesh(1.0, 10, 10, true, true);
-  const double w = std::sqrt(1.5 * o.g);
-  o.linear_solver = BemOptions::LinearSolver::LU;
-  const BemFrequencyResult lu = solveFrequency(m, w, {0.3}, o);
-  o.linear_solver = BemOptions::LinearSolver::GMRES;
-  const BemFrequencyResult it = solveFrequency(m, w, {0.3}, o);
-  EXPECT_LT((lu.A - it.A).cwiseAbs().maxCoeff(), 1e-8 * lu.A.cwiseAbs().maxCoeff());
-  EXPECT_LT((lu.B - it.B).cwiseAbs().maxCoeff(), 1e-8 * lu.B.cwiseAbs().maxCoeff());
-  EXPECT_LT((lu.X[0] - it.X[0]).cwiseAbs().maxCoeff(), 1e-8 * lu.X[0].cwiseAbs().maxCoeff());
-  EXPECT_EQ(it.lu_columns, 0);
-  EXPECT_GT(it.gmres_products, 0);
-  EXPECT_GT(lu.lu_columns, 0);
-  EXPECT_EQ(lu.gmres_products, 0);
-  // GMRES cut short (2 products per cycle, 1 cycle): every right-hand side it leaves goes to the LU, same result
-  o.gmres_restart = 2;
-  o.gmres_cycles = 1;
-  const BemFrequencyResult cut = solveFrequency(m, w, {0.3}, o);
-  EXPECT_GT(cut.lu_columns, 0);
-  EXPECT_LT((lu.A - cut.A).cwiseAbs().maxCoeff(), 1e-8 * lu.A.cwiseAbs().maxCoeff());
-  EXPECT_LT((lu.B - cut.B).cwiseAbs().maxCoeff(), 1e-8 * lu.B.cwiseAbs().maxCoeff());
-  EXPECT_LT((lu.X[0] - cut.X[0]).cwiseAbs().maxCoeff(), 1e-8 * lu.X[0].cwiseAbs().maxCoeff());
+  // both formulations (the potential one, the default, with its lid rows scaled), with the lid
+  for (const auto formulation : {BemOptions::Formulation::Source, BemOptions::Formulation::Potential}) {
+    SCOPED_TRACE(formulationName(formulation));
+    BemOptions o = hemiOptions();
+    o.formulation = formulation;
+    const PanelMesh m = hemisphereMesh(1.0, 10, 10, true, true);
+    const double w = std::sqrt(1.5 * o.g);
+    o.linear_solver = BemOptions::LinearSolver::LU;
+    const BemFrequencyResult lu = solveFrequency(m, w, {0.3}, o);
+    auto expectSame = [&](const BemFrequencyResult& r) {
+      EXPECT_LT((lu.A - r.A).cwiseAbs().maxCoeff(), 1e-8 * lu.A.cwiseAbs().maxCoeff());
+      EXPECT_LT((lu.B - r.B).cwiseAbs().maxCoeff(), 1e-8 * lu.B.cwiseAbs().maxCoeff());
+      EXPECT_LT((lu.X[0] - r.X[0]).cwiseAbs().maxCoeff(), 1e-8 * lu.X[0].cwiseAbs().maxCoeff());
+    };
+    o.linear_solver = BemOptions::LinearSolver::GMRES;
+    const BemFrequencyResult it = solveFrequency(m, w, {0.3}, o);
+    expectSame(it);
+    EXPECT_EQ(it.lu_columns, 0);
+    EXPECT_GT(it.gmres_products, 0);
+    EXPECT_GT(lu.lu_columns, 0);
+    EXPECT_EQ(lu.gmres_products, 0);
+    // GMRES cut short (2 products per cycle, 1 cycle): every right-hand side it leaves goes to the LU, same result
+    o.gmres_restart = 2;
+    o.gmres_cycles = 1;
+    const BemFrequencyResult cut = solveFrequency(m, w, {0.3}, o);
+    EXPECT_GT(cut.lu_columns, 0);
+    expectSame(cut);
+  }
 }
 
 TEST(BemFiniteDepth, LimitsAgainstSphereBetweenWalls) {
