@@ -72,9 +72,12 @@ inline Motion rootAcceleration(const Model& m, const Data& d) {
 /// Body-frame correction for non-gravitating (added) inertia: the a_0 = -g trick applies
 /// gravity to the whole inertia; adding A [0; R^T g] to the body's force balance (RNEA f,
 /// ABA pA) removes it from the added part A. Needs data.X_world_body.
-inline Force addedInertiaGravityCorrection(const Model& m, const Data& d, int i) {
+inline Force addedInertiaGravityCorrection(const Model& m, const Data& d, int i, const Mat6& added_inertia) {
   const Vec3 g_body = d.X_world_body[i].R.transpose() * m.gravity;
-  return m.added_inertia[i] * motion(Vec3::Zero(), g_body);
+  return added_inertia * motion(Vec3::Zero(), g_body);
+}
+inline Force addedInertiaGravityCorrection(const Model& m, const Data& d, int i) {
+  return addedInertiaGravityCorrection(m, d, i, m.added_inertia[i]);
 }
 
 }  // namespace
@@ -568,10 +571,8 @@ void biasForcesAndMass(const Model& model, const FixedJointMerge& merge, Data& d
     f[i].noalias() = I * ab;
     f[i] += crossForce(vb, I * vb);
     if (f_ext) f[i] -= f_ext[i];
-    if (merge.has_added[static_cast<size_t>(i)]) {
-      const Vec3 g_body = data.X_world_body[static_cast<size_t>(i)].R.transpose() * model.gravity;
-      f[i] += merge.added_inertia[static_cast<size_t>(i)] * motion(Vec3::Zero(), g_body);
-    }
+    if (merge.has_added[static_cast<size_t>(i)])
+      f[i] += addedInertiaGravityCorrection(model, data, i, merge.added_inertia[static_cast<size_t>(i)]);
   }
   // backward: joint forces, the rest to the parent's mover
   double* nle = data.nle.data();
@@ -582,7 +583,7 @@ void biasForcesAndMass(const Model& model, const FixedJointMerge& merge, Data& d
     else
       projectS(model, i, f[i], nle + idx_v[i]);
     const int p = parent[i];
-    const int m = p == 0 ? 0 : mover[p];
+    const int m = mover[p];
     if (m == 0) continue;
     if (m == p)
       f[p] += X_parent_body[i].actForce(f[i]);
@@ -601,7 +602,7 @@ void biasForcesAndMass(const Model& model, const FixedJointMerge& merge, Data& d
   for (int i = nb - 1; i >= 1; --i) {
     if (mover[i] != i) continue;
     const int p = parent[i];
-    const int m = p == 0 ? 0 : mover[p];
+    const int m = mover[p];
     if (m > 0) Ic[m] += Ic[i];
   }
   fillMassMatrix(model, data);  // fixed joints: no columns, and no rows above

@@ -76,7 +76,6 @@ void ConstrainedMultibody::resize() {
   y_.setZero(nc);
   r_.setZero(nv);
   z_.setZero(ni);
-  rd_.setZero(nc);
 }
 
 void ConstrainedMultibody::choosePartition() {
@@ -304,7 +303,7 @@ bool ConstrainedMultibody::partitionedSolve(const ConstVecRef& v, double alpha, 
   double* z = z_.data();
   for (int b = 0; b < ni; ++b) {
     const double* Xb = X + static_cast<ptrdiff_t>(nc) * b;
-    for (int a = 0; a < ni; ++a) {
+    for (int a = 0; a <= b; ++a) {  // the lower triangle (row b >= column a): all choleskyFactor reads
       const double* MNa = MN + static_cast<ptrdiff_t>(nv) * a;
       double s = MNa[ind[b]];
       for (int k = 0; k < nc; ++k) s -= Xb[k] * MNa[dep[k]];
@@ -328,10 +327,9 @@ bool ConstrainedMultibody::partitionedSolve(const ConstVecRef& v, double alpha, 
       const double* Mk = Mcol(dep[k]);
       double s = f[dep[k]];
       for (int i = 0; i < nv; ++i) s -= Mk[i] * qdd[i];
-      rd_[k] = s;
+      lambda[k] = s;
     }
-    luSolveTransposed(Gd_.data(), nc, piv_.data(), rd_.data());
-    lambda = rd_;
+    luSolveTransposed(Gd_.data(), nc, piv_.data(), lambda.data());
   }
   if (!qdd.allFinite() || !lambda.allFinite()) return false;
   return true;

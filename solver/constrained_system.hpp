@@ -178,7 +178,7 @@ class ConstrainedMultibody {
   /// G_d (then its LU factors), G_d^-1 G_i, M N, N^T M N (then its Cholesky factor)
   Eigen::MatrixXd Gd_, X_, MN_, Mr_;
   std::vector<int> piv_;               ///< row swaps of the LU of G_d
-  Eigen::VectorXd y_, r_, z_, rd_;
+  Eigen::VectorXd y_, r_, z_;
 };
 
 /// x = (q, v); see the file comment.
