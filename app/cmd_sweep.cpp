@@ -119,7 +119,7 @@ int cmdSweep(int argc, char** argv) {
     try {
       parseScenario(scenario);
     } catch (const InputError& e) {
-      throw UsageError(std::string("nothing was run or written: ") + e.what());
+      throw UsageError("nothing was run or written: " + label + ": " + e.what());
     }
   };
   if (vm.count("shard")) std::tie(o.shard, o.shards) = parseShard(vm["shard"].as<std::string>());

@@ -8,6 +8,8 @@
 #include <sstream>
 #include <system_error>
 
+#include "models/input/yaml_input.hpp"
+
 namespace fs = std::filesystem;
 
 namespace heavesim::app {
@@ -118,11 +120,8 @@ bool writeFiltered(const fs::path& csv, int xc, int yc, int fc, const std::strin
   return static_cast<bool>(out);
 }
 
-std::string quoted(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += (c == '\'' ? std::string("''") : std::string(1, c));
-  return q + "'";
-}
+// gnuplot's single-quoted strings double a quote as YAML's do
+std::string quoted(const std::string& s) { return yamlQuoted(s); }
 }  // namespace
 
 bool gnuplotAvailable() { return std::system("command -v gnuplot > /dev/null 2>&1") == 0; }

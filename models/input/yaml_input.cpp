@@ -64,9 +64,7 @@ struct YamlDocument {
     items.push_back(it);
     return static_cast<uint32_t>(items.size() - 1);
   }
-  uint32_t add(YamlItem::Kind kind, const YAML::Mark& mark) {
-    return mark.is_null() ? add(kind) : add(kind, mark.line, mark.column);
-  }
+  uint32_t add(YamlItem::Kind kind, const YAML::Mark& mark) { return add(kind, mark.line, mark.column); }  // null mark: -1, -1
   /// Appends a scalar item of text `value`; returns its index.
   uint32_t addScalar(std::string_view value, int32_t line = -1, int32_t column = -1) {
     const uint32_t i = add(YamlItem::Kind::Scalar, line, column);
@@ -147,7 +145,7 @@ class TreeBuilder : public YAML::EventHandler {
     remember(anchor);
   }
   void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor, const std::string& value) override {
-    const uint32_t i = mark.is_null() ? doc_.addScalar(value) : doc_.addScalar(value, mark.line, mark.column);
+    const uint32_t i = doc_.addScalar(value, mark.line, mark.column);
     attach(i, mark, 0);
     remember(anchor);
   }
