@@ -592,12 +592,12 @@ std::string directoryOf(const std::string& path) { return std::filesystem::path(
 InputNode withAbsoluteFilePaths(const InputNode& root, const std::string& base_dir, const std::string& name) {
   if (!root.isMap()) return root;
   std::vector<std::pair<std::string, std::string>> settings;
-  for (const auto& [section, key] : kScenarioFileKeys) {
+  for (const auto& [section, key, no_file] : kScenarioFileKeys) {
     const auto s = root.optional(section);
     const auto v = s && s->isMap() ? s->optional(key) : std::nullopt;
     if (!v || !v->isScalar()) continue;
     const std::string value = v->asString();
-    if (value.empty() || value == "bundled" || value == "none" || std::filesystem::path(value).is_absolute()) continue;
+    if (value.empty() || value == no_file || std::filesystem::path(value).is_absolute()) continue;
     settings.emplace_back(std::string(section) + "." + key, yamlQuoted(resolvePath(value, base_dir)));
   }
   return settings.empty() ? root : root.withSettings(settings, name);

@@ -51,11 +51,19 @@ Scenario parseScenario(const InputNode& root, const std::string& base_dir = "");
 Scenario loadScenarioFile(const std::string& path);
 Scenario loadScenarioString(const std::string& text, const std::string& name);
 
-/// The scenario keys that name files (section, key).
-inline constexpr std::pair<const char*, const char*> kScenarioFileKeys[] = {
-    {"platform", "rao_file"}, {"platform", "database"}, {"platform", "mesh"}, {"waves", "elevation_file"}};
+/// The scenario keys that name files, each with its word for "no file" (none: the scalar RAO or
+/// sea; bundled: the VolturnUS-S data shipped in hydro/data/volturnus_s).
+struct ScenarioFileKey {
+  const char* section;
+  const char* key;
+  const char* no_file;
+};
+inline constexpr ScenarioFileKey kScenarioFileKeys[] = {{"platform", "rao_file", "none"},
+                                                        {"platform", "database", "bundled"},
+                                                        {"platform", "mesh", "bundled"},
+                                                        {"waves", "elevation_file", "none"}};
 
-/// `root` with its relative file paths (kScenarioFileKeys; not "bundled" or "none") made absolute
+/// `root` with its relative file paths (kScenarioFileKeys; not their no-file word) made absolute
 /// against `base_dir` as parseScenario reads them, so that the scenario, written elsewhere (a sweep
 /// case's scenario.yaml in its case directory), names the same files. `name` names the result in
 /// messages (InputNode::withSettings).
