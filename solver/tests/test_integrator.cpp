@@ -388,6 +388,24 @@ TEST(SundialsVectorOps, EqualTheLibrarysSerialOperations) {
         N_VLinearCombination(nvec, c, XF, F(z));
         EXPECT_TRUE(same(L(z), F(z))) << "linear combination nvec " << nvec << " mode " << mode;
       }
+    {  // the pass-by-pass path: z among X[1..], and more than 16 vectors (repeated ones)
+      reset();
+      N_Vector XL[3] = {L(0), L(1), L(2)}, XF[3] = {F(0), F(1), F(2)};
+      N_VLinearCombination(3, c, XL, L(2));
+      N_VLinearCombination(3, c, XF, F(2));
+      EXPECT_TRUE(same(L(2), F(2))) << "linear combination into X[2]";
+      reset();
+      double c17[17];
+      N_Vector YL[17], YF[17];
+      for (int k = 0; k < 17; ++k) {
+        c17[k] = (k % 2 ? -0.1 : 0.1) * (k + 1);
+        YL[k] = L(k % 5), YF[k] = F(k % 5);
+      }
+      N_VLinearCombination(17, c17, YL, L(5));
+      N_VLinearCombination(17, c17, YF, F(5));
+      EXPECT_TRUE(same(L(5), F(5))) << "linear combination of 17 vectors";
+    }
+    c[0] = 1.0;  // scale-add-multi with a = 1 (N_VLinearSum's special case in the library) and a != 1
     for (int nvec = 1; nvec <= 4; ++nvec)
       for (int in_place = 0; in_place < 2; ++in_place) {
         reset();
